@@ -1,0 +1,1 @@
+"""Thin ROS 2 node wrappers (the only modules that import rclpy)."""

@@ -1,0 +1,11 @@
+# Source this file (bash) to use the built workspace: venv, ROS 2 Jazzy, exo packages.
+_exo_top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export VIRTUAL_ENV="$_exo_top/.venv"
+export PATH="$VIRTUAL_ENV/bin:$PATH"
+export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
+# shellcheck disable=SC1091
+source "$_exo_top/exo_ws/install/local_setup.bash"
+export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
+export RCUTILS_COLORIZED_OUTPUT=0
+export PYTHONUNBUFFERED=1
+unset _exo_top

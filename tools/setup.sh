@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Idempotent set-up of exo graph: venv + pinned wheels (ROS 2 Jazzy, Pinocchio, MuJoCo, ...),
+# CMake export-path fix, colcon build. Each step is skipped when its inputs did not change.
+# A failing step stops the script with a message naming the step.
+set -euo pipefail
+top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$top"
+VENV="$top/.venv"
+WS="$top/exo_ws"
+
+step() { echo "[setup] $*"; }
+fail() { echo "[setup] FAILED at step: $1" >&2; exit 1; }
+
+find_python() {
+  # Jazzy's target is Python 3.12; 3.11 wheels exist too. Prefer 3.12.
+  for c in "${EXO_PYTHON:-}" python3.12 /root/.pyenv/versions/3.12*/bin/python3.12 \
+           "$HOME"/.pyenv/versions/3.12*/bin/python3.12 /usr/bin/python3.12 python3.11 python3; do
+    [ -n "$c" ] || continue
+    if command -v "$c" >/dev/null 2>&1 || [ -x "$c" ]; then
+      if "$c" -c 'import sys; sys.exit(0 if sys.version_info[:2] in ((3,12),(3,11)) else 1)' 2>/dev/null; then
+        echo "$c"; return 0
+      fi
+    fi
+  done
+  return 1
+}
+
+# 1. venv
+if [ ! -x "$VENV/bin/python" ]; then
+  py="$(find_python)" || fail "venv: no Python 3.12 or 3.11 found (set EXO_PYTHON)"
+  step "venv: creating $VENV with $py"
+  "$py" -m venv "$VENV" || fail "venv: $py -m venv"
+fi
+
+# 2. wheels (pinned in requirements.lock)
+deps_hash="$(cat requirements.txt requirements.lock | sha256sum | cut -c1-16)"
+if [ "$(cat "$VENV/.exo-deps" 2>/dev/null)" != "$deps_hash" ]; then
+  step "wheels: installing requirements.txt with the pins of requirements.lock"
+  "$VENV/bin/python" -m pip install --disable-pip-version-check -q \
+      -r requirements.txt -c requirements.lock || fail "wheels: pip install"
+  echo "$deps_hash" > "$VENV/.exo-deps"
+fi
+
+# 3. CMake export paths of the message wheels name the wheel builder's Python (snag 1 of the notes).
+if [ ! -f "$VENV/.exo-cmake-fixed" ] || [ "$VENV/.exo-deps" -nt "$VENV/.exo-cmake-fixed" ]; then
+  step "cmake-paths: rewriting /opt/python/... include paths to this venv"
+  inc="$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_path("include"))')" || fail "cmake-paths: python include"
+  npinc="$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')" || fail "cmake-paths: numpy include"
+  grep -rlE '/opt/python/cp[0-9]+-cp[0-9]+' "$VENV/share" --include='*.cmake' 2>/dev/null | while read -r f; do
+    sed -i -E "s#/opt/python/cp[0-9]+-cp[0-9]+/lib/python3\.[0-9]+/site-packages/numpy/_core/include#${npinc}#g; s#/opt/python/cp[0-9]+-cp[0-9]+/include/python3\.[0-9]+#${inc}#g" "$f"
+  done || fail "cmake-paths: sed"
+  touch "$VENV/.exo-cmake-fixed"
+fi
+
+# 4. colcon build (symlink install: Python edits need no rebuild; interface/packaging edits do)
+src_hash="$(cd "$WS/src" && find . -type f \( -name '*.msg' -o -name 'package.xml' -o -name 'setup.py' \
+            -o -name 'setup.cfg' -o -name 'CMakeLists.txt' -o -path '*/resource/*' \) -print0 | sort -z \
+            | xargs -0 sha256sum | sha256sum | cut -c1-16)"
+if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
+  step "colcon: building the workspace"
+  (
+    cd "$WS"
+    export PATH="$VENV/bin:$PATH" AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV" VIRTUAL_ENV="$VENV"
+    colcon build --symlink-install --event-handlers console_cohesion- status- \
+      --cmake-args -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$VENV/bin/python" \
+      > "$WS/colcon-build.log" 2>&1
+  ) || { tail -40 "$WS/colcon-build.log" >&2; fail "colcon: build (log: exo_ws/colcon-build.log)"; }
+  echo "$src_hash" > "$WS/install/.exo-src"
+fi
+step "ready (source tools/env.sh to use it)"
