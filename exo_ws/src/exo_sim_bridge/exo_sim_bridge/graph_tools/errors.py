@@ -1,8 +1,10 @@
 """Named errors of the graph tools: each says which profile field, file or topic is wrong."""
 from __future__ import annotations
 
+from ..errors import ExoSimBridgeError
 
-class GraphToolError(Exception):
+
+class GraphToolError(ExoSimBridgeError):
     """Base class of the graph tools' errors (the `exo` subcommands print them and exit 1)."""
 
 
