@@ -1,0 +1,175 @@
+"""paexo_injection: PAEXO support forces from the human state (seed 003 §II-E, §IV-A/B).
+
+Subscribes ``human_state`` (exo_msgs/HumanState). For every frame publishes ``paexo/forces``
+(exo_msgs/PaexoForces: raw forces F_RSRF, F_RSLF, F_RHF in N, betas and ZXY angles in rad, and
+the pure forces on RightUpperArm, LeftUpperArm, Pelvis as LinkWrench, frame "link", about the
+link origin, with the application point and covariance). The core is
+``exo_control.paexo.forces.paexo_forces``.
+
+A frame whose state lacks a shoulder/torso joint, has NaN/Inf or a bad base quaternion is not
+published; a diagnostic (``/diagnostics``, level ERROR) names the field. A beta outside a force
+table gives level WARN (values clamped). A summary diagnostic is published every
+``diagnostic_period_s``.
+
+Parameters: urdf_path (required), table_right_csv / table_left_csv ("" = default model),
+support_level (1.0), force_variance (4.0 N^2), device_mass (0.0 kg), bracelet_right
+([0, -0.18, 0] m, RightUpperArm frame), bracelet_left ([0, 0.18, 0] m), belt_point
+([-0.09, 0, 0.06] m, Pelvis frame), default_arm_mass (3.635 kg), default_arm_com_distance
+(0.27 m), diagnostic_period_s (1.0 s).
+"""
+from __future__ import annotations
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from exo_msgs.msg import HumanState, LinkWrench, PaexoForces
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+
+from exo_control.errors import ExoControlError, StateError
+from exo_control.paexo import kinematics as K
+from exo_control.paexo.forces import (DEFAULT_BELT_POINT, DEFAULT_BRACELET, PaexoConfig,
+                                      bracelet_lever, paexo_forces)
+from exo_control.paexo.support_model import DEFAULT_ARM_COM_DISTANCE, DEFAULT_ARM_MASS, DefaultSupportModel
+from exo_control.paexo.support_table import load_force_table
+
+NODE_NAME = "paexo_injection"
+
+
+def build_config(urdf_path: str, table_right: str = "", table_left: str = "", support_level: float = 1.0,
+                 force_variance: float = 4.0, device_mass: float = 0.0,
+                 bracelet_right=DEFAULT_BRACELET["right"], bracelet_left=DEFAULT_BRACELET["left"],
+                 belt_point=DEFAULT_BELT_POINT, arm_mass: float = DEFAULT_ARM_MASS,
+                 arm_com_distance: float = DEFAULT_ARM_COM_DISTANCE):
+    """(pin.Model, PaexoConfig) from the node's parameters (shared with the graph test)."""
+    import pinocchio as pin
+
+    from exo_control.errors import ControlModelError
+
+    if not urdf_path:
+        raise ControlModelError("parameter urdf_path is empty: a 48-DoF human URDF is required")
+    try:
+        model = pin.buildModelFromUrdf(urdf_path, pin.JointModelFreeFlyer())
+    except (ValueError, RuntimeError, OSError) as exc:
+        raise ControlModelError(f"urdf_path {urdf_path!r}: {exc}") from None
+    sources = {}
+    for side, path, point in (("right", table_right, bracelet_right), ("left", table_left, bracelet_left)):
+        sources[side] = (load_force_table(path, side) if path else
+                         DefaultSupportModel(lever=bracelet_lever(point, side), arm_mass=arm_mass,
+                                             arm_com_distance=arm_com_distance))
+    cfg = PaexoConfig(support_level=support_level, bracelet_right=tuple(bracelet_right),
+                      bracelet_left=tuple(bracelet_left), belt_point=tuple(belt_point),
+                      device_mass=device_mass, force_variance=force_variance,
+                      source_right=sources["right"], source_left=sources["left"])
+    return model, cfg
+
+
+def compute_frame(model, data, cfg: PaexoConfig, required, msg: HumanState):
+    """Core call for one HumanState message (StateError names a bad field)."""
+    o, p = msg.base_pose.orientation, msg.base_pose.position
+    q = K.configuration_from_state(model, list(msg.joint_names), list(msg.position),
+                                   [p.x, p.y, p.z], [o.x, o.y, o.z, o.w], required)
+    placements = K.paexo_link_placements(model, data, q)
+    return paexo_forces(K.shoulder_angles(model, q, "right"), K.shoulder_angles(model, q, "left"),
+                        placements, cfg)
+
+
+def to_message(result, cfg: PaexoConfig, header) -> PaexoForces:
+    """exo_msgs/PaexoForces of a core result."""
+    out = PaexoForces()
+    out.header = header
+    out.f_rsrf, out.f_rslf, out.f_rhf = result.f_rsrf, result.f_rslf, result.f_rhf
+    out.beta_right, out.beta_left = result.beta_right, result.beta_left
+    out.u_prime_right = [float(v) for v in result.u_prime_right]
+    out.u_prime_left = [float(v) for v in result.u_prime_left]
+    out.clamped = result.clamped
+    out.support_level = result.support_level
+    for lf in result.links:
+        lw = LinkWrench()
+        lw.link_name = lf.link
+        lw.frame = "link"
+        lw.application_point.x, lw.application_point.y, lw.application_point.z = (float(v) for v in lf.point)
+        w = lf.wrench
+        lw.wrench.force.x, lw.wrench.force.y, lw.wrench.force.z = (float(v) for v in w[:3])
+        lw.wrench.torque.x, lw.wrench.torque.y, lw.wrench.torque.z = (float(v) for v in w[3:])
+        lw.covariance = [float(v) for v in lf.covariance(cfg.force_variance).ravel()]
+        out.wrenches.append(lw)
+    return out
+
+
+class PaexoInjection(Node):
+    """Thin adapter: HumanState -> paexo_forces -> PaexoForces (+ diagnostics)."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        P = self.declare_parameter
+        urdf = str(P("urdf_path", "").value)
+        self._model, self._cfg = build_config(
+            urdf, str(P("table_right_csv", "").value), str(P("table_left_csv", "").value),
+            float(P("support_level", 1.0).value), float(P("force_variance", 4.0).value),
+            float(P("device_mass", 0.0).value),
+            list(P("bracelet_right", list(DEFAULT_BRACELET["right"])).value),
+            list(P("bracelet_left", list(DEFAULT_BRACELET["left"])).value),
+            list(P("belt_point", list(DEFAULT_BELT_POINT)).value),
+            float(P("default_arm_mass", DEFAULT_ARM_MASS).value),
+            float(P("default_arm_com_distance", DEFAULT_ARM_COM_DISTANCE).value))
+        period = float(P("diagnostic_period_s", 1.0).value)
+        self._data = self._model.createData()
+        self._required = K.required_joints(self._model, K.PAEXO_LINKS)
+        self._frames = self._errors = self._clamped = 0
+        self._last_error = ""
+        self._pub = self.create_publisher(PaexoForces, "paexo/forces", 10)
+        self._diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self._sub = self.create_subscription(HumanState, "human_state", self._on_state, qos_profile_sensor_data)
+        self._timer = self.create_timer(period, self._summary) if period > 0 else None
+        self.get_logger().info(f"PAEXO injection on {urdf} (level {self._cfg.support_level})")
+
+    def _on_state(self, msg: HumanState) -> None:
+        try:
+            result = compute_frame(self._model, self._data, self._cfg, self._required, msg)
+        except ExoControlError as exc:
+            self._errors += 1
+            self._last_error = str(exc)
+            field = exc.field if isinstance(exc, StateError) else ""
+            self._publish_diag(DiagnosticStatus.ERROR, f"frame dropped: {exc}", field, msg.header.stamp)
+            return
+        self._frames += 1
+        self._pub.publish(to_message(result, self._cfg, msg.header))
+        if result.clamped:
+            self._clamped += 1
+            self._publish_diag(DiagnosticStatus.WARN, "beta outside the force table: forces clamped", "beta",
+                               msg.header.stamp)
+
+    def _publish_diag(self, level, message: str, field: str, stamp=None) -> None:
+        arr = DiagnosticArray()
+        arr.header.stamp = stamp if stamp is not None else self.get_clock().now().to_msg()
+        st = DiagnosticStatus(level=level, name=NODE_NAME, message=message, hardware_id="paexo")
+        st.values = [KeyValue(key="field", value=field), KeyValue(key="frames", value=str(self._frames)),
+                     KeyValue(key="errors", value=str(self._errors)), KeyValue(key="clamped", value=str(self._clamped))]
+        arr.status.append(st)
+        self._diag.publish(arr)
+
+    def _summary(self) -> None:
+        level = DiagnosticStatus.OK if self._errors == 0 else DiagnosticStatus.WARN
+        msg = "ok" if self._errors == 0 else f"last error: {self._last_error}"
+        self._publish_diag(level, msg, "")
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = PaexoInjection()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except ExoControlError as exc:
+        raise SystemExit(f"{NODE_NAME}: {exc}") from exc
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,102 @@
+"""Cross-process test of the paexo_injection node (seed 003 §IV-B): forces equal the core's."""
+import os
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+URDF = "/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf"
+
+pytestmark = pytest.mark.graph
+
+
+def _executable(name):
+    """The installed console script (install/exo_control/lib/exo_control/<name>), as `ros2 run`."""
+    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+
+    return str(find_executable("exo_control", name, search_prefixes()))
+
+
+def _state(model, q, stamp_sec):
+    from exo_msgs.msg import HumanState
+
+    msg = HumanState()
+    msg.header.stamp.sec = stamp_sec
+    msg.header.frame_id = "world"
+    msg.base_link = "Pelvis"
+    msg.base_pose.position.x, msg.base_pose.position.y, msg.base_pose.position.z = (float(v) for v in q[:3])
+    (msg.base_pose.orientation.x, msg.base_pose.orientation.y, msg.base_pose.orientation.z,
+     msg.base_pose.orientation.w) = (float(v) for v in q[3:7])
+    msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
+    msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
+    msg.velocity = [0.0] * len(msg.position)
+    msg.acceleration = [0.0] * len(msg.position)
+    return msg
+
+
+def test_paexo_injection_node_matches_core():
+    import pinocchio as pin
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from exo_msgs.msg import HumanState, PaexoForces
+    from rclpy.qos import qos_profile_sensor_data
+
+    from exo_control.nodes.paexo_injection import build_config, compute_frame
+    from exo_control.paexo.kinematics import PAEXO_LINKS, required_joints
+
+    model, cfg = build_config(URDF, support_level=0.8, force_variance=9.0)
+    rng = np.random.default_rng(4)
+    q = pin.neutral(model)
+    q[:3] = [0.1, 0.2, 1.0]
+    q[3:7] = pin.Quaternion(pin.utils.rpyToMatrix(0.05, -0.1, 0.7)).coeffs()
+    q[7:] = rng.uniform(-0.6, 0.6, model.nq - 7)
+    q[model.joints[model.getJointId("jRightShoulder_rotz")].idx_q] = 1.4
+
+    proc = subprocess.Popen(
+        [_executable("paexo_injection"), "--ros-args", "-p", f"urdf_path:={URDF}", "-p", "support_level:=0.8",
+         "-p", "force_variance:=9.0", "-p", "diagnostic_period_s:=0.0"],
+        env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rclpy.init()
+    node = rclpy.create_node("test_paexo_node")
+    got, diags = [], []
+    try:
+        node.create_subscription(PaexoForces, "paexo/forces", got.append, 10)
+        node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
+        pub = node.create_publisher(HumanState, "human_state", qos_profile_sensor_data)
+        good = _state(model, q, 7)
+        bad = _state(model, q, 8)
+        bad.position[bad.joint_names.index("jLeftShoulder_roty")] = float("nan")
+        deadline = time.monotonic() + 20.0
+        while time.monotonic() < deadline and not (got and any(
+                s.values[0].value == "position[jLeftShoulder_roty]" for d in diags for s in d.status)):
+            pub.publish(good)
+            pub.publish(bad)
+            rclpy.spin_once(node, timeout_sec=0.1)
+            assert proc.poll() is None, proc.stdout.read()
+        assert got, "no PaexoForces received"
+        assert all(m.header.stamp.sec == 7 for m in got), "the NaN frame must not be published"
+        errors = [s for d in diags for s in d.status if s.level == s.ERROR]
+        assert errors and "jLeftShoulder_roty" in errors[0].message
+        expected = compute_frame(model, model.createData(), cfg, required_joints(model, PAEXO_LINKS), good)
+        m = got[0]
+        assert m.f_rsrf == pytest.approx(expected.f_rsrf, abs=1e-12) and m.f_rsrf > 1.0
+        assert (m.f_rslf, m.f_rhf) == (pytest.approx(expected.f_rslf, abs=1e-12), pytest.approx(expected.f_rhf, abs=1e-12))
+        assert m.beta_right == pytest.approx(expected.beta_right, abs=1e-12)
+        np.testing.assert_allclose(m.u_prime_left, expected.u_prime_left, atol=1e-12)
+        assert m.support_level == 0.8 and [w.link_name for w in m.wrenches] == ["RightUpperArm", "LeftUpperArm", "Pelvis"]
+        for w, lf in zip(m.wrenches, expected.links):
+            assert w.frame == "link"
+            np.testing.assert_allclose([w.wrench.force.x, w.wrench.force.y, w.wrench.force.z,
+                                        w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z], lf.wrench, atol=1e-12)
+            np.testing.assert_allclose([w.application_point.x, w.application_point.y, w.application_point.z], lf.point)
+            np.testing.assert_allclose(np.reshape(w.covariance, (6, 6)), lf.covariance(9.0), atol=1e-12)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"
