@@ -1,0 +1,118 @@
+"""The synchronized IMU frame of one MVN sample, and MVN sample -> ROS time stamps.
+
+Per tracker k (segment carrying it, note §1.5 type 23), in the **sensor** frame:
+- orientation `q_k` (sensor -> world, xyzw) as streamed;
+- proper acceleration `a_k = R_k^T (a_free_k - g)` with `g = [0, 0, -9.81]` m/s^2 and
+  `a_free_k` the streamed free acceleration (world axes, gravity removed): at rest
+  `a_k = R_k^T [0, 0, +9.81]`, i.e. +9.81 along the sensor's up axis (docs/conventions.md);
+- angular velocity (rad/s): the 68-byte form's sensor-frame gyro when streamed
+  (`gyro_source="tracker"`), else the carrying segment's world angular velocity (type 22)
+  rotated into the sensor frame, `omega_k = R_k^T omega_seg` (rigid mounting).
+Sensor names are `<segment>_imu` (the model's IMU names); arrays follow the MVNX sensor order
+(`mvn_segments.TRACKER_SEGMENTS`) restricted to the trackers present.
+
+Stamps (`StampMapper`): MVN has no absolute clock on the wire (the time code is ms since the
+recording start, type 25 a time of day without date). ROS time of sample n:
+`t(n) = t0 + (n - n0) / rate` with `n` the unwrapped sample counter, `(n0, t0)` = (counter,
+ROS receive time) of the first sample, `rate` the MVN output rate (Hz, parameter). With
+`mode="time_code"` the header time code is used instead: `t = t0 + (tc - tc0) / 1000`. The
+origin is re-latched when the counter or time code jumps backwards (MVN restarted/recording
+started, note §1.2) or moves forward by more than `resync_s` seconds.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from exo_estimation.errors import MeasurementError
+from exo_estimation.ingest.mvn_frame import MvnFrame
+from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES, TRACKER_SEGMENTS
+
+GRAVITY = np.array([0.0, 0.0, -9.81])
+
+
+@dataclass
+class ImuFrameData:
+    """17 (or fewer) IMUs at one instant; SI units, sensor frame (see module docstring)."""
+
+    sample_counter: int
+    sensor_names: tuple[str, ...]
+    link_names: tuple[str, ...]
+    orientation_xyzw: np.ndarray      # (N, 4) sensor -> world
+    angular_velocity: np.ndarray      # (N, 3) rad/s, sensor frame
+    proper_acceleration: np.ndarray   # (N, 3) m/s^2, sensor frame, +9.81 up at rest
+
+
+def rotation_matrices(q_xyzw: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) rotation matrices of unit quaternions (x, y, z, w)."""
+    q = np.asarray(q_xyzw, dtype=float).reshape(-1, 4)
+    x, y, z, w = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
+
+
+def proper_acceleration(orientation_xyzw: np.ndarray, free_acceleration: np.ndarray,
+                        gravity: np.ndarray = GRAVITY) -> np.ndarray:
+    """`R^T (a_free - g)` per sensor (m/s^2, sensor frame)."""
+    R = rotation_matrices(orientation_xyzw)
+    return np.einsum("nji,nj->ni", R, np.asarray(free_acceleration, float) - gravity)
+
+
+def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_source: str = "auto") -> ImuFrameData:
+    """The IMU frame of one MVN frame. `gyro_source`: "tracker", "segment" or "auto" (tracker if streamed).
+
+    Raises MeasurementError (field named) if the frame has no tracker data or no gyro source.
+    """
+    if frame.tracker_segment_ids is None or frame.tracker_free_acceleration is None:
+        raise MeasurementError("tracker_kinematics", "the MVN frame has no motion tracker data (type 23)")
+    by_id = {int(s): k for k, s in enumerate(frame.tracker_segment_ids)}
+    names = [n for n in TRACKER_SEGMENTS if SEGMENT_NAMES.index(n) + 1 in by_id]
+    rows = np.array([by_id[SEGMENT_NAMES.index(n) + 1] for n in names], dtype=int)
+    q = frame.tracker_orientation_xyzw[rows]
+    acc = proper_acceleration(q, frame.tracker_free_acceleration[rows], gravity)
+    use_tracker = gyro_source == "tracker" or (gyro_source == "auto" and frame.tracker_angular_velocity is not None)
+    if use_tracker:
+        if frame.tracker_angular_velocity is None:
+            raise MeasurementError("tracker_angular_velocity", "gyro_source 'tracker' but the stream has 44-byte type 23")
+        gyro = frame.tracker_angular_velocity[rows]
+    else:
+        if frame.angular_velocity is None:
+            raise MeasurementError("angular_velocity", "no tracker gyro and no segment angular velocity (type 22)")
+        seg_rows = [int(np.flatnonzero(frame.segment_ids == SEGMENT_NAMES.index(n) + 1)[0]) for n in names]
+        R = rotation_matrices(q)
+        gyro = np.einsum("nji,nj->ni", R, frame.angular_velocity[seg_rows])
+    return ImuFrameData(frame.sample_counter, tuple(f"{n}_imu" for n in names), tuple(names), q, gyro, acc)
+
+
+class StampMapper:
+    """MVN sample counter (or time code) -> seconds on the receiver's clock (module docstring)."""
+
+    def __init__(self, rate_hz: float = 240.0, mode: str = "sample_counter", resync_s: float = 5.0):
+        if mode not in ("sample_counter", "time_code"):
+            raise ValueError(f"stamp mode '{mode}' is not 'sample_counter' or 'time_code'")
+        if not rate_hz > 0:
+            raise ValueError(f"rate_hz {rate_hz} must be > 0")
+        self.rate, self.mode, self.resync = float(rate_hz), mode, float(resync_s)
+        self._origin: tuple[int, float] | None = None
+        self._last = 0
+        self._ticks = 0  # unwrapped sample counter offset
+
+    def stamp(self, sample_counter: int, time_code_ms: int, now_s: float) -> float:
+        raw = sample_counter if self.mode == "sample_counter" else time_code_ms
+        if self._origin is None:
+            self._origin, self._last, self._ticks = (raw, now_s), raw, 0
+            return now_s
+        d = (raw - self._last) % (1 << 32)
+        if d >= (1 << 31):
+            d -= 1 << 32
+        scale = 1.0 / self.rate if self.mode == "sample_counter" else 1e-3
+        if d < 0 or d * scale > self.resync:
+            self._origin, self._last, self._ticks = (raw, now_s), raw, 0
+            return now_s
+        self._ticks += d
+        self._last = raw
+        return self._origin[1] + self._ticks * scale
