@@ -1,0 +1,70 @@
+"""Per-frame kinematic terms of the MAP model equations (seed 003 §II-B, eq. 1, 5-7).
+
+For each Pinocchio body b (joint b+1; b = 0 is the floating base `Pelvis`) and frame:
+`R_lp[k], p_lp[k]` the placement of body k+1 in its parent (Pinocchio `liMi`, joint k),
+`v[b]` the body twist [v (m/s); omega (rad/s)] in body coordinates, `oR[b], op[b]` the body pose
+in the world. Computed once per frame with Pinocchio's forward kinematics and reused by Task 1,
+Task 2, the payload and the metrics.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from exo_estimation.model.human_model import HumanModel
+
+
+def skew(p: np.ndarray) -> np.ndarray:
+    """[p]x for p of shape (..., 3) -> (..., 3, 3)."""
+    p = np.asarray(p, dtype=float)
+    out = np.zeros(p.shape[:-1] + (3, 3))
+    out[..., 0, 1], out[..., 0, 2] = -p[..., 2], p[..., 1]
+    out[..., 1, 0], out[..., 1, 2] = p[..., 2], -p[..., 0]
+    out[..., 2, 0], out[..., 2, 1] = -p[..., 1], p[..., 0]
+    return out
+
+
+def motion_cross(v: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """Spatial motion cross product v x m, both (..., 6) [linear; angular] (Featherstone)."""
+    w, vl = v[..., 3:], v[..., :3]
+    return np.concatenate([np.cross(w, m[..., :3]) + np.cross(vl, m[..., 3:]), np.cross(w, m[..., 3:])], axis=-1)
+
+
+def force_cross(v: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """Spatial force cross product v x* f, (..., 6) [force; torque] (Featherstone)."""
+    w, vl = v[..., 3:], v[..., :3]
+    return np.concatenate([np.cross(w, f[..., :3]), np.cross(w, f[..., 3:]) + np.cross(vl, f[..., :3])], axis=-1)
+
+
+class FrameKinematics:
+    """Forward kinematics of one frame; arrays are overwritten by each `update` (workspace)."""
+
+    def __init__(self, hm: HumanModel):
+        self.hm = hm
+        self.model = hm.model
+        self.data = hm.create_data()
+        nb = self.model.njoints - 1
+        self.n_bodies = nb
+        self.R_lp = np.zeros((nb - 1, 3, 3))
+        self.p_lp = np.zeros((nb - 1, 3))
+        self.v = np.zeros((nb, 6))
+        self.oR = np.zeros((nb, 3, 3))
+        self.op = np.zeros((nb, 3))
+        self.q = None
+        self.nu = None
+
+    def update(self, q: np.ndarray, nu: np.ndarray) -> "FrameKinematics":
+        d = self.data
+        pin.forwardKinematics(self.model, d, q, nu)
+        self.q, self.nu = q, nu
+        for i in range(1, self.model.njoints):
+            b = i - 1
+            M = d.oMi[i]
+            self.oR[b] = M.rotation
+            self.op[b] = M.translation
+            self.v[b] = d.v[i].vector
+            if i > 1:
+                L = d.liMi[i]
+                self.R_lp[b - 1] = L.rotation
+                self.p_lp[b - 1] = L.translation
+        return self
