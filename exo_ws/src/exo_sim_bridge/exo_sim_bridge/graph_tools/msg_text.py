@@ -78,7 +78,11 @@ def scalar_text(value: Any) -> str:
             return ".nan"
         if math.isinf(value):
             return ".inf" if value > 0 else "-.inf"
-        return repr(value)
+        text = repr(value)
+        mantissa, e, exponent = text.partition("e")
+        if e and "." not in mantissa:  # YAML 1.1 (PyYAML) reads 1e-300 as a string, 1.0e-300 as a float
+            text = f"{mantissa}.0e{exponent}"
+        return text
     if isinstance(value, bytes):
         return str(value[0]) if len(value) == 1 else json.dumps(list(value))
     if isinstance(value, str):
