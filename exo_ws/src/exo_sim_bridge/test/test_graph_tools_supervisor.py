@@ -43,13 +43,13 @@ def test_required_crash_stops_all_and_names_the_node():
 
 
 def test_optional_node_may_finish_and_others_keep_running():
-    result, lines = run([plan("steady", SLEEPER), plan("player", "print('done')", required=False)], duration=0.6)
+    result, lines = run([plan("steady", SLEEPER), plan("player", "import time; time.sleep(0.3); print('done')", required=False)], duration=0.6)
     assert result.exit_code == 0, lines
     assert "[exo launch] 'player' finished (exit code 0)" in lines
 
 
 def test_required_node_ending_with_zero_is_a_failure():
-    result, _ = run([plan("steady", SLEEPER), plan("oneshot", "pass")], duration=10)
+    result, _ = run([plan("steady", SLEEPER), plan("oneshot", "import time; time.sleep(0.3)")], duration=10)
     assert result.failures == ["required node 'oneshot' ended on its own (exit code 0)"]
 
 
