@@ -1,0 +1,236 @@
+"""The ftShoes stream: a UDP line protocol, a CSV file format, sample assembly, a fake sender.
+
+**Protocol** (our design; ASCII, one reading per line, `\\n`-terminated; a UDP datagram carries
+one or more lines, the fake sends the 4 readings of one sample in one datagram):
+
+    FTS <seq> <t> <foot> <sensor> <fx> <fy> <fz> <tx> <ty> <tz>
+
+- `seq`: u32 sample counter (all 4 sensors of one instant share it; wraps at 2^32);
+- `t`: sender time of the sample, s (float);
+- `foot`: `LeftFoot` | `RightFoot`; `sensor`: `front` | `rear`;
+- wrench the ground exerts on the shoe, in the sensor frame about its origin: N, N m.
+
+**CSV**: header `seq,t,foot,sensor,fx,fy,fz,tx,ty,tz`, then one reading per row, same meaning.
+
+A line that does not follow this raises `ParseError` naming the field; the node counts and
+drops it. `ShoeSampleAssembler` groups the 4 readings of a `seq` (and drops an incomplete
+sample when a newer seq arrives, counted; skipped seqs counted as gaps, not interpolated).
+"""
+from __future__ import annotations
+
+import csv
+import math
+import socket
+import time
+from dataclasses import dataclass, field
+from typing import Iterable, Iterator
+
+import numpy as np
+
+from exo_estimation.errors import ParseError
+from exo_estimation.ingest.mvn_assembler import counter_delta
+from exo_estimation.ingest.shoes import FEET, SENSORS, ShoeGeometry, combine_foot_wrench, split_foot_wrench
+
+CSV_HEADER = ("seq", "t", "foot", "sensor", "fx", "fy", "fz", "tx", "ty", "tz")
+
+
+@dataclass(frozen=True)
+class ShoeReading:
+    seq: int
+    t: float
+    foot: str
+    sensor: str
+    wrench: np.ndarray  # [f; tau] sensor frame, N, N m
+
+
+@dataclass
+class ShoeSample:
+    """The 4 sensor readings of one instant and the combined foot wrenches (foot frames)."""
+
+    seq: int
+    t: float
+    raw: dict            # (foot, sensor) -> (6,)
+    feet: dict           # foot -> (6,) foot frame about the foot origin
+
+
+def _reading(seq: str, t: str, foot: str, sensor: str, values: list[str], where: str) -> ShoeReading:
+    try:
+        n = int(seq)
+    except ValueError:
+        raise ParseError(f"{where}: seq {seq!r} is not an integer") from None
+    if not 0 <= n < 1 << 32:
+        raise ParseError(f"{where}: seq {n} outside the u32 range")
+    try:
+        tt = float(t)
+    except ValueError:
+        raise ParseError(f"{where}: t {t!r} is not a number") from None
+    if foot not in FEET:
+        raise ParseError(f"{where}: foot {foot!r} is not one of {FEET}")
+    if sensor not in SENSORS:
+        raise ParseError(f"{where}: sensor {sensor!r} is not one of {SENSORS}")
+    w = np.empty(6)
+    for k, (name, v) in enumerate(zip(CSV_HEADER[4:], values)):
+        try:
+            w[k] = float(v)
+        except ValueError:
+            raise ParseError(f"{where}: {name} {v!r} is not a number") from None
+    if not (math.isfinite(tt) and np.all(np.isfinite(w))):
+        raise ParseError(f"{where}: t or wrench not finite")
+    return ShoeReading(n, tt, foot, sensor, w)
+
+
+def parse_line(line: str, where: str = "line") -> ShoeReading:
+    """One protocol line (see module docstring); ParseError naming the bad field."""
+    parts = line.split()
+    if len(parts) != 11 or parts[0] != "FTS":
+        raise ParseError(f"{where}: expected 'FTS seq t foot sensor fx fy fz tx ty tz', got {line[:80]!r}")
+    return _reading(parts[1], parts[2], parts[3], parts[4], parts[5:], where)
+
+
+def parse_datagram(data: bytes) -> tuple[list[ShoeReading], list[str]]:
+    """All readings of a datagram and the error messages of its bad lines (never raises)."""
+    try:
+        text = data.decode("ascii")
+    except UnicodeDecodeError:
+        return [], ["datagram is not ASCII"]
+    readings, errors = [], []
+    for k, line in enumerate(text.splitlines()):
+        if not line.strip():
+            continue
+        try:
+            readings.append(parse_line(line, f"line {k}"))
+        except ParseError as exc:
+            errors.append(str(exc))
+    return readings, errors
+
+
+def format_line(r: ShoeReading) -> str:
+    w = r.wrench
+    return (f"FTS {r.seq & 0xFFFFFFFF} {r.t:.6f} {r.foot} {r.sensor} "
+            + " ".join(f"{x:.9g}" for x in w) + "\n")
+
+
+def read_csv(path: str) -> Iterator[ShoeReading]:
+    """Readings of a CSV file (module docstring); ParseError with the row number on a bad row."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = csv.reader(fh)
+        header = next(rows, None)
+        if header is None or tuple(h.strip() for h in header) != CSV_HEADER:
+            raise ParseError(f"{path}: header must be {','.join(CSV_HEADER)}, got {header}")
+        for k, row in enumerate(rows, start=2):
+            if not row:
+                continue
+            if len(row) != len(CSV_HEADER):
+                raise ParseError(f"{path}:{k}: {len(row)} fields, expected {len(CSV_HEADER)}")
+            yield _reading(row[0], row[1], row[2].strip(), row[3].strip(), row[4:], f"{path}:{k}")
+
+
+def write_csv(path: str, readings: Iterable[ShoeReading]) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(CSV_HEADER)
+        for r in readings:
+            w.writerow([r.seq, f"{r.t:.6f}", r.foot, r.sensor] + [f"{x:.9g}" for x in r.wrench])
+
+
+@dataclass
+class ShoeStats:
+    readings: int = 0
+    samples: int = 0
+    bad_lines: int = 0
+    incomplete: int = 0
+    gaps: int = 0
+    gap_samples: int = 0
+    out_of_order: int = 0
+    last_error: str = ""
+
+
+class ShoeSampleAssembler:
+    """Readings -> complete `ShoeSample`s (all 4 sensors of one seq), combined per foot."""
+
+    def __init__(self, geometry: ShoeGeometry | None = None):
+        self.geometry = geometry or ShoeGeometry()
+        self.stats = ShoeStats()
+        self._seq: int | None = None
+        self._t = 0.0
+        self._raw: dict = {}
+        self._last: int | None = None
+
+    def push(self, r: ShoeReading) -> list[ShoeSample]:
+        st = self.stats
+        st.readings += 1
+        if self._last is not None and counter_delta(r.seq, self._last) <= 0:
+            st.out_of_order += 1
+            return []
+        if self._seq is not None and r.seq != self._seq:
+            if counter_delta(r.seq, self._seq) < 0:
+                st.out_of_order += 1
+                return []
+            st.incomplete += 1
+            self._raw = {}
+        self._seq, self._t = r.seq, r.t
+        self._raw[(r.foot, r.sensor)] = r.wrench
+        if len(self._raw) < len(FEET) * len(SENSORS):
+            return []
+        raw, seq = self._raw, self._seq
+        self._raw, self._seq = {}, None
+        if self._last is not None:
+            d = counter_delta(seq, self._last)
+            if d > 1:
+                st.gaps += 1
+                st.gap_samples += d - 1
+        self._last = seq
+        st.samples += 1
+        feet = {f: combine_foot_wrench(self.geometry, f, raw[(f, "front")], raw[(f, "rear")]) for f in FEET}
+        return [ShoeSample(seq, r.t, raw, feet)]
+
+
+def readings_of_foot_wrenches(geometry: ShoeGeometry, seq: int, t: float, feet: dict,
+                              front_share: float = 0.5) -> list[ShoeReading]:
+    """The 4 sensor readings whose combination is the given foot wrenches (foot -> (6,))."""
+    out = []
+    for foot in FEET:
+        front, rear = split_foot_wrench(geometry, foot, feet[foot], front_share)
+        out += [ShoeReading(seq, t, foot, "front", front), ShoeReading(seq, t, foot, "rear", rear)]
+    return out
+
+
+def standing_wrenches(t: float, mass_kg: float = 75.0, g: float = 9.81) -> dict:
+    """Built-in fake: quiet standing, weight shifting between the feet at 0.25 Hz (foot frames)."""
+    share = 0.5 + 0.2 * math.sin(2 * math.pi * 0.25 * t)
+    w = mass_kg * g
+    out = {}
+    for foot, s in (("LeftFoot", share), ("RightFoot", 1.0 - share)):
+        f = np.array([2.0 * math.sin(2 * math.pi * 0.5 * t), 0.0, s * w])
+        out[foot] = np.concatenate([f, [0.0, 0.05 * f[2], 0.0]])  # centre of pressure 5 cm ahead of the ankle
+    return out
+
+
+class FakeShoeSender:
+    """Sends foot wrenches (split over the 4 sensors) as protocol datagrams to (host, port)."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 9764, geometry: ShoeGeometry | None = None):
+        self.addr = (host, int(port))
+        self.geometry = geometry or ShoeGeometry()
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sent = 0
+
+    def send(self, seq: int, t: float, feet: dict, front_share: float = 0.5) -> None:
+        lines = "".join(format_line(r) for r in readings_of_foot_wrenches(self.geometry, seq, t, feet, front_share))
+        self.sock.sendto(lines.encode("ascii"), self.addr)
+        self.sent += 1
+
+    def stream_standing(self, rate_hz: float = 1000.0, duration_s: float = 10.0, mass_kg: float = 75.0) -> int:
+        start = time.perf_counter()
+        n = int(round(duration_s * rate_hz))
+        for k in range(n):
+            due = start + k / rate_hz
+            delay = due - time.perf_counter()
+            if delay > 0:
+                time.sleep(delay)
+            t = k / rate_hz
+            self.send(k, t, standing_wrenches(t, mass_kg))
+        return self.sent
+
+    def close(self) -> None:
+        self.sock.close()

@@ -1,0 +1,118 @@
+"""Inverse kinematics: MVN segment orientations (+ pelvis position) -> the model's joint angles.
+
+Seed 003 §III-A: the Xsens suit gives the segment orientations; the 48 joint angles of the
+human model follow by IK. Each MVN segment is identified with the URDF link of the same name
+(ingest/mvn_segments.py): the measured link orientation is `W_R_link = W_R_seg @ seg_R_link`,
+with `seg_R_link` a fixed per-segment calibration rotation (identity for the fake suit and the
+simulation; a calibration for a real suit).
+
+Base: the floating base is placed from the Pelvis segment pose directly
+(`W_H_base = W_H_pelvis_link @ (base_H_pelvis_link)^-1`).
+Joints: Gauss-Newton / damped least squares on the orientation errors of all other segments,
+
+    e_i(s) = log3( R_i(q)^T R_i* )        (rad, link frame)
+    J_i    = angular rows of the LOCAL frame Jacobian of link i, joint columns
+    (sum_i w_i J_i^T J_i + lambda I) ds = sum_i w_i J_i^T e_i ,   s <- clip(s + ds, lower, upper)
+
+iterated until |ds|_inf < `tol` (rad) or `max_iter`; warm-started from the previous solution
+(`SegmentIK.solve(..., q_init)`), which makes 1-3 iterations per 240 Hz frame typical.
+The joint limits are enforced by projection (clipping) after each step.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from exo_estimation.errors import MeasurementError
+from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+
+
+@dataclass
+class IkResult:
+    q: np.ndarray            # Pinocchio configuration (nq)
+    iterations: int
+    residual_rad: float      # RMS orientation error over the segments at the solution (rad)
+    converged: bool
+
+
+def quat_xyzw_to_matrix(q: Sequence[float]) -> np.ndarray:
+    x, y, z, w = q
+    return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
+
+
+class SegmentIK:
+    """Per-model IK workspace (Pinocchio model/data split). See the module docstring."""
+
+    def __init__(self, model, segments: Sequence[str] = SEGMENT_NAMES,
+                 segment_R_link: Mapping[str, np.ndarray] | None = None,
+                 weights: Mapping[str, float] | None = None, damping: float = 1e-8,
+                 max_iter: int = 30, tol: float = 1e-8):
+        self.model = model
+        self.pm = model.model
+        self.data = self.pm.createData()
+        self.segments = tuple(segments)
+        if model.base_link not in self.segments:
+            raise MeasurementError("segments", f"the base link '{model.base_link}' must be one of the segments")
+        self.base_index = self.segments.index(model.base_link)
+        self.frames = [model.link_frame_id(s) for s in self.segments]  # raises UnknownNameError
+        self.others = [k for k in range(len(self.segments)) if k != self.base_index]
+        self.seg_R_link = [np.asarray((segment_R_link or {}).get(s, np.eye(3)), dtype=float) for s in self.segments]
+        self.w = np.array([float((weights or {}).get(self.segments[k], 1.0)) for k in self.others])
+        self.damping, self.max_iter, self.tol = float(damping), int(max_iter), float(tol)
+        self.lower, self.upper = model.joint_lower_limits(), model.joint_upper_limits()
+        self.base_H_link = self.pm.frames[self.frames[self.base_index]].placement
+        if self.pm.frames[self.frames[self.base_index]].parentJoint != 1:
+            raise MeasurementError("segments", f"link '{model.base_link}' is not carried by the free flyer")
+        self._q_prev: np.ndarray | None = None
+
+    def link_rotations(self, orientations_xyzw: np.ndarray) -> list[np.ndarray]:
+        """Measured link orientations `W_R_seg @ seg_R_link` (MeasurementError on bad quaternions)."""
+        q = np.asarray(orientations_xyzw, dtype=float)
+        if q.shape != (len(self.segments), 4) or not np.all(np.isfinite(q)):
+            raise MeasurementError("orientations", f"expected {len(self.segments)} finite quaternions, got shape {q.shape}")
+        n = np.linalg.norm(q, axis=1)
+        if np.any(n < 0.5):
+            raise MeasurementError("orientations", f"segment '{self.segments[int(np.argmin(n))]}' quaternion norm {n.min():.3g}")
+        return [quat_xyzw_to_matrix(q[k]) @ self.seg_R_link[k] for k in range(len(self.segments))]
+
+    def solve(self, pelvis_position: Sequence[float], orientations_xyzw: np.ndarray,
+              q_init: np.ndarray | None = None) -> IkResult:
+        """Joint configuration from the segment orientations (in `segments` order) and the pelvis position (m)."""
+        pm, d = self.pm, self.data
+        Rt = self.link_rotations(orientations_xyzw)
+        p = np.asarray(pelvis_position, dtype=float)
+        if p.shape != (3,) or not np.all(np.isfinite(p)):
+            raise MeasurementError("pelvis_position", f"expected 3 finite values, got {p}")
+        W_H_base = pin.SE3(Rt[self.base_index], p) * self.base_H_link.inverse()
+        q = np.array(q_init if q_init is not None else (self._q_prev if self._q_prev is not None else pin.neutral(pm)),
+                     dtype=float)
+        q[:3] = W_H_base.translation
+        q[3:7] = pin.Quaternion(W_H_base.rotation).coeffs()
+        n = self.model.n_joints
+        lam = self.damping * np.eye(n)
+        LOCAL = pin.ReferenceFrame.LOCAL
+        converged = False
+        it = 0
+        for it in range(1, self.max_iter + 1):
+            pin.computeJointJacobians(pm, d, q)
+            pin.updateFramePlacements(pm, d)
+            H = lam.copy()
+            g = np.zeros(n)
+            for w, k in zip(self.w, self.others):
+                fid = self.frames[k]
+                e = pin.log3(d.oMf[fid].rotation.T @ Rt[k])
+                J = pin.getFrameJacobian(pm, d, fid, LOCAL)[3:6, 6:]
+                H += w * (J.T @ J)
+                g += w * (J.T @ e)
+            ds = np.linalg.solve(H, g)
+            q[7:] = np.clip(q[7:] + ds, self.lower, self.upper)
+            if np.max(np.abs(ds)) < self.tol:
+                converged = True
+                break
+        pin.framesForwardKinematics(pm, d, q)
+        res = [pin.log3(d.oMf[self.frames[k]].rotation.T @ Rt[k]) for k in self.others]
+        self._q_prev = q.copy()
+        return IkResult(q, it, float(np.sqrt(np.mean(np.square(res)))), converged)

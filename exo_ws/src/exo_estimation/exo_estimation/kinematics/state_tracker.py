@@ -1,0 +1,86 @@
+"""`HumanStateTracker`: per-frame floating-base human state from the suit (seed 003 §II-B, §III-A).
+
+Pipeline per MVN frame (one call to `update`):
+1. `SegmentIK` (ik.py): base pose and joint angles s (rad) from the segment orientations and
+   the pelvis position, warm-started from the previous frame;
+2. `JointVelocitySolver` (velocity.py): base twist (LOCAL, m/s, rad/s) and s_dot (rad/s) from
+   the angular velocities (gyros rotated to world for instrumented links; the segments' type-22
+   angular velocities for the others, when streamed) and the pelvis origin velocity (type 21);
+   without any angular velocity, s_dot is the backward difference of s (delay half a period);
+3. `CausalDifferentiator` (filters.py) of [base twist; s_dot]: base acceleration and s_ddot,
+   delayed by `filter_delay` = (window - 1) / 2 periods (reported in HumanState.filter_delay).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from exo_estimation.errors import MeasurementError
+from exo_estimation.kinematics.filters import CausalDifferentiator
+from exo_estimation.kinematics.ik import SegmentIK
+from exo_estimation.kinematics.velocity import JointVelocitySolver
+
+
+@dataclass
+class HumanStateData:
+    """Floating-base state at time `t` (s). Accelerations refer to `t - filter_delay`."""
+
+    t: float
+    base_position: np.ndarray        # (3,) m, world
+    base_orientation_xyzw: np.ndarray  # (4,)
+    base_twist: np.ndarray           # (6,) [v; omega] LOCAL, m/s, rad/s
+    base_acceleration: np.ndarray    # (6,) d/dt base_twist, m/s^2, rad/s^2
+    position: np.ndarray             # (n,) rad
+    velocity: np.ndarray             # (n,) rad/s
+    acceleration: np.ndarray         # (n,) rad/s^2
+    filter_delay: float              # s
+    ik_iterations: int = 0
+    ik_residual_rad: float = 0.0
+
+    @property
+    def q(self) -> np.ndarray:
+        return np.concatenate([self.base_position, self.base_orientation_xyzw, self.position])
+
+    @property
+    def nu(self) -> np.ndarray:
+        return np.concatenate([self.base_twist, self.velocity])
+
+
+class HumanStateTracker:
+    def __init__(self, model, segments: Sequence[str], rate_hz: float = 240.0, window: int = 5,
+                 segment_R_link: Mapping[str, np.ndarray] | None = None, ik_tol: float = 1e-8,
+                 ik_max_iter: int = 30):
+        self.model = model
+        self.ik = SegmentIK(model, segments, segment_R_link, tol=ik_tol, max_iter=ik_max_iter)
+        self.vel = JointVelocitySolver(model)
+        self.diff = CausalDifferentiator(window, rate_hz)
+        self.segments = tuple(segments)
+        self._prev: tuple[float, np.ndarray] | None = None
+
+    def reset(self) -> None:
+        self.diff.reset()
+        self._prev = None
+
+    def update(self, t: float, positions: np.ndarray, orientations_xyzw: np.ndarray,
+               base_velocity_w: np.ndarray | None = None,
+               omegas_w: Mapping[str, np.ndarray] | None = None) -> HumanStateData:
+        """One frame: segment positions (S,3) m and orientations (S,4) in `segments` order."""
+        positions = np.asarray(positions, dtype=float)
+        r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw)
+        q = r.q
+        if omegas_w and base_velocity_w is not None:
+            nu = self.vel.solve(q, base_velocity_w, omegas_w)
+        elif self._prev is not None:
+            t0, q0 = self._prev
+            if t <= t0:
+                raise MeasurementError("stamp", f"time {t} does not increase (last {t0})")
+            nu = pin.difference(self.model.model, q0, q) / (t - t0)
+        else:
+            nu = np.zeros(self.model.nv)
+        self._prev = (t, q.copy())
+        acc = self.diff.update(t, nu)
+        return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
+                              self.diff.delay, r.iterations, r.residual_rad)

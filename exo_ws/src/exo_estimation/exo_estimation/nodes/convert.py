@@ -1,0 +1,200 @@
+"""Message <-> array conversion for the exo_estimation nodes (shared module: add, do not rewrite).
+
+Quaternions are x, y, z, w in arrays as in geometry_msgs; wrenches [force; torque].
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Accel, Point, Pose, Twist, Vector3, WrenchStamped
+from sensor_msgs.msg import Imu, JointState
+
+from exo_msgs.msg import HumanState, ImuFrame, LinkWrench, LinkWrenches, SegmentKinematics
+
+
+# ------------------------------------------------------------------ time (ingest helper)
+def stamp_to_msg(t: float) -> Time:
+    """Seconds -> builtin_interfaces/Time."""
+    sec = math.floor(t)
+    nsec = int(round((t - sec) * 1e9))
+    if nsec >= 1_000_000_000:
+        sec, nsec = sec + 1, nsec - 1_000_000_000
+    return Time(sec=int(sec), nanosec=nsec)
+
+
+def stamp_from_msg(stamp: Time) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def _v3(v) -> Vector3:
+    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _a3(v) -> np.ndarray:
+    return np.array([v.x, v.y, v.z])
+
+
+def _a4(q) -> np.ndarray:
+    return np.array([q.x, q.y, q.z, q.w])
+
+
+# ------------------------------------------------------------------ ImuFrame (ingest helper)
+def imu_frame_to_msg(data, t: float) -> ImuFrame:
+    """`ingest.imu_from_mvn.ImuFrameData` -> exo_msgs/ImuFrame (stamp t seconds)."""
+    msg = ImuFrame()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.header.frame_id = "world"
+    msg.sample_counter = int(data.sample_counter) & 0xFFFFFFFF
+    msg.sensor_names = list(data.sensor_names)
+    msg.link_names = list(data.link_names)
+    imus = []
+    for k, name in enumerate(data.sensor_names):
+        m = Imu()
+        m.header.stamp = msg.header.stamp
+        m.header.frame_id = name
+        q = data.orientation_xyzw[k]
+        m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = (float(x) for x in q)
+        m.angular_velocity = _v3(data.angular_velocity[k])
+        m.linear_acceleration = _v3(data.proper_acceleration[k])
+        imus.append(m)
+    msg.imus = imus
+    return msg
+
+
+def imu_frame_from_msg(msg: ImuFrame):
+    """exo_msgs/ImuFrame -> (t seconds, ImuFrameData)."""
+    from exo_estimation.ingest.imu_from_mvn import ImuFrameData
+
+    q = np.array([_a4(m.orientation) for m in msg.imus]).reshape(-1, 4)
+    w = np.array([_a3(m.angular_velocity) for m in msg.imus]).reshape(-1, 3)
+    a = np.array([_a3(m.linear_acceleration) for m in msg.imus]).reshape(-1, 3)
+    return stamp_from_msg(msg.header.stamp), ImuFrameData(msg.sample_counter, tuple(msg.sensor_names),
+                                                          tuple(msg.link_names), q, w, a)
+
+
+# ------------------------------------------------------------------ SegmentKinematics (ingest helper)
+def segment_kinematics_to_msg(frame, t: float) -> SegmentKinematics:
+    """`ingest.mvn_frame.MvnFrame` -> exo_msgs/SegmentKinematics (world frame; empty arrays if absent)."""
+    msg = SegmentKinematics()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.header.frame_id = "world"
+    msg.sample_counter = int(frame.sample_counter) & 0xFFFFFFFF
+    msg.segment_names = list(frame.segment_names)
+    S = len(frame.segment_ids)
+    poses = []
+    for k in range(S):
+        p = Pose()
+        p.position = Point(x=float(frame.position[k, 0]), y=float(frame.position[k, 1]), z=float(frame.position[k, 2]))
+        q = frame.orientation_xyzw[k]
+        p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = (float(x) for x in q)
+        poses.append(p)
+    msg.poses = poses
+    if frame.velocity is not None and frame.angular_velocity is not None:
+        msg.twists = [Twist(linear=_v3(frame.velocity[k]), angular=_v3(frame.angular_velocity[k])) for k in range(S)]
+    if frame.acceleration is not None and frame.angular_acceleration is not None:
+        msg.accelerations = [Accel(linear=_v3(frame.acceleration[k]), angular=_v3(frame.angular_acceleration[k]))
+                             for k in range(S)]
+    c = frame.com_position if frame.com_position is not None else (math.nan,) * 3
+    msg.center_of_mass = Point(x=float(c[0]), y=float(c[1]), z=float(c[2]))
+    return msg
+
+
+def segment_kinematics_from_msg(msg: SegmentKinematics) -> dict:
+    """exo_msgs/SegmentKinematics -> dict of arrays: t, sample_counter, names, position (S,3),
+    orientation_xyzw (S,4), velocity / angular_velocity / acceleration / angular_acceleration
+    (S,3) or None, com (3,)."""
+    S = len(msg.poses)
+    out = {
+        "t": stamp_from_msg(msg.header.stamp), "sample_counter": msg.sample_counter,
+        "names": tuple(msg.segment_names),
+        "position": np.array([_a3(p.position) for p in msg.poses]).reshape(S, 3),
+        "orientation_xyzw": np.array([_a4(p.orientation) for p in msg.poses]).reshape(S, 4),
+        "velocity": None, "angular_velocity": None, "acceleration": None, "angular_acceleration": None,
+        "com": _a3(msg.center_of_mass),
+    }
+    if len(msg.twists) == S and S:
+        out["velocity"] = np.array([_a3(t.linear) for t in msg.twists])
+        out["angular_velocity"] = np.array([_a3(t.angular) for t in msg.twists])
+    if len(msg.accelerations) == S and S:
+        out["acceleration"] = np.array([_a3(t.linear) for t in msg.accelerations])
+        out["angular_acceleration"] = np.array([_a3(t.angular) for t in msg.accelerations])
+    return out
+
+
+# ------------------------------------------------------------------ HumanState (ingest helper)
+def human_state_to_msg(state, joint_names, base_link: str, t: float) -> HumanState:
+    """`kinematics.state_tracker.HumanStateData` -> exo_msgs/HumanState."""
+    msg = HumanState()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.header.frame_id = "world"
+    msg.base_link = base_link
+    p, q = state.base_position, state.base_orientation_xyzw
+    msg.base_pose.position = Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
+    msg.base_pose.orientation.x, msg.base_pose.orientation.y, msg.base_pose.orientation.z, msg.base_pose.orientation.w = (
+        float(x) for x in q)
+    msg.base_twist = Twist(linear=_v3(state.base_twist[:3]), angular=_v3(state.base_twist[3:]))
+    msg.base_acceleration = Accel(linear=_v3(state.base_acceleration[:3]), angular=_v3(state.base_acceleration[3:]))
+    msg.joint_names = list(joint_names)
+    msg.position = [float(x) for x in state.position]
+    msg.velocity = [float(x) for x in state.velocity]
+    msg.acceleration = [float(x) for x in state.acceleration]
+    msg.filter_delay = float(state.filter_delay)
+    return msg
+
+
+def human_state_from_msg(msg: HumanState) -> dict:
+    """exo_msgs/HumanState -> dict: t, base_link, joint_names, base_position, base_orientation_xyzw,
+    base_twist (6,), base_acceleration (6,), position, velocity, acceleration (n,), filter_delay."""
+    bp = msg.base_pose
+    return {
+        "t": stamp_from_msg(msg.header.stamp), "base_link": msg.base_link, "joint_names": tuple(msg.joint_names),
+        "base_position": _a3(bp.position), "base_orientation_xyzw": _a4(bp.orientation),
+        "base_twist": np.r_[_a3(msg.base_twist.linear), _a3(msg.base_twist.angular)],
+        "base_acceleration": np.r_[_a3(msg.base_acceleration.linear), _a3(msg.base_acceleration.angular)],
+        "position": np.array(msg.position), "velocity": np.array(msg.velocity),
+        "acceleration": np.array(msg.acceleration), "filter_delay": msg.filter_delay,
+    }
+
+
+def joint_state_to_msg(joint_names, position, velocity, t: float) -> JointState:
+    msg = JointState()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.name = list(joint_names)
+    msg.position = [float(x) for x in position]
+    msg.velocity = [float(x) for x in velocity]
+    return msg
+
+
+# ------------------------------------------------------------------ wrenches (ingest helper)
+def link_wrench_to_msg(link: str, wrench, frame: str = "link") -> LinkWrench:
+    m = LinkWrench()
+    m.link_name = link
+    m.frame = frame
+    m.wrench.force = _v3(wrench[:3])
+    m.wrench.torque = _v3(wrench[3:6])
+    return m
+
+
+def link_wrenches_to_msg(wrenches: dict, source: str, t: float, frame: str = "link") -> LinkWrenches:
+    """{link name: (6,) [f; tau]} -> exo_msgs/LinkWrenches."""
+    msg = LinkWrenches()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.source = source
+    msg.wrenches = [link_wrench_to_msg(name, w, frame) for name, w in wrenches.items()]
+    return msg
+
+
+def link_wrenches_from_msg(msg: LinkWrenches) -> dict:
+    """exo_msgs/LinkWrenches -> {link name: (6,) [f; tau]}."""
+    return {w.link_name: np.r_[_a3(w.wrench.force), _a3(w.wrench.torque)] for w in msg.wrenches}
+
+
+def wrench_stamped_to_msg(wrench, frame_id: str, t: float) -> WrenchStamped:
+    m = WrenchStamped()
+    m.header.stamp = stamp_to_msg(t)
+    m.header.frame_id = frame_id
+    m.wrench.force = _v3(wrench[:3])
+    m.wrench.torque = _v3(wrench[3:6])
+    return m
