@@ -54,3 +54,27 @@ class MissingDefinitionError(BagError):
 
 class AnalysisError(ExoSimBridgeError):
     """Bad input to the effort analysis (inconsistent joint lists, missing blocks...)."""
+
+
+class SimError(ExoSimBridgeError):
+    """Base of the simulated-subject errors (exo_sim_bridge/sim/)."""
+
+
+class SimParameterError(SimError, ValueError):
+    """A simulation parameter is out of range; ``parameter`` names it (e.g. ``tool_mass``)."""
+
+    def __init__(self, parameter: str, message: str):
+        super().__init__(f"parameter '{parameter}': {message}")
+        self.parameter = parameter
+
+
+class TargetOutOfReach(SimParameterError):
+    """A pointing target (or start point) cannot be reached by the tool tip with the feet fixed."""
+
+
+class SimModelError(SimError):
+    """The subject's URDF cannot be prepared for / compiled by MuJoCo."""
+
+
+class MotionSolveError(SimError):
+    """The prescribed-motion solver (IK / differential IK) failed to meet its tasks."""
