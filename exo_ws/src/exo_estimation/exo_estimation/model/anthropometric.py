@@ -67,7 +67,7 @@ _SHAPE = {
     "shoulder_radius": 0.025,
     "neck_radius": 0.025,
     "hand_breadth": 0.05,        # x size of the hand box
-    "hip_offset": 0.0955,        # lateral hip joint centre = hip_width / 4 (IIT: 0.097 H)
+    "hip_offset": 0.04775,       # lateral hip joint centre = hip_width / 4 (IIT: 0.0486 H)
 }
 #: Foot proportions (fractions of the foot length): heel behind the ankle, ball of the foot
 #: (jBallFoot) from the heel; toe box height as a fraction of the ankle height.
