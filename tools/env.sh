@@ -5,6 +5,10 @@ export PATH="$VIRTUAL_ENV/bin:$PATH"
 export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 # shellcheck disable=SC1091
 source "$_exo_top/exo_ws/install/local_setup.bash"
+# node executables (what `ros2 run` would find) on PATH, for scripts and tests
+for _d in "$_exo_top"/exo_ws/install/*/lib/*/; do PATH="${_d%/}:$PATH"; done
+export PATH
+unset _d
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
 export RCUTILS_COLORIZED_OUTPUT=0
 export PYTHONUNBUFFERED=1
