@@ -6,7 +6,7 @@ export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 # shellcheck disable=SC1091
 source "$_exo_top/exo_ws/install/local_setup.bash"
 # node executables (what `ros2 run` would find) on PATH, for scripts and tests
-for _d in "$_exo_top"/exo_ws/install/*/lib/*/; do PATH="${_d%/}:$PATH"; done
+for _d in "$_exo_top"/exo_ws/install/*/; do _p="$(basename "$_d")"; [ -d "$_d/lib/$_p" ] && PATH="$_d/lib/$_p:$PATH"; done; unset _p
 export PATH
 unset _d
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
