@@ -195,7 +195,13 @@ class BodySpec:
 def default_segment_lengths(height_m: float) -> dict[str, float]:
     """Segment lengths (m) from the height H (m) by Winter's proportions (Fig. 4.1): trunk =
     shoulder height - hip height (0.288 H) split by `_TRUNK_PARTITION`, neck = chin - shoulder
-    height, head = H - chin height, shoulder = half the shoulder width - C7 offset."""
+    height, head = H - chin height, shoulder = half the shoulder width - C7 offset.
+
+    Decision: Winter's shoulder width 0.259 H is taken as the distance between the two
+    glenohumeral joints, so the shoulders are wider than in the IIT models (subject 01: GH at
+    0.157 m from the midline, here 0.218 m for 1.68 m); it does not change the seed 000 arm
+    torque (only L1, L2, hand length). C7-T1 is placed at Winter's shoulder height 0.818 H, the
+    jC7Shoulder joints at the top of T8 (the IIT models put them 0.053 m lower)."""
     h = _check_range("height_m", height_m, HEIGHT_RANGE_M)
     trunk = (W.HEIGHTS["shoulder"] - W.HEIGHTS["hip"]) * h
     out = {k: f * trunk for k, f in _TRUNK_PARTITION.items()}
