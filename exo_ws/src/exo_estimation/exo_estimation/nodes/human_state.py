@@ -1,0 +1,157 @@
+"""human_state: `xsens/segments` (+ `xsens/imu_frame` gyros) -> `human_state`, `joint_states`.
+
+Core: `exo_estimation.kinematics.state_tracker.HumanStateTracker` (IK of the 23 segment
+orientations + pelvis position, gyro-consistent joint rates, causal acceleration filter with
+delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
+
+Per SegmentKinematics message: angular velocities are taken from the ImuFrame with the same
+sample counter when one has arrived (`use_gyros`, sensor gyro rotated to world with the sensor
+orientation) and from the segments' twists for the other segments; the base linear velocity
+from the Pelvis twist. Without twists or gyros the rates are finite differences of the IK.
+Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
+(sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
+
+Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
+use_gyros (true), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
+ik_tolerance (1e-8 rad), ik_max_iterations (30), segment_calibration_rpy ([] = identity; else
+23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
+diagnostic_period_s (1.0).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from collections import OrderedDict
+
+import numpy as np
+import pinocchio as pin
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+
+from exo_estimation.errors import ExoEstimationError
+from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
+from exo_estimation.ingest.imu_from_mvn import rotation_matrices
+from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+from exo_estimation.kinematics.state_tracker import HumanStateTracker
+from exo_estimation.model.human_model import HumanModel
+from exo_estimation.nodes import convert
+
+NODE_NAME = "human_state"
+
+
+class HumanStateNode(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
+        urdf = str(P("urdf_path", DEFAULT_URDF))
+        self.use_gyros = bool(P("use_gyros", True))
+        rate = float(P("rate_hz", 240.0))
+        window = int(P("accel_window", 5))
+        calib = list(P("segment_calibration_rpy", [0.0]))
+        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
+            raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
+        seg_R_link = None
+        if len(calib) > 1:
+            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
+            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
+        self.model = HumanModel.from_urdf(urdf)
+        self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
+                                         float(P("ik_tolerance", 1e-8)), int(P("ik_max_iterations", 30)))
+        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
+        self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos)
+        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos)
+        period = float(P("diagnostic_period_s", 1.0))
+        if period > 0:
+            self.create_timer(period, self.publish_diagnostics)
+        self._imu: OrderedDict[int, dict] = OrderedDict()
+        self.frames = self.errors = self.with_gyros = 0
+        self.ik_time = []
+        self.last_error = ""
+        self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), filter delay "
+                               f"{self.tracker.diff.delay * 1e3:.2f} ms")
+
+    def on_imu(self, msg: ImuFrame) -> None:
+        if not self.use_gyros:
+            return
+        _, data = convert.imu_frame_from_msg(msg)
+        R = rotation_matrices(data.orientation_xyzw)
+        self._imu[msg.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        while len(self._imu) > 50:
+            self._imu.popitem(last=False)
+
+    def on_segments(self, msg: SegmentKinematics) -> None:
+        try:
+            seg = convert.segment_kinematics_from_msg(msg)
+            index = {n: k for k, n in enumerate(seg["names"])}
+            missing = [s for s in SEGMENT_NAMES if s not in index]
+            if missing:
+                raise ExoEstimationError(f"segment_names: missing {missing[:3]}")
+            rows = [index[s] for s in SEGMENT_NAMES]
+            omegas = {}
+            if seg["angular_velocity"] is not None:
+                omegas = {s: seg["angular_velocity"][index[s]] for s in SEGMENT_NAMES}
+            gyros = self._imu.pop(msg.sample_counter, None)
+            if gyros:
+                omegas.update(gyros)
+                self.with_gyros += 1
+            vbase = seg["velocity"][index[self.model.base_link]] if seg["velocity"] is not None else None
+            t0 = time.perf_counter()
+            st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
+                                     omegas if omegas and self.model.base_link in omegas else None)
+            self.ik_time.append(time.perf_counter() - t0)
+        except ExoEstimationError as exc:
+            self.errors += 1
+            self.last_error = str(exc)
+            return
+        self.pub_state.publish(convert.human_state_to_msg(st, self.model.joint_names, self.model.base_link, seg["t"]))
+        self.pub_js.publish(convert.joint_state_to_msg(self.model.joint_names, st.position, st.velocity, seg["t"]))
+        self.frames += 1
+
+    def timing(self) -> tuple[float, float]:
+        t = np.asarray(self.ik_time[-2000:]) * 1e3
+        return (float(t.mean()), float(t.max())) if len(t) else (0.0, 0.0)
+
+    def publish_diagnostics(self) -> None:
+        mean, mx = self.timing()
+        st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
+        st.level = DiagnosticStatus.OK if self.errors == 0 else DiagnosticStatus.WARN
+        st.message = "tracking" if self.frames else "waiting for xsens/segments"
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
+            ("frames", self.frames), ("errors", self.errors), ("frames_with_gyros", self.with_gyros),
+            ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
+            ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", self.last_error))]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(arr)
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args)
+    try:
+        node = HumanStateNode()
+    except ExoEstimationError as exc:
+        print(f"human_state: error: {exc}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        mean, mx = node.timing()
+        print(f"human_state: {node.frames} frames, {node.errors} errors, {node.with_gyros} with gyros, "
+              f"state time mean {mean:.3f} ms max {mx:.3f} ms", flush=True)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
