@@ -7,9 +7,11 @@ sole plane of the IIT reference feet (foot box bottom at z = -0.0785 m in humanS
 front under the metatarsals (x = +0.10 m), rear under the heel (x = -0.01 m), axes aligned with
 the foot frame.
 
-If the shoe combiner of the ingestion (``exo_estimation.ingest.shoes``) defines
-``DEFAULT_SENSOR_POSES`` (same structure: name -> (foot link, 4x4)), those are used instead so
-that simulation and ingestion agree; otherwise the table below is the single definition.
+The shoe combiner of the ingestion (``exo_estimation.ingest.shoes.ShoeGeometry``) is the single
+definition when it is importable (its defaults: front x = +0.11 m, rear x = -0.02 m, z = -0.09 m,
+axis-aligned), so that simulation and ingestion agree; the local table below is only the
+fall-back. Sensor names are ``<foot>_<front|rear>``. The floor (z = 0 in the world) is the
+sensors' plane: ``sole_z()`` is the lowest sensor z in the foot frame.
 """
 from __future__ import annotations
 
@@ -36,12 +38,16 @@ _LOCAL_DEFAULTS: dict[str, tuple[str, np.ndarray]] = {
 
 def _defaults() -> dict[str, tuple[str, np.ndarray]]:
     try:  # the ingestion's table wins when it exists (one definition for both sides)
-        from exo_estimation.ingest import shoes  # type: ignore
+        from exo_estimation.ingest.shoes import ShoeGeometry  # type: ignore
 
-        table = getattr(shoes, "DEFAULT_SENSOR_POSES", None)
-        if table:
-            return {str(k): (str(v[0]), np.asarray(v[1], dtype=float)) for k, v in table.items()}
-    except Exception:  # noqa: BLE001 - module absent or different: keep the local table
+        out = {}
+        for (foot, sensor), pose in ShoeGeometry().poses.items():
+            H = np.eye(4)
+            H[:3, :3], H[:3, 3] = pose.R, pose.p
+            out[f"{foot}_{sensor}"] = (str(foot), H)
+        if out:
+            return out
+    except ImportError:  # module absent: keep the local table
         pass
     return dict(_LOCAL_DEFAULTS)
 
@@ -61,6 +67,12 @@ class ShoeSensor:
     @property
     def rotation(self) -> np.ndarray:
         return self.foot_H_sensor[:3, :3]
+
+
+def sole_z(sensors=None) -> float:
+    """z (m, foot frame) of the floor plane under the feet: the lowest sensor origin."""
+    sensors = default_shoe_sensors() if sensors is None else sensors
+    return float(min(s.position[2] for s in sensors))
 
 
 def default_shoe_sensors() -> tuple[ShoeSensor, ...]:

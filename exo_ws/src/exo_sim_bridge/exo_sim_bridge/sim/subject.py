@@ -144,6 +144,8 @@ class SimSubject:
         if self.tool.mass > 0.0:
             body = hand.add_body(name="Tool", pos=self.tool.com)
             body.mass = self.tool.mass
+            body.ipos = [0.0, 0.0, 0.0]  # explicit: the default would not be the body origin
+            body.iquat = [1.0, 0.0, 0.0, 0.0]
             body.inertia = [1e-12, 1e-12, 1e-12]  # point mass (MuJoCo needs > 0)
             body.explicitinertial = True
         hand.add_site(name="tool_tip", pos=self.tool.tip)

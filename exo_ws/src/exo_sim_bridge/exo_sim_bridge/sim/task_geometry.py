@@ -1,6 +1,6 @@
 """Geometry of the overhead pointing task of seed 003 §III for one subject.
 
-- Feet: flat on the floor (z = 0 at the sole, ``shoe_layout.SOLE_Z`` below the ankle), at the
+- Feet: flat on the floor (z = 0 at the shoe sensors' plane, ``shoe_layout.sole_z``), at the
   standing posture's positions; their world poses are fixed for the whole session.
 - Screen: horizontal, at the height where the tool tip touches it "with the right shoulder and
   elbow flexed at 90 deg" (upper arm forward and horizontal, forearm and hand vertical, solved on
@@ -24,7 +24,7 @@ import pinocchio as pin
 from scipy.optimize import least_squares
 
 from exo_sim_bridge.errors import SimParameterError, TargetOutOfReach
-from exo_sim_bridge.sim.shoe_layout import SOLE_Z
+from exo_sim_bridge.sim.shoe_layout import sole_z
 
 RIGHT_ARM = ("jRightShoulder_rotx", "jRightShoulder_roty", "jRightShoulder_rotz",
              "jRightElbow_roty", "jRightElbow_rotz", "jRightWrist_rotx", "jRightWrist_rotz")
@@ -66,7 +66,7 @@ def subject_height(subject) -> float:
     head = subject.body_id("Head")
     foot = subject.body_id("RightFoot")
     top = max(d.geom_xpos[g, 2] + m.geom_rbound[g] for g in range(m.ngeom) if m.geom_bodyid[g] == head)
-    return float(top - (d.xpos[foot, 2] + SOLE_Z))
+    return float(top - (d.xpos[foot, 2] + sole_z(subject.shoe_sensors)))
 
 
 def _joint_q_index(model: pin.Model, names) -> np.ndarray:
@@ -121,7 +121,7 @@ def build_task_geometry(subject, *, height: float | None = None, start_angle_deg
                         (f"j{side}Ankle_roty", -KNEE_FLEXION / 2)):
             q[_joint_q_index(model, [jn])] = val
     d = _fk(model, data, q)
-    foot_z = d.oMf[h.link_frame_id("RightFoot")].translation[2] + SOLE_Z
+    foot_z = d.oMf[h.link_frame_id("RightFoot")].translation[2] + sole_z(subject.shoe_sensors)
     q[2] = -foot_z
     # right arm at 90/90: upper arm forward, forearm and hand (tool axis) up
     tool_axis = subject.tool.axis
