@@ -53,9 +53,14 @@ class FrameKinematics:
         self.q = None
         self.nu = None
 
-    def update(self, q: np.ndarray, nu: np.ndarray) -> "FrameKinematics":
+    def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None) -> "FrameKinematics":
+        """Kinematics at (q, nu); with the acceleration `a` also `data.a`, `data.com[0]` and the
+        centroidal momentum rate `data.dhg` (COM, world axes; pin.computeCentroidalMomentumTimeVariation)."""
         d = self.data
-        pin.forwardKinematics(self.model, d, q, nu)
+        if a is None:
+            pin.forwardKinematics(self.model, d, q, nu)
+        else:
+            pin.computeCentroidalMomentumTimeVariation(self.model, d, q, nu, a)
         self.q, self.nu = q, nu
         for i in range(1, self.model.njoints):
             b = i - 1

@@ -1,0 +1,25 @@
+"""Per-frame effort and tuning metrics (seed 003 §V).
+
+Effort (eq. 18-19 per frame): Euclidean norm of the joint-torque vector, N m, over the whole body
+and over each body area (torso, left/right arm, left/right leg; `model.body_areas`).
+Tuning metric (eq. 17): `||meas - estim|| / ||meas||` per sensor group (dimensionless); NaN when
+the group is absent or its measurement is zero.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def effort(tau: np.ndarray, area_of_joint: np.ndarray, areas: tuple[str, ...]) -> tuple[float, dict[str, float]]:
+    per_area = {a: float(np.linalg.norm(tau[area_of_joint == i])) for i, a in enumerate(areas)}
+    return float(np.linalg.norm(tau)), per_area
+
+
+def relative_error(meas: np.ndarray, estim: np.ndarray) -> float:
+    meas = np.asarray(meas, dtype=float).ravel()
+    if meas.size == 0:
+        return float("nan")
+    den = np.linalg.norm(meas)
+    if den == 0.0:
+        return float("nan")
+    return float(np.linalg.norm(meas - np.asarray(estim, dtype=float).ravel()) / den)

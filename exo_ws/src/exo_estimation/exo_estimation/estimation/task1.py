@@ -1,0 +1,58 @@
+"""Task 1 of the stack of tasks (seed 003 §II-D-1, eq. 9-10): all links' external wrenches.
+
+Unknowns: the external wrench f_b of every body (body frame, [N; N m] about the origin). Each has
+a Gaussian "measurement": the shoe / exoskeleton / payload value with its covariance, zero with
+`unmeasured_wrench_cov` for the links known to be free, or zero with the wide
+`unknown_wrench_prior_cov` for the non-instrumented links (the hand on the screen frame). The
+centroidal constraint (eq. 10, with gravity and the angular part, PRODUCT.md §3)
+    sum_b  G_X*_b f_b  =  h_dot_G - [m g; 0]
+(G: the centroidal frame, COM origin, world axes; h_dot_G from the kinematics with
+`pin.computeCentroidalMomentumTimeVariation`) is a 6-D measurement with `centroidal_cov`.
+The MAP of this linear Gaussian problem is closed form (information filter / Woodbury):
+    f = y + P A^T (A P A^T + Sigma_c)^-1 (b - A y),
+with P the block-diagonal covariance and A = [G_X*_b]. One unknown 6-D wrench is determined by
+the six equations; two or more are not (a wrench can flow from one hand to the other through
+the body): `NotIdentifiable` is raised instead of inventing a split (seed-errata, seed 003).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from exo_estimation.errors import NotIdentifiable
+from exo_estimation.estimation.kinematics_terms import skew
+
+
+@dataclass
+class Task1Result:
+    wrenches: np.ndarray  # (N_B, 6) posterior means, body frames
+    unknown_bodies: tuple[int, ...]
+    residual: np.ndarray  # (6,) b - A y before the update (N, N m): the unexplained wrench
+
+
+def centroidal_maps(oR: np.ndarray, op: np.ndarray, com: np.ndarray) -> np.ndarray:
+    """G_X*_b (N_B, 6, 6): body-frame wrench -> world axes about the COM."""
+    nb = len(oR)
+    A = np.zeros((nb, 6, 6))
+    A[:, :3, :3] = oR
+    A[:, 3:, 3:] = oR
+    A[:, 3:, :3] = skew(op - com) @ oR
+    return A
+
+
+def solve_task1(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, centroidal_cov: float,
+                unknown_bodies: tuple[int, ...], body_names: tuple[str, ...]) -> Task1Result:
+    """MAP of the external wrenches. `A` (N_B,6,6) from `centroidal_maps`, `y` (N_B,6) means,
+    `P` (N_B,6) variances, `b` (6,) = h_dot_G - [m g; 0]."""
+    if len(unknown_bodies) > 1:
+        names = [body_names[u] for u in unknown_bodies]
+        raise NotIdentifiable(
+            f"task 1: {len(names)} unmeasured 6-D wrenches ({', '.join(names)}) but only the 6 "
+            "centroidal equations: a wrench can flow between them through the body; measure all but one")
+    AP = A * P[:, None, :]  # A_b diag(P_b)
+    S = np.einsum("bij,bkj->ik", AP, A) + centroidal_cov * np.eye(6)
+    resid = b - np.einsum("bij,bj->i", A, y)
+    lam = np.linalg.solve(S, resid)
+    f = y + np.einsum("bij,i->bj", AP, lam)
+    return Task1Result(wrenches=f, unknown_bodies=tuple(unknown_bodies), residual=resid)
