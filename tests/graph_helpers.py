@@ -2,8 +2,9 @@
 
 Every process inherits the test's environment, so it runs on the session's ROS domain id (set
 by the top ``conftest.py``) and never cross-talks with another test session. Processes run in
-their own process group; whatever a test leaves running is SIGKILLed by :class:`GraphSession`
-(or the ``graph`` fixture) at the end.
+their own process group; whatever a test leaves running is stopped by :class:`GraphSession`
+(or the ``graph`` fixture) at the end: SIGINT first (an `exo launch` then stops its nodes), SIGKILL
+after a grace period.
 
 Typical use::
 
@@ -212,8 +213,17 @@ class GraphSession:
         self._procs.append(proc)
         return proc
 
-    def close(self) -> None:
-        """SIGKILL every process group still present."""
+    def close(self, grace: float = 5.0) -> None:
+        """SIGINT what still runs (so a launcher stops its nodes), SIGKILL it after `grace` s."""
+        running = [p for p in self._procs if p.running]
+        for proc in running:
+            proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + grace
+        for proc in running:
+            try:
+                proc.proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                pass
         for proc in self._procs:
             proc.kill()
 

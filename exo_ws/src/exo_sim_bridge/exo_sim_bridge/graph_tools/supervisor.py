@@ -10,12 +10,15 @@ Lifecycle rules:
   lost a node it needs); a node with ``required: false`` may end with 0 on its own (a finite
   player) and the others keep running;
 - ``respawn`` nodes are restarted ``respawn_delay`` s after they end;
+- if the supervisor itself is killed (SIGKILL), Linux sends each node SIGTERM
+  (``PR_SET_PDEATHSIG``), so no node outlives its launcher;
 - on stop (SIGINT/SIGTERM to the supervisor, or the end of ``duration``) the signal is sent to
   every running node's process group; nodes still alive after ``stop_timeout`` s are SIGKILLed
   (and reported). A node ending with 0, or killed by the forwarded signal, stopped cleanly.
 """
 from __future__ import annotations
 
+import ctypes
 import os
 import signal
 import subprocess
@@ -145,6 +148,7 @@ class Supervisor:
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             start_new_session=True,
+            preexec_fn=_die_with_parent,
         )
         child.pgid = child.proc.pid
         child.starts += 1
@@ -240,6 +244,14 @@ class Supervisor:
                     pass
             if child.proc is not None:
                 child.proc.wait()
+
+
+def _die_with_parent() -> None:
+    """In the child before exec: get SIGTERM when the supervisor dies (Linux prctl PR_SET_PDEATHSIG)."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
 
 def _signal_group(proc: subprocess.Popen | None, sig: int) -> None:

@@ -1,7 +1,8 @@
 """rate_listener: subscribes one topic of a given type and logs the achieved rate every period.
 
 Parameters: topic ("imu/frame"), message_type ("exo_msgs/msg/ImuFrame"), report_period_s (1.0 s).
-The subscription is best-effort, so it matches reliable and best-effort publishers alike.
+The subscription is best-effort (depth 100, so a briefly starved listener loses nothing), so it
+matches reliable and best-effort publishers alike.
 Each report is one log line in the format of
 :data:`exo_sim_bridge.graph_tools.rate.RATE_LINE_FORMAT`
 (``rate /imu/frame: 49.98 Hz (50 msgs in 1.00 s, 250 total)``).
@@ -13,7 +14,7 @@ import time
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_sim_bridge.graph_tools.errors import MessageTypeError
 from exo_sim_bridge.graph_tools.msg_types import import_message
@@ -33,7 +34,8 @@ class RateListener(Node):
         msg_type = import_message(type_name)  # MessageTypeError names the bad type
         self._meter = RateMeter()
         self._subscription = self.create_subscription(
-            msg_type, topic, self._on_message, qos_profile_sensor_data, raw=True
+            msg_type, topic, self._on_message,
+            QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT), raw=True,
         )
         self._timer = self.create_timer(period, self._report)
         self.get_logger().info(f"listening to {self._subscription.topic_name} ({type_name})")
