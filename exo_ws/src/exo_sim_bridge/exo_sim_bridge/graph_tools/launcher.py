@@ -73,6 +73,10 @@ def main(argv: list[str]) -> int:
             with tempfile.TemporaryDirectory(prefix="exo-launch-") as tmp:
                 for plan in prepare(args.profile, Path(tmp)):
                     print(f"[{plan.name}] {plan.shell_line()}")
+                    for override in sorted(Path(tmp).glob("*.yaml")):
+                        if str(override) in plan.argv:  # inline overrides: show what the file holds
+                            text = override.read_text().rstrip().replace("\n", "\n#   ")
+                            print(f"#   {override.name} (temporary):\n#   {text}")
             return 0
         result = launch(args.profile, stop_timeout=args.timeout, duration=args.duration)
     except GraphToolError as exc:
