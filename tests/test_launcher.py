@@ -104,3 +104,22 @@ def test_dry_run_prints_the_command_lines(graph, tmp_path):  # noqa: F811
     assert any(line.startswith("[fake_imu] ") and line.endswith(
         f"/lib/exo_sim_bridge/fake_imu_publisher --ros-args -r __node:=fake_imu --params-file {params}"
         " -r imu/frame:=/demo/imu/frame") for line in launch.lines), launch.output
+
+
+@pytest.mark.graph
+def test_exo_demo_reports_the_rate_and_exits_zero(graph):  # noqa: F811
+    demo = graph.start(exo_command("demo", "--duration", "4"), name="exo demo")
+    assert demo.wait(timeout=30) == 0, demo.tail()
+    m = demo.wait_for_line(r"^  /demo/imu/frame \(seen by rate_listener\): median (?P<hz>[0-9.]+) Hz", timeout=1)
+    assert abs(float(m["hz"]) - 50.0) < 5.0, demo.tail()
+
+
+@pytest.mark.graph
+def test_bad_parameter_value_fails_the_launch_with_a_clear_line(graph, tmp_path):  # noqa: F811
+    profile = write_profile(tmp_path, [
+        {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "bad_rate",
+         "parameters": [{"rate_hz": -1.0}]}])
+    launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
+    assert launch.wait(timeout=30) == 1, launch.tail()
+    assert "[bad_rate] fake_imu_publisher: parameter rate_hz must be > 0 Hz, got -1.0" in launch.lines, launch.tail()
+    assert "[exo launch] FAILED: node 'bad_rate' died unexpectedly (exit code 1)" in launch.lines

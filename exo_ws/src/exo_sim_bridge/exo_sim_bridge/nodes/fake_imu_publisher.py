@@ -81,6 +81,8 @@ def main(args: list[str] | None = None) -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except ValueError as exc:  # a bad parameter: one clear line, exit code 1
+        raise SystemExit(f"fake_imu_publisher: {exc}") from exc
     finally:
         if node is not None:
             node.destroy_node()
