@@ -77,7 +77,7 @@ class _Motion:
         self.knee0 = {}
         for side in ("Left", "Right"):
             k = self.idx[f"j{side}Knee_roty"]
-            self.knee0[side] = 0.35 if hi[k] > 0.35 else -0.35
+            self.knee0[side] = 0.6 if hi[k] > 0.6 else -0.6
         self.M0 = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.12, 0.0), np.array([0.0, 0.0, 1.0]))
         self.foot_fid = {s: hm.link_frame_id(f"{s}Foot") for s in ("Left", "Right")}
         self.s_prev = None
@@ -164,19 +164,17 @@ class _Motion:
         m, d = self.m, self.d
         fid = self.foot_fid[side]
         cols = self.legs[side]
-        for _ in range(30):
+        err = np.full(6, np.inf)
+        for _ in range(50):
             q = self._q(M, s)
             pin.framesForwardKinematics(m, d, q)
             err = pin.log6(d.oMf[fid].inverse() * self.foot_ref[side]).vector
-            if np.linalg.norm(err) < 1e-13:
-                break
+            if np.linalg.norm(err) < 1e-11:
+                return
             pin.computeJointJacobians(m, d, q)
             J = pin.getFrameJacobian(m, d, fid, pin.ReferenceFrame.LOCAL)[:, 6 + cols]
-            Jl = pin.Jlog6(d.oMf[fid].inverse() * self.foot_ref[side])
-            s[cols] += np.linalg.solve(J, err) if np.linalg.cond(J) < 1e8 else np.linalg.lstsq(J, err, rcond=None)[0]
-            _ = Jl
-        else:
-            raise RuntimeError(f"case generator: {side} leg IK did not converge")
+            s[cols] += np.linalg.lstsq(J, err, rcond=None)[0]
+        raise RuntimeError(f"case generator: {side} leg IK did not converge (foot error {np.linalg.norm(err):.3g})")
 
 
 def _force_vec(fs: pin.StdVec_Force, m: pin.Model):
