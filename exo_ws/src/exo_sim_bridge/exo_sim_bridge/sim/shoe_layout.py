@@ -78,3 +78,19 @@ def sole_z(sensors=None) -> float:
 def default_shoe_sensors() -> tuple[ShoeSensor, ...]:
     """The four sensors (LeftFoot_front, LeftFoot_rear, RightFoot_front, RightFoot_rear)."""
     return tuple(ShoeSensor(n, foot, H.copy()) for n, (foot, H) in sorted(_defaults().items()))
+
+
+def combine(sensors, readings: np.ndarray, feet=("LeftFoot", "RightFoot")) -> np.ndarray:
+    """Foot wrenches (len(feet), 6), foot frame about the foot origin, from sensor readings.
+
+    ``f_foot = sum_i R_i f_i``, ``tau_foot = sum_i (R_i tau_i + p_i x R_i f_i)`` over the sensors
+    of each foot (readings in the sensor frames, about the sensor origins; N, N m).
+    """
+    readings = np.asarray(readings, dtype=float)
+    out = np.zeros((len(feet), 6))
+    for s, w in zip(sensors, readings):
+        k = feet.index(s.foot)
+        f = s.rotation @ w[:3]
+        out[k, :3] += f
+        out[k, 3:] += s.rotation @ w[3:] + np.cross(s.position, f)
+    return out

@@ -168,6 +168,31 @@ class TruthComputer:
                           shoe_wrenches=self._shoe_readings(feet_link), base_residual=gen[:6].copy(),
                           qfrc_inverse=mj_force_to_pin(s, q, qfrc))
 
+    # ----------------------------------------------------------------- segments
+    def segment_kinematics(self, bodies) -> tuple[np.ndarray, ...]:
+        """World kinematics of ``bodies`` (ids) at the last ``compute`` state.
+
+        Returns pos (b, 3) m, quat_xyzw (b, 4), linear and angular velocity (b, 3) (m/s, rad/s,
+        world coordinates, at the link origin), linear acceleration (b, 3) (m/s^2, world, the
+        classical acceleration of the link origin, gravity *not* included) and angular
+        acceleration (b, 3) rad/s^2 (MuJoCo ``mj_objectVelocity`` / ``mj_objectAcceleration``;
+        MuJoCo's ``cacc`` carries ``-g``, added back here).
+        """
+        m, d = self.m, self.d
+        n = len(bodies)
+        pos, quat = np.zeros((n, 3)), np.zeros((n, 4))
+        lv, av, la, aa = (np.zeros((n, 3)) for _ in range(4))
+        res = np.zeros(6)
+        g = np.asarray(m.opt.gravity)
+        for i, b in enumerate(bodies):
+            pos[i] = d.xpos[b]
+            quat[i] = quat_wxyz_to_xyzw(d.xquat[b])
+            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, b, res, 0)
+            av[i], lv[i] = res[:3], res[3:]
+            mujoco.mj_objectAcceleration(m, d, mujoco.mjtObj.mjOBJ_BODY, b, res, 0)
+            aa[i], la[i] = res[:3], res[3:] + g
+        return pos, quat, lv, av, la, aa
+
     # ----------------------------------------------------------------- shoes
     def _shoe_readings(self, feet_link: np.ndarray) -> np.ndarray:
         """The 4 sensor readings (CoP rule of the module docstring), sensor frames."""

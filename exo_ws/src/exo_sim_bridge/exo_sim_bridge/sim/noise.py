@@ -1,0 +1,100 @@
+"""Sensor noise models of the simulated suit and shoes (issue 5 part 3), seeded and reproducible.
+
+- IMU accelerometer: ``y = a + b_a + n``, constant bias ``b_a ~ N(0, acc_bias_std^2 I)`` drawn once
+  per sensor, white ``n ~ N(0, acc_std^2 I)`` per sample (m/s^2). Default ``acc_std`` 0.033 m/s^2
+  (the estimator's accelerometer covariance 1.1e-3 (m/s^2)^2, PRODUCT.md §3), bias 0.02 m/s^2.
+- gyroscope: same structure (rad/s): white 0.01, bias 0.005.
+- orientation: ``R_meas = R Exp(b_o) Exp(n_o)`` (rotation vectors in the sensor frame, rad):
+  constant offset ``orient_bias_std`` 0.01 rad, white ``orient_std`` 0.005 rad.
+- shoe F/T: ``w = w_true + o + n`` per sensor, constant offset ``o`` (force 0.5 N, torque
+  0.05 N m std) and white noise (force 0.24 N, torque 0.047 N m: the estimator's foot F/T
+  covariance 0.059 N^2 and 2.25e-3 (N m)^2).
+
+Two independent streams are spawned from ``seed`` (``numpy.random.SeedSequence``): IMUs and shoes,
+so the same seed gives the same readings bit for bit, and changing the shoe rate does not change
+the IMU noise. All standard deviations are parameters (0 disables a term).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+import pinocchio as pin
+
+from exo_sim_bridge.errors import SimParameterError
+
+
+@dataclass(frozen=True)
+class NoiseParams:
+    acc_std: float = 0.033
+    acc_bias_std: float = 0.02
+    gyro_std: float = 0.01
+    gyro_bias_std: float = 0.005
+    orient_std: float = 0.005
+    orient_bias_std: float = 0.01
+    force_std: float = 0.24
+    torque_std: float = 0.047
+    force_offset_std: float = 0.5
+    torque_offset_std: float = 0.05
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            val = getattr(self, f.name)
+            if not np.isfinite(val) or val < 0:
+                raise SimParameterError(f"noise.{f.name}", f"must be a finite value >= 0, got {val}")
+
+    @classmethod
+    def zero(cls) -> "NoiseParams":
+        return cls(**{f.name: 0.0 for f in fields(cls)})
+
+
+def _quat_mul_xyzw(q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    x1, y1, z1, w1 = q
+    x2, y2, z2, w2 = r
+    return np.array([w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2, w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                     w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2, w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2])
+
+
+def _exp_xyzw(rv: np.ndarray) -> np.ndarray:
+    c = pin.Quaternion(pin.exp3(rv)).coeffs()  # x, y, z, w
+    return np.asarray(c, dtype=float)
+
+
+class SensorNoise:
+    """Noise for ``n_imu`` IMUs and ``n_shoe`` F/T sensors; biases are drawn at construction."""
+
+    def __init__(self, params: NoiseParams, n_imu: int, n_shoe: int, seed: int = 0) -> None:
+        if n_imu < 0 or n_shoe < 0:
+            raise SimParameterError("n_imu/n_shoe", "sensor counts must be >= 0")
+        self.p = params
+        imu_ss, shoe_ss = np.random.SeedSequence(int(seed)).spawn(2)
+        self.rng_imu = np.random.default_rng(imu_ss)
+        self.rng_shoe = np.random.default_rng(shoe_ss)
+        p = params
+        self.acc_bias = p.acc_bias_std * self.rng_imu.standard_normal((n_imu, 3))
+        self.gyro_bias = p.gyro_bias_std * self.rng_imu.standard_normal((n_imu, 3))
+        self.orient_bias = p.orient_bias_std * self.rng_imu.standard_normal((n_imu, 3))
+        self.shoe_offset = np.concatenate(
+            [p.force_offset_std * self.rng_shoe.standard_normal((n_shoe, 3)),
+             p.torque_offset_std * self.rng_shoe.standard_normal((n_shoe, 3))], axis=1)
+        self._bias_q = np.array([_exp_xyzw(b) for b in self.orient_bias]).reshape(n_imu, 4)
+
+    def imu(self, acc: np.ndarray, gyro: np.ndarray, quat_xyzw: np.ndarray):
+        """Noisy (acc, gyro, quat_xyzw) of one sample, arrays (k, 3), (k, 3), (k, 4)."""
+        p, r = self.p, self.rng_imu
+        k = acc.shape[0]
+        acc_n = acc + self.acc_bias + p.acc_std * r.standard_normal((k, 3))
+        gyro_n = gyro + self.gyro_bias + p.gyro_std * r.standard_normal((k, 3))
+        white = p.orient_std * r.standard_normal((k, 3))
+        quat_n = np.array([_quat_mul_xyzw(_quat_mul_xyzw(quat_xyzw[i], self._bias_q[i]), _exp_xyzw(white[i]))
+                           for i in range(k)]).reshape(k, 4)
+        quat_n /= np.linalg.norm(quat_n, axis=1, keepdims=True)
+        return acc_n, gyro_n, quat_n
+
+    def shoes(self, wrenches: np.ndarray) -> np.ndarray:
+        """Noisy shoe readings (s, 6) of one sample."""
+        p, r = self.p, self.rng_shoe
+        s = wrenches.shape[0]
+        white = np.concatenate([p.force_std * r.standard_normal((s, 3)),
+                                p.torque_std * r.standard_normal((s, 3))], axis=1)
+        return wrenches + self.shoe_offset + white
