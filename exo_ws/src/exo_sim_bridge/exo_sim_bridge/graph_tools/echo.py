@@ -33,8 +33,8 @@ def main(argv: list[str]) -> int:
     p.add_argument("--full", action="store_true", help="print sequences in full (valid YAML)")
     p.add_argument("--max-items", type=int, default=5, metavar="K", help="items shown per sequence (default 5)")
     args = p.parse_args(argv)
-    if args.count is not None and args.count < 1:
-        print("exo echo: error: --count must be >= 1", file=sys.stderr)
+    if args.count is not None and args.count < 1 or args.max_items < 1 or args.timeout <= 0:
+        print("exo echo: error: --count and --max-items must be >= 1, --timeout > 0", file=sys.stderr)
         return 2
     try:
         return echo(absolute_topic(args.topic), args.count, args.timeout, args.full, args.max_items)

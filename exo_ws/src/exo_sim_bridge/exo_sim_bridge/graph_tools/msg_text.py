@@ -8,6 +8,7 @@ the length.
 """
 from __future__ import annotations
 
+import array
 import json
 import math
 from collections.abc import Sequence
@@ -59,10 +60,12 @@ def _field_lines(name: str, value: Any, full: bool, max_items: int) -> list[str]
 
 
 def _is_sequence(value: Any) -> bool:
+    """Lists (sequences of strings/messages), array.array (numeric sequences), numpy (fixed arrays)."""
     if isinstance(value, (str, bytes)):
         return False
-    return isinstance(value, Sequence) or hasattr(value, "tolist") and getattr(value, "ndim", 0) >= 1 \
-        or type(value).__name__ == "array"
+    if isinstance(value, (Sequence, array.array)):
+        return True
+    return getattr(value, "ndim", 0) >= 1  # numpy.ndarray
 
 
 def scalar_text(value: Any) -> str:

@@ -167,8 +167,11 @@ class Supervisor:
 
     def _emit(self, name: str, line: str) -> None:
         with self._lock:
-            self._out.write(f"[{name}] {line}\n")
-            self._out.flush()
+            try:
+                self._out.write(f"[{name}] {line}\n")
+                self._out.flush()
+            except (BrokenPipeError, ValueError):
+                pass  # our stdout is gone (`exo launch ... | head`): keep draining the node's pipe
         if self._on_line is not None and name != self._label:
             self._on_line(name, line)
 
