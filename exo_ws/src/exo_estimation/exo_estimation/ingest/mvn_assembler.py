@@ -3,7 +3,7 @@
 1. `Reassembler`: parts of one message (key: character, type, sample counter) stored by
    `datagram_counter & 0x7F`; complete when the part with bit 7 set and all lower indices are
    present; the items are concatenated in index order. A set is dropped (counted `incomplete`)
-   when a newer sample counter of the same character and type arrives.
+   when a newer sample counter of the same character and type arrives (`incomplete_splits`).
 2. `FrameAssembler`: the messages of one sample (all enabled types, one datagram each per
    type) merged into an `MvnFrame`. The set of expected types is a parameter or, if empty,
    learned from the previous sample; a frame is emitted as soon as all expected types are in,
@@ -11,8 +11,8 @@
    segment count other than 23 (poses), or bad segment IDs is dropped and counted, never
    half-published.
 3. Sample counters are u32 and wrap: `counter_delta(new, old) = (new - old) mod 2^32`, read as
-   forward when < 2^31. A forward jump > 1 counts the skipped samples in `gap_samples` (and one
-   `gaps` event); a backward one is `out_of_order` and dropped. Nothing is interpolated.
+   forward when < 2^31. A forward jump > 1 between emitted frames counts the samples not
+   emitted (lost on the wire or dropped as incomplete) in `gap_samples` (and one `gaps` event); a backward one is `out_of_order` and dropped. Nothing is interpolated.
 
 `StreamStats` holds the counters published in the node's diagnostics.
 """
@@ -46,7 +46,8 @@ class StreamStats:
     bad_quaternion: int = 0
     unknown_types: int = 0
     other_character: int = 0
-    incomplete: int = 0            # split sets or frames dropped before completion
+    incomplete: int = 0            # frames dropped before completion (a type missing or invalid)
+    incomplete_splits: int = 0     # split datagram sets abandoned (a part lost)
     wrong_segment_count: int = 0
     gaps: int = 0                  # gap events
     gap_samples: int = 0           # missing sample counters in total
@@ -77,7 +78,7 @@ class Reassembler:
             if counter_delta(h.sample_counter, sample) < 0:
                 self.stats.out_of_order += 1
                 return None
-            self.stats.incomplete += 1
+            self.stats.incomplete_splits += 1
             parts = {}
             sample = h.sample_counter
         parts[h.part_index] = dg

@@ -14,7 +14,8 @@ Joints: Gauss-Newton / damped least squares on the orientation errors of all oth
     J_i    = angular rows of the LOCAL frame Jacobian of link i, joint columns
     (sum_i w_i J_i^T J_i + lambda I) ds = sum_i w_i J_i^T e_i ,   s <- clip(s + ds, lower, upper)
 
-iterated until |ds|_inf < `tol` (rad) or `max_iter`; warm-started from the previous solution
+iterated until |e|_inf or |ds|_inf < `tol` (rad, default 1e-7: with the quadratic convergence the
+remaining error is then ~1e-13 rad) or `max_iter`; warm-started from the previous solution
 (`SegmentIK.solve(..., q_init)`), which makes 1-3 iterations per 240 Hz frame typical.
 The joint limits are enforced by projection (clipping) after each step.
 """
@@ -28,13 +29,14 @@ import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+from exo_estimation.kinematics.link_frames import LinkFrames, log3_batch
 
 
 @dataclass
 class IkResult:
     q: np.ndarray            # Pinocchio configuration (nq)
     iterations: int
-    residual_rad: float      # RMS orientation error over the segments at the solution (rad)
+    residual_rad: float      # RMS orientation error (rad) at the start of the last iteration
     converged: bool
 
 
@@ -49,7 +51,7 @@ class SegmentIK:
     def __init__(self, model, segments: Sequence[str] = SEGMENT_NAMES,
                  segment_R_link: Mapping[str, np.ndarray] | None = None,
                  weights: Mapping[str, float] | None = None, damping: float = 1e-8,
-                 max_iter: int = 30, tol: float = 1e-8):
+                 max_iter: int = 30, tol: float = 1e-7):
         self.model = model
         self.pm = model.model
         self.data = self.pm.createData()
@@ -66,6 +68,7 @@ class SegmentIK:
         self.base_H_link = self.pm.frames[self.frames[self.base_index]].placement
         if self.pm.frames[self.frames[self.base_index]].parentJoint != 1:
             raise MeasurementError("segments", f"link '{model.base_link}' is not carried by the free flyer")
+        self.link_frames = LinkFrames(model, [self.segments[k] for k in self.others])
         self._q_prev: np.ndarray | None = None
 
     def link_rotations(self, orientations_xyzw: np.ndarray) -> list[np.ndarray]:
@@ -91,28 +94,28 @@ class SegmentIK:
                      dtype=float)
         q[:3] = W_H_base.translation
         q[3:7] = pin.Quaternion(W_H_base.rotation).coeffs()
-        n = self.model.n_joints
-        lam = self.damping * np.eye(n)
-        LOCAL = pin.ReferenceFrame.LOCAL
+        lam = self.damping * np.eye(self.model.n_joints)
+        targets = np.array([Rt[k] for k in self.others])
+        sw = np.sqrt(self.w)[:, None]
         converged = False
         it = 0
+        res = np.inf
         for it in range(1, self.max_iter + 1):
             pin.computeJointJacobians(pm, d, q)
-            pin.updateFramePlacements(pm, d)
-            H = lam.copy()
-            g = np.zeros(n)
-            for w, k in zip(self.w, self.others):
-                fid = self.frames[k]
-                e = pin.log3(d.oMf[fid].rotation.T @ Rt[k])
-                J = pin.getFrameJacobian(pm, d, fid, LOCAL)[3:6, 6:]
-                H += w * (J.T @ J)
-                g += w * (J.T @ e)
-            ds = np.linalg.solve(H, g)
+            R = self.link_frames.rotations(d)
+            e = log3_batch(np.transpose(R, (0, 2, 1)) @ targets)              # (k, 3) link frame
+            Jw = self.link_frames.world_angular_jacobians(d)[:, :, 6:]     # (k, 3, n) world
+            J = np.transpose(R, (0, 2, 1)) @ Jw                            # LOCAL
+            A = (J * sw[:, :, None]).reshape(-1, J.shape[2])
+            b = (e * sw).ravel()
+            res = float(np.sqrt(np.mean(e * e)))
+            if np.max(np.abs(e)) < self.tol:
+                converged = True
+                break
+            ds = np.linalg.solve(A.T @ A + lam, A.T @ b)
             q[7:] = np.clip(q[7:] + ds, self.lower, self.upper)
             if np.max(np.abs(ds)) < self.tol:
                 converged = True
                 break
-        pin.framesForwardKinematics(pm, d, q)
-        res = [pin.log3(d.oMf[self.frames[k]].rotation.T @ Rt[k]) for k in self.others]
         self._q_prev = q.copy()
-        return IkResult(q, it, float(np.sqrt(np.mean(np.square(res)))), converged)
+        return IkResult(q, it, res, converged)

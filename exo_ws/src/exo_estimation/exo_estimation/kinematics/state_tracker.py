@@ -2,7 +2,7 @@
 
 Pipeline per MVN frame (one call to `update`):
 1. `SegmentIK` (ik.py): base pose and joint angles s (rad) from the segment orientations and
-   the pelvis position, warm-started from the previous frame;
+   the pelvis position, warm-started from the previous frame extrapolated with its velocity;
 2. `JointVelocitySolver` (velocity.py): base twist (LOCAL, m/s, rad/s) and s_dot (rad/s) from
    the angular velocities (gyros rotated to world for instrumented links; the segments' type-22
    angular velocities for the others, when streamed) and the pelvis origin velocity (type 21);
@@ -51,25 +51,31 @@ class HumanStateData:
 
 class HumanStateTracker:
     def __init__(self, model, segments: Sequence[str], rate_hz: float = 240.0, window: int = 5,
-                 segment_R_link: Mapping[str, np.ndarray] | None = None, ik_tol: float = 1e-8,
+                 segment_R_link: Mapping[str, np.ndarray] | None = None, ik_tol: float = 1e-7,
                  ik_max_iter: int = 30):
         self.model = model
         self.ik = SegmentIK(model, segments, segment_R_link, tol=ik_tol, max_iter=ik_max_iter)
-        self.vel = JointVelocitySolver(model)
+        self.vel = JointVelocitySolver(model, segments)
         self.diff = CausalDifferentiator(window, rate_hz)
         self.segments = tuple(segments)
         self._prev: tuple[float, np.ndarray] | None = None
+        self._prev_nu: np.ndarray | None = None
 
     def reset(self) -> None:
         self.diff.reset()
         self._prev = None
+        self._prev_nu = None
 
     def update(self, t: float, positions: np.ndarray, orientations_xyzw: np.ndarray,
                base_velocity_w: np.ndarray | None = None,
                omegas_w: Mapping[str, np.ndarray] | None = None) -> HumanStateData:
         """One frame: segment positions (S,3) m and orientations (S,4) in `segments` order."""
         positions = np.asarray(positions, dtype=float)
-        r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw)
+        q_init = None
+        if self._prev is not None and self._prev_nu is not None and t > self._prev[0]:
+            # warm start extrapolated with the last velocity: the IK then needs ~1 step
+            q_init = pin.integrate(self.model.model, self._prev[1], self._prev_nu * (t - self._prev[0]))
+        r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw, q_init)
         q = r.q
         if omegas_w and base_velocity_w is not None:
             nu = self.vel.solve(q, base_velocity_w, omegas_w)
@@ -81,6 +87,7 @@ class HumanStateTracker:
         else:
             nu = np.zeros(self.model.nv)
         self._prev = (t, q.copy())
+        self._prev_nu = nu.copy()
         acc = self.diff.update(t, nu)
         return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
                               self.diff.delay, r.iterations, r.residual_rad)

@@ -18,26 +18,30 @@ over-determined (66 equations, 48 unknowns).
 """
 from __future__ import annotations
 
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.kinematics.link_frames import LinkFrames
 
 
 class JointVelocitySolver:
-    """Workspace for `solve(q, base_link_velocity_w, omegas_w)`; `damping` mu in (rad/s)^-2 units of a prior."""
+    """Workspace for `solve(q, base_link_velocity_w, omegas_w)`; `damping` mu regularizes s_dot."""
 
-    def __init__(self, model, damping: float = 1e-8, weights: Mapping[str, float] | None = None):
+    def __init__(self, model, links: Sequence[str] | None = None, damping: float = 1e-8,
+                 weights: Mapping[str, float] | None = None):
         self.model, self.pm = model, model.model
         self.data = self.pm.createData()
         self.damping = float(damping)
         self.weights = dict(weights or {})
-        self.base_fid = model.link_frame_id(model.base_link)
-        if not self.pm.frames[self.base_fid].placement.isIdentity(1e-12):
+        base_fid = model.link_frame_id(model.base_link)
+        if not self.pm.frames[base_fid].placement.isIdentity(1e-12):
             raise MeasurementError("base_link", "the base link frame must coincide with the free-flyer frame")
-        self._fid = {}
+        links = tuple(links) if links is not None else tuple(model.link_names)
+        self.frames = LinkFrames(model, links)
+        self.row = {l: k for k, l in enumerate(links)}
 
     def solve(self, q: np.ndarray, base_link_velocity_w: np.ndarray,
               omegas_w: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -48,32 +52,25 @@ class JointVelocitySolver:
         vb = np.asarray(base_link_velocity_w, dtype=float)
         if vb.shape != (3,) or not np.all(np.isfinite(vb)):
             raise MeasurementError("base_velocity", f"expected 3 finite values, got {vb}")
+        names = [l for l in omegas_w if l != base]
+        if not names:
+            raise MeasurementError("angular_velocity", "no link angular velocity besides the base")
+        for l in names:
+            if l not in self.row:
+                raise MeasurementError(f"angular_velocity[{l}]", "not a link of the solver")
+        om = np.array([omegas_w[l] for l in names], dtype=float)
+        if om.shape != (len(names), 3) or not np.all(np.isfinite(om)):
+            raise MeasurementError("angular_velocity", f"expected finite 3-vectors, got shape {om.shape}")
         pm, d = self.pm, self.data
         pin.computeJointJacobians(pm, d, q)
-        pin.updateFramePlacements(pm, d)
-        R = d.oMf[self.base_fid].rotation
+        R = d.oMi[1].rotation
         nu = np.zeros(pm.nv)
         nu[:3] = R.T @ vb
         nu[3:6] = R.T @ np.asarray(omegas_w[base], dtype=float)
-        rows, rhs, ws = [], [], []
-        LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        for link, om in omegas_w.items():
-            if link == base:
-                continue
-            fid = self._fid.get(link)
-            if fid is None:
-                fid = self._fid[link] = self.model.link_frame_id(link)
-            om = np.asarray(om, dtype=float)
-            if om.shape != (3,) or not np.all(np.isfinite(om)):
-                raise MeasurementError(f"angular_velocity[{link}]", f"expected 3 finite values, got {om}")
-            J = pin.getFrameJacobian(pm, d, fid, LWA)[3:6]
-            w = np.sqrt(self.weights.get(link, 1.0))
-            rows.append(w * J[:, 6:])
-            rhs.append(w * (om - J[:, :6] @ nu[:6]))
-        if not rows:
-            raise MeasurementError("angular_velocity", "no link angular velocity besides the base")
-        A = np.vstack(rows)
-        b = np.concatenate(rhs)
-        n = A.shape[1]
-        nu[6:] = np.linalg.solve(A.T @ A + self.damping * np.eye(n), A.T @ b)
+        rows = [self.row[l] for l in names]
+        J = self.frames.world_angular_jacobians(d)[rows]                # (k, 3, nv)
+        w = np.sqrt(np.array([self.weights.get(l, 1.0) for l in names]))[:, None]
+        A = (J[:, :, 6:] * w[:, :, None]).reshape(-1, pm.nv - 6)
+        b = ((om - J[:, :, :6] @ nu[:6]) * w).ravel()
+        nu[6:] = np.linalg.solve(A.T @ A + self.damping * np.eye(A.shape[1]), A.T @ b)
         return nu

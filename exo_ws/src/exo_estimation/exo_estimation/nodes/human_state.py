@@ -13,7 +13,7 @@ Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
 use_gyros (true), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
-ik_tolerance (1e-8 rad), ik_max_iterations (30), segment_calibration_rpy ([] = identity; else
+ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
 diagnostic_period_s (1.0).
 """
@@ -60,7 +60,7 @@ class HumanStateNode(Node):
             seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
         self.model = HumanModel.from_urdf(urdf)
         self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                         float(P("ik_tolerance", 1e-8)), int(P("ik_max_iterations", 30)))
+                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)

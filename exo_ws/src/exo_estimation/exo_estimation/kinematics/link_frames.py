@@ -1,0 +1,65 @@
+"""Batched link rotations and angular Jacobians of a set of links (the IK/velocity workhorse).
+
+After `pin.computeJointJacobians(model, data, q)`, the angular rows of `data.J` are the world
+angular Jacobian of every joint (`omega_joint = J_w[:, cols] nu`), and a link's world angular
+velocity is `omega_i = (J_w * m_i) nu` with `m_i` the mask of the velocity indices of the joints
+supporting the link (its ancestors). In the link frame (Pinocchio LOCAL):
+`J_i^local = R_i^T J_i^w`. Evaluated for all links at once with numpy, which is what makes a
+Gauss-Newton iteration on 22 links cost a few hundred microseconds in Python.
+
+`log3_batch(R)`: the rotation vectors (rad) of a stack of rotation matrices (Pinocchio's log3,
+vectorized; the antisymmetric-part formula, with the series near 0 and the symmetric-part
+formula near pi).
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+
+def log3_batch(R: np.ndarray) -> np.ndarray:
+    """(k, 3) rotation vectors of (k, 3, 3) rotation matrices."""
+    R = np.asarray(R, dtype=float)
+    tr = np.clip((np.trace(R, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    theta = np.arccos(tr)
+    w = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], axis=1)
+    s = np.sin(theta)
+    small = theta < 1e-6
+    near_pi = theta > np.pi - 1e-4
+    factor = np.where(small, 0.5 + theta**2 / 12.0, theta / (2.0 * np.where(small, 1.0, s)))
+    out = w * factor[:, None]
+    for k in np.flatnonzero(near_pi):  # rare: fall back on Pinocchio's robust log3
+        out[k] = pin.log3(R[k])
+    return out
+
+
+class LinkFrames:
+    """Rotations (k, 3, 3) and world angular Jacobians (k, 3, nv) of `links` for a data object."""
+
+    def __init__(self, model, links: Sequence[str]):
+        pm = model.model
+        self.pm = pm
+        self.links = tuple(links)
+        self.fids = [model.link_frame_id(l) for l in self.links]
+        self.joints = [int(pm.frames[f].parentJoint) for f in self.fids]
+        self.placement_R = np.array([pm.frames[f].placement.rotation for f in self.fids])
+        mask = np.zeros((len(self.links), pm.nv))
+        for k, j in enumerate(self.joints):
+            for a in pm.supports[j]:
+                if a == 0:
+                    continue
+                jm = pm.joints[a]
+                mask[k, jm.idx_v:jm.idx_v + jm.nv] = 1.0
+        self.mask = mask
+
+    def rotations(self, data) -> np.ndarray:
+        """World rotations of the links (after forwardKinematics / computeJointJacobians)."""
+        Rj = np.array([data.oMi[j].rotation for j in self.joints])
+        return Rj @ self.placement_R
+
+    def world_angular_jacobians(self, data) -> np.ndarray:
+        """(k, 3, nv): omega_i (world) = J[k] @ nu (after computeJointJacobians)."""
+        Jw = data.J[3:6, :]
+        return Jw[None, :, :] * self.mask[:, None, :]
