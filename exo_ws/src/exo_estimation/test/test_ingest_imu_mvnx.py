@@ -1,0 +1,89 @@
+"""IMU frame from MVN (sign of gravity), stamps, MVNX write/read round trip."""
+import os
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from exo_estimation.errors import MeasurementError, ParseError
+from exo_estimation.ingest import fake_mvn
+from exo_estimation.ingest.imu_from_mvn import StampMapper, imu_frame_from_mvn, proper_acceleration
+from exo_estimation.ingest.mvnx import read_mvnx, write_mvnx
+from exo_estimation.model.human_model import HumanModel
+
+URDF = "/work/shared/reference/human-gazebo/humanSubject03_48dof.urdf"
+
+
+@pytest.fixture(scope="module")
+def model():
+    return HumanModel.from_urdf(URDF)
+
+
+@pytest.fixture(scope="module")
+def frames(model):
+    return list(fake_mvn.model_frames(model, fake_mvn.builtin_motion(model, 60.0, 0.5)))
+
+
+def test_proper_acceleration_reads_plus_g_up_at_rest():
+    ident = np.array([[0.0, 0.0, 0.0, 1.0]])
+    assert np.allclose(proper_acceleration(ident, np.zeros((1, 3))), [[0, 0, 9.81]])
+    # sensor rolled 90 deg about x: its +y axis points up -> +9.81 on y
+    q = pin.Quaternion(pin.rpy.rpyToMatrix(np.pi / 2, 0, 0)).coeffs()[None]
+    assert np.allclose(proper_acceleration(q, np.zeros((1, 3))), [[0, 9.81, 0]], atol=1e-12)
+    # free fall (a_free = g) reads 0
+    assert np.allclose(proper_acceleration(q, [[0, 0, -9.81]]), 0, atol=1e-12)
+
+
+def test_imu_frame_matches_the_model_sensor_truth(model, frames):
+    f = frames[7]
+    imu = imu_frame_from_mvn(f)
+    assert imu.sensor_names == tuple(i.name for i in model.imus)  # MVNX sensor order = URDF order
+    # truth: the accelerometer computed from the model directly in fake_mvn (sensor frame R^T (a - g))
+    assert np.allclose(imu.proper_acceleration, f.tracker_acceleration, atol=1e-12)
+    # the gyro from the segment angular velocities equals the sensor-frame gyro (rigid mounting)
+    seg = imu_frame_from_mvn(f, gyro_source="segment")
+    assert np.allclose(seg.angular_velocity, f.tracker_angular_velocity, atol=1e-12)
+    f44 = fake_mvn.MvnFrame(**{**f.__dict__, "tracker_angular_velocity": None, "angular_velocity": None})
+    with pytest.raises(MeasurementError, match="angular_velocity"):
+        imu_frame_from_mvn(f44)
+
+
+def test_stamps_follow_the_sample_counter_through_the_wrap():
+    sm = StampMapper(240.0)
+    assert sm.stamp(0xFFFFFFFE, 0, 100.0) == 100.0
+    assert sm.stamp(0xFFFFFFFF, 0, 555.0) == pytest.approx(100.0 + 1 / 240)
+    assert sm.stamp(3, 0, 555.0) == pytest.approx(100.0 + 5 / 240)
+    assert sm.stamp(1, 0, 200.0) == 200.0  # backwards: re-latched on the receive time
+    tc = StampMapper(240.0, mode="time_code")
+    tc.stamp(0, 1000, 10.0)
+    assert tc.stamp(1, 1250, 99.0) == pytest.approx(10.25)
+
+
+def test_mvnx_round_trip(tmp_path, frames):
+    path = os.fspath(tmp_path / "take.mvnx")
+    write_mvnx(path, frames, 60.0)
+    info, back = read_mvnx(path)
+    assert info.frame_rate == 60.0 and len(info.segment_labels) == 23 and len(info.sensor_labels) == 17
+    assert len(back) == len(frames)  # the identity calibration frame is skipped
+    for a, b in zip(frames, back):
+        assert a.sample_counter == b.sample_counter and a.time_code_ms == b.time_code_ms
+        for name in ("position", "orientation_xyzw", "velocity", "acceleration", "angular_velocity",
+                     "angular_acceleration", "tracker_orientation_xyzw", "tracker_free_acceleration",
+                     "tracker_magnetic_field", "tracker_acceleration", "tracker_angular_velocity", "com_position"):
+            assert np.allclose(getattr(a, name), getattr(b, name), atol=1e-8), name
+    imu = imu_frame_from_mvn(back[3])
+    assert np.allclose(imu.proper_acceleration, frames[3].tracker_acceleration, atol=1e-7)
+
+
+def test_mvnx_bad_vector_length_names_the_element(tmp_path, frames):
+    path = os.fspath(tmp_path / "bad.mvnx")
+    write_mvnx(path, frames[:2], 60.0)
+    text = open(path, encoding="utf-8").read()
+    i = text.index("<velocity>", text.index('type="normal"'))
+    j = text.index(" ", i + len("<velocity>") + 1)
+    open(path, "w", encoding="utf-8").write(text[:i + len("<velocity>")] + text[j + 1:])
+    with pytest.raises(ParseError, match=r"<velocity> has 68 values, expected 69"):
+        read_mvnx(path)
+    open(path, "w", encoding="utf-8").write("<mvnx><subject>")
+    with pytest.raises(ParseError):
+        read_mvnx(path)

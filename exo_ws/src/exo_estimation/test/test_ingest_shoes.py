@@ -1,0 +1,77 @@
+"""ftShoes: wrench combination (hand computation), protocol and CSV round trips, assembly."""
+import os
+
+import numpy as np
+import pytest
+
+from exo_estimation.errors import ParseError
+from exo_estimation.ingest import shoe_stream as ss
+from exo_estimation.ingest.shoes import (Decimator, SensorPose, ShoeGeometry, WrenchLowPass, combine_foot_wrench,
+                                         split_foot_wrench)
+
+
+def test_combination_against_a_hand_computation():
+    # front sensor at (0.1, 0, -0.1) rotated 90 deg about z; rear sensor at (-0.05, 0.02, -0.1), identity
+    g = ShoeGeometry({("LeftFoot", "front"): SensorPose.from_xyz_rpy((0.1, 0.0, -0.1), (0, 0, np.pi / 2)),
+                      ("LeftFoot", "rear"): SensorPose.from_xyz_rpy((-0.05, 0.02, -0.1))})
+    front = np.array([1.0, 0.0, 100.0, 0.0, 0.0, 0.5])    # sensor frame
+    rear = np.array([0.0, 0.0, 200.0, 1.0, 0.0, 0.0])
+    # by hand: front force in foot axes Rz(90) [1,0,100] = [0,1,100]; torque Rz(90)[0,0,0.5] = [0,0,0.5]
+    #   p x f = (0.1,0,-0.1) x (0,1,100) = (0*100 - (-0.1)*1, (-0.1)*0 - 0.1*100, 0.1*1 - 0) = (0.1, -10, 0.1)
+    # rear: p x f = (-0.05,0.02,-0.1) x (0,0,200) = (0.02*200, 0.05*200, 0) = (4, 10, 0); + tau (1,0,0)
+    expected = np.array([0.0, 1.0, 300.0, 0.1 + 4 + 1, -10 + 10, 0.5 + 0.1])
+    assert np.allclose(combine_foot_wrench(g, "LeftFoot", front, rear), expected, atol=1e-12)
+
+
+def test_split_then_combine_is_the_identity():
+    g = ShoeGeometry()
+    w = np.array([3.0, -2.0, 400.0, 5.0, 12.0, -1.0])
+    front, rear = split_foot_wrench(g, "RightFoot", w, 0.3)
+    assert np.allclose(combine_foot_wrench(g, "RightFoot", front, rear), w)
+    assert front[2] == pytest.approx(0.3 * 400)
+
+
+def test_protocol_line_and_csv_round_trip(tmp_path):
+    g = ShoeGeometry()
+    feet = ss.standing_wrenches(0.3)
+    readings = ss.readings_of_foot_wrenches(g, 41, 0.041, feet)
+    data = "".join(ss.format_line(r) for r in readings).encode()
+    back, errors = ss.parse_datagram(data + b"FTS 1 x LeftFoot front 0 0 0 0 0 0\ngarbage\n")
+    assert len(back) == 4 and len(errors) == 2 and "t 'x' is not a number" in errors[0]
+    asm = ss.ShoeSampleAssembler(g)
+    (sample,) = sum((asm.push(r) for r in back), [])
+    for foot in feet:
+        assert np.allclose(sample.feet[foot], feet[foot], atol=1e-6)
+    path = os.fspath(tmp_path / "shoes.csv")
+    ss.write_csv(path, readings)
+    again = list(ss.read_csv(path))
+    assert [(r.seq, r.foot, r.sensor) for r in again] == [(r.seq, r.foot, r.sensor) for r in readings]
+    assert np.allclose([r.wrench for r in again], [r.wrench for r in readings], rtol=1e-8)
+    with open(path, "a", encoding="utf-8") as fh:
+        fh.write("42,0.042,LeftHand,front,0,0,0,0,0,0\n")
+    with pytest.raises(ParseError, match=r"shoes.csv:6: foot 'LeftHand'"):
+        list(ss.read_csv(path))
+
+
+def test_assembler_reports_gaps_and_incomplete_samples():
+    g = ShoeGeometry()
+    asm = ss.ShoeSampleAssembler(g)
+    out = []
+    for seq in (0xFFFFFFFF, 0, 3):
+        out += sum((asm.push(r) for r in ss.readings_of_foot_wrenches(g, seq, 0.0, ss.standing_wrenches(0))), [])
+    partial = ss.readings_of_foot_wrenches(g, 4, 0.0, ss.standing_wrenches(0))[:3]
+    for r in partial:
+        asm.push(r)
+    out += sum((asm.push(r) for r in ss.readings_of_foot_wrenches(g, 5, 0.0, ss.standing_wrenches(0))), [])
+    assert [s.seq for s in out] == [0xFFFFFFFF, 0, 3, 5]
+    assert asm.stats.gaps == 2 and asm.stats.gap_samples == 3 and asm.stats.incomplete == 1
+
+
+def test_lowpass_keeps_dc_and_attenuates_above_cutoff_and_decimation():
+    lp = WrenchLowPass(1000.0, 20.0, 2)
+    t = np.arange(2000) / 1000.0
+    x = 100.0 + 10.0 * np.sin(2 * np.pi * 200.0 * t)
+    y = np.array([lp.update(np.full(6, v))[0] for v in x])
+    assert abs(y[-500:].mean() - 100.0) < 0.05 and np.ptp(y[-500:]) < 0.3  # 200 Hz: -40 dB
+    d = Decimator(4)
+    assert [d.keep() for _ in range(9)] == [True, False, False, False, True, False, False, False, True]
