@@ -1,0 +1,38 @@
+"""The estimator (Pinocchio SoT MAP) on a case exported from the MuJoCo simulation (issue 5)."""
+import numpy as np
+import pytest
+
+from exo_sim_bridge.sim.session import SessionConfig, export_case, run_session
+
+batch = pytest.importorskip("exo_estimation.estimation.batch")
+from exo_estimation.estimation.case_io import read_case  # noqa: E402
+from exo_estimation.estimation.params import EstimatorParams  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def recording():
+    return run_session(SessionConfig(duration=1.0, seed=1))
+
+
+def _rmse(recording, path, measured):
+    export_case(recording, path, measured=measured)
+    res = batch.run(read_case(str(path)), EstimatorParams(), mode="sot", progress=False)
+    names = list(recording["joint_names"])
+    assert list(res["joint_names"]) == names
+    err = res["tau"] - recording["tau_true"]
+    return float(np.sqrt(np.mean(err**2))), float(np.abs(err).max()), err
+
+
+def test_estimator_on_exact_simulated_case_matches_mujoco_truth(recording, tmp_path):
+    rmse, worst, _ = _rmse(recording, tmp_path / "exact.npz", measured=False)
+    print(f"estimator vs MuJoCo truth, no noise: RMSE {rmse:.2e} N m, max {worst:.2e} N m "
+          f"({recording.n_frames} frames)")
+    assert rmse <= 0.05
+
+
+def test_estimator_on_noisy_simulated_case(recording, tmp_path):
+    rmse, worst, err = _rmse(recording, tmp_path / "noisy.npz", measured=True)
+    j = list(recording["joint_names"]).index("jRightShoulder_roty")
+    print(f"estimator vs MuJoCo truth, default noise: RMSE {rmse:.3f} N m, max {worst:.3f} N m, "
+          f"jRightShoulder_roty RMSE {np.sqrt(np.mean(err[:, j] ** 2)):.3f} N m")
+    assert rmse <= 1.0
