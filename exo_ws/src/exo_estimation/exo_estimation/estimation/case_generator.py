@@ -208,6 +208,14 @@ def generate_case(hm: HumanModel, n_frames: int = 30, rate: float = 60.0, noise:
         t = f / rate
         q, nu, a = mo.state(t)
         pin.forwardKinematics(m, d, q, nu, a)
+        # IMU readings now: pin.rnea with external forces does not leave data.a usable
+        acc, gyro = np.zeros((K, 3)), np.zeros((K, 3))
+        for k, imu in enumerate(imus):
+            X = imu.joint_H_sensor
+            vs, as_ = X.actInv(d.v[imu.joint_id]), X.actInv(d.a[imu.joint_id])
+            R = d.oMi[imu.joint_id].rotation @ X.rotation
+            acc[k] = as_.linear + np.cross(vs.angular, vs.linear) - R.T @ g
+            gyro[k] = vs.angular
         fext = [np.zeros(6) for _ in range(m.njoints)]  # joint frames
 
         def add_link_wrench(link, w_link):
@@ -260,13 +268,6 @@ def generate_case(hm: HumanModel, n_frames: int = 30, rate: float = 60.0, noise:
         tau = pin.rnea(m, d, q, nu, a, fv).copy()
         if np.abs(tau[:6]).max() > 1e-8:
             raise RuntimeError(f"case generator: base residual {np.abs(tau[:6]).max():.3g} (foot split)")
-        acc, gyro = np.zeros((K, 3)), np.zeros((K, 3))
-        for k, imu in enumerate(imus):
-            X = imu.joint_H_sensor
-            vs, as_ = X.actInv(d.v[imu.joint_id]), X.actInv(d.a[imu.joint_id])
-            R = d.oMi[imu.joint_id].rotation @ X.rotation
-            acc[k] = as_.linear + np.cross(vs.angular, vs.linear) - R.T @ g
-            gyro[k] = vs.angular
         out["t"].append(t)
         out["base_pos"].append(q[:3])
         out["base_quat_xyzw"].append(q[3:7])

@@ -206,6 +206,7 @@ class Task2Solver:
         Mw = sp.csr_matrix((M.data * w[self._rows_sorted], M.indices, M.indptr), shape=M.shape)
         A = (M.T @ Mw).tocsc() + self._prior_diag
         rhs = M.T @ (w * y) + self._prior_rhs
+        self.last_information = A
         lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                        options={"SymmetricMode": True})
         d = lu.solve(rhs)

@@ -1,0 +1,221 @@
+"""Task 1 + Task 2 against exact inverse dynamics (Pinocchio RNEA) on reference and generated models.
+
+Truth: `case_generator` (RNEA with the external wrenches, feet fixed), independent of the MAP
+code; joint wrenches against Pinocchio `data.f`; static posture against `pin.rnea` with gravity.
+"""
+from __future__ import annotations
+
+import functools
+import os
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from exo_estimation.errors import NotIdentifiable
+from exo_estimation.estimation.case_generator import generate_case
+from exo_estimation.estimation.case_io import case_frames, case_payloads, read_case, write_case
+from exo_estimation.estimation.estimator import Estimator
+from exo_estimation.estimation.frame import EstimatorFrame
+from exo_estimation.estimation.kinematics_terms import FrameKinematics
+from exo_estimation.estimation.params import EstimatorParams
+from exo_estimation.estimation.task2 import Task2Solver
+from exo_estimation.model.human_model import HumanModel
+
+REF = "/work/shared/reference/human-gazebo"
+if not os.path.isdir(REF):
+    REF = os.path.join(os.path.dirname(__file__), "../../../../../shared/reference/human-gazebo")
+
+
+@functools.lru_cache(maxsize=None)
+def model(subject: str) -> HumanModel:
+    if subject == "generated":
+        anth = pytest.importorskip("exo_estimation.model.anthropometric")
+        return anth.generate_human_model(1.75, 72.0)
+    return HumanModel.from_urdf(os.path.join(REF, f"humanSubject{subject}_48dof.urdf"))
+
+
+def estimate_case(hm, case, params=None, mode="sot", session="WE"):
+    P = (params or EstimatorParams()).replace(payloads=case_payloads(case))
+    est = Estimator(hm, P, mode=mode, session=session)
+    return est, [est.estimate(f) for f in case_frames(case)]
+
+
+def roundtrip(case, tmp_path):
+    p = tmp_path / "case.npz"
+    write_case(str(p), case)
+    return read_case(str(p))
+
+
+@pytest.mark.parametrize("subject", ["01", "04", "07", "generated"])
+def test_exact_overhead_motion_with_exo_torque_rmse(subject, tmp_path):
+    hm = model(subject)
+    case = roundtrip(generate_case(hm, 12), tmp_path)
+    # the case really is the overhead scenario: exo forces on, base tilted and moving
+    assert np.abs(case["exo_forces"]).max() > 20
+    assert np.ptp(case["base_quat_xyzw"][:, 1]) > 1e-3 and np.ptp(case["base_pos"][:, 1]) > 1e-3
+    _, res = estimate_case(hm, case)
+    tau = np.array([r.tau for r in res])
+    rmse = np.sqrt(np.mean((tau - case["tau_true"]) ** 2))
+    assert rmse <= 1e-3, rmse
+    assert np.sqrt(np.mean(case["tau_true"] ** 2)) > 1.0  # non-trivial torques
+
+
+def test_feet_do_not_move_in_generated_case():
+    hm = model("02")
+    case = generate_case(hm, 8)
+    m, d = hm.model, hm.create_data()
+    fid = hm.link_frame_id("LeftFoot")
+    poses, vels = [], []
+    for f in range(8):
+        q = hm.configuration(case["base_pos"][f], case["base_quat_xyzw"][f], case["s"][f])
+        v = hm.velocity(case["base_twist"][f], case["ds"][f])
+        pin.forwardKinematics(m, d, q, v)
+        pin.updateFramePlacements(m, d)
+        poses.append(d.oMf[fid].translation.copy())
+        vels.append(pin.getFrameVelocity(m, d, fid).vector)
+    assert np.ptp(np.array(poses), axis=0).max() < 1e-9
+    assert np.abs(np.array(vels)).max() < 1e-9
+
+
+def test_payload_and_unmeasured_left_hand_recovered():
+    hm = model("05")
+    case = generate_case(hm, 10)
+    est, res = estimate_case(hm, case)
+    k = list(case["hand_wrench_links"]).index("LeftHand")
+    for f, r in enumerate(res):
+        true = case["hand_wrenches_true"][f, k]
+        got = r.task1_wrenches["LeftHand"]
+        assert np.linalg.norm(got - true) <= 0.02 * np.linalg.norm(true)
+        # the estimator's external wrench on LeftHand (Task 2 output) too
+        assert np.linalg.norm(r.ext_wrenches[est.body_links.index("LeftHand")] - true) <= 0.02 * np.linalg.norm(true)
+    tau = np.array([r.tau for r in res])
+    assert np.sqrt(np.mean((tau - case["tau_true"]) ** 2)) <= 1e-2
+    # without Task 1 (the hand assumed free) the torques are wrong: the support force matters
+    _, res2 = estimate_case(hm, case, mode="task2")
+    tau2 = np.array([r.tau for r in res2])
+    assert np.sqrt(np.mean((tau2 - case["tau_true"]) ** 2)) > 0.1
+
+
+def test_two_unknown_hand_wrenches_not_identifiable():
+    hm = model("01")
+    case = generate_case(hm, 2, payload_mass=0.0)  # no known payload: both hands unmeasured
+    est = Estimator(hm, EstimatorParams(payloads=()), mode="sot")
+    with pytest.raises(NotIdentifiable, match="LeftHand.*RightHand|RightHand.*LeftHand"):
+        est.estimate(next(case_frames(case)))
+
+
+def test_missing_shoes_make_task1_not_identifiable_and_are_flagged_in_task2():
+    hm = model("01")
+    case = generate_case(hm, 1)
+    frame = next(case_frames(case))
+    frame.contact_links, frame.contact_wrenches = (), np.zeros((0, 6))
+    P = EstimatorParams(payloads=case_payloads(case))
+    with pytest.raises(NotIdentifiable):
+        Estimator(hm, P, mode="sot").estimate(frame)
+    r = Estimator(hm, P, mode="task2").estimate(frame)
+    assert "shoes" in r.degraded
+
+
+def test_ne_session_ignores_exo_and_is_then_wrong():
+    hm = model("01")
+    case = generate_case(hm, 3)
+    _, res = estimate_case(hm, case, session="NE")
+    tau = np.array([r.tau for r in res])
+    assert np.sqrt(np.mean((tau - case["tau_true"]) ** 2)) > 0.1  # the 30-45 N exo forces are missing
+
+
+def _consistent_random_state(hm, seed):
+    m, d = hm.model, hm.create_data()
+    rng = np.random.default_rng(seed)
+    q = pin.randomConfiguration(m, -0.6 * np.ones(m.nq), 0.6 * np.ones(m.nq))
+    v, a = rng.normal(size=m.nv) * 0.7, rng.normal(size=m.nv)
+    nb = m.njoints - 1
+    fx = rng.normal(size=(nb, 6)) * 3.0
+
+    def rnea(fx):
+        fv = pin.StdVec_Force()
+        fv.append(pin.Force.Zero())
+        for b in range(nb):
+            fv.append(pin.Force(fx[b]))
+        return pin.rnea(m, d, q, v, a, fv).copy()
+
+    fx[0] += rnea(fx)[:6]  # the base wrench balances: tau[:6] = 0
+    tau = rnea(fx)
+    f = [d.f[i].vector.copy() for i in range(m.njoints)]
+    pin.forwardKinematics(m, d, q, v, a)  # data.a after rnea-with-fext is not the motion's
+    return q, v, a, fx, tau, d, f
+
+
+def _imu_readings(hm, d, g=np.array([0, 0, -9.81])):
+    acc = []
+    for imu in hm.imus:
+        X = imu.joint_H_sensor
+        vs, as_ = X.actInv(d.v[imu.joint_id]), X.actInv(d.a[imu.joint_id])
+        R = d.oMi[imu.joint_id].rotation @ X.rotation
+        acc.append(as_.linear + np.cross(vs.angular, vs.linear) - R.T @ g)
+    return np.array(acc)
+
+
+def test_joint_wrenches_equal_pinocchio_data_f():
+    hm = model("03")
+    q, v, a, fx, tau, d, f = _consistent_random_state(hm, 3)
+    assert np.abs(tau[:6]).max() < 1e-9
+    P = EstimatorParams(prior_cov=1e10)  # near-flat prior: the MAP is the exact solution
+    imus = hm.imus
+    solver = Task2Solver(hm, [i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],
+                         [i.joint_H_sensor.translation for i in imus], P)
+    kin = FrameKinematics(hm).update(q, v)
+    res = solver.solve(kin, v[6:], a[6:], _imu_readings(hm, d), np.ones(len(imus)), fx,
+                       np.full(fx.shape, 1e-6))
+    for k in range(hm.n_joints):
+        np.testing.assert_allclose(res.f[k], f[k + 2], atol=1e-5)
+    np.testing.assert_allclose(res.tau, tau[6:], atol=1e-5)
+    # posterior torque variances: positive and equal to S^T Sigma S from a dense inverse
+    assert np.all(res.tau_var > 0)
+    Sigma = np.linalg.inv(solver.last_information.toarray())
+    for k in (0, 13, 47):
+        i0 = 12 * solver.nb + 6 * k
+        Sk = solver.S[k]
+        assert res.tau_var[k] == pytest.approx(Sk @ Sigma[i0:i0 + 6, i0:i0 + 6] @ Sk, rel=1e-6)
+
+
+def test_imu_at_rest_reads_plus_g_and_static_torques_match_rnea():
+    hm = model("06")
+    m, d = hm.model, hm.create_data()
+    q = hm.configuration([0, 0, 1.0], [0, 0, 0, 1], np.zeros(hm.n_joints))
+    zero = np.zeros(m.nv)
+    pin.forwardKinematics(m, d, q, zero, zero)
+    acc = _imu_readings(hm, d)
+    # upright model: the pelvis IMU's proper acceleration is +9.81 along the world up axis
+    R = d.oMi[hm.imus[0].joint_id].rotation @ hm.imus[0].joint_H_sensor.rotation
+    np.testing.assert_allclose(R @ acc[0], [0, 0, 9.81], atol=1e-12)
+    # standing on both feet, half the weight each (about each foot origin, so with a moment)
+    est = Estimator(hm, EstimatorParams(payloads=()), mode="task2", session="NE")
+    pin.framesForwardKinematics(m, d, q)
+    com = pin.centerOfMass(m, d, q)
+    W = np.array([0, 0, hm.total_mass * 9.81])
+    cw = []
+    for foot in ("LeftFoot", "RightFoot"):
+        M = d.oMf[hm.link_frame_id(foot)]
+        F = M.rotation.T @ (W / 2)
+        lever = M.rotation.T @ (np.array([com[0], com[1], M.translation[2]]) - M.translation)
+        cw.append(np.concatenate([F, np.cross(lever, F)]))
+    frame = EstimatorFrame(base_pos=[0, 0, 1.0], base_quat_xyzw=[0, 0, 0, 1], base_twist=np.zeros(6),
+                           base_acc=np.zeros(6), s=np.zeros(hm.n_joints), ds=np.zeros(hm.n_joints),
+                           dds=np.zeros(hm.n_joints), imu_links=[i.link for i in hm.imus], imu_acc=acc,
+                           contact_links=("LeftFoot", "RightFoot"), contact_wrenches=np.array(cw))
+    r = est.estimate(frame)
+    fv = pin.StdVec_Force()
+    for i in range(m.njoints):
+        fv.append(pin.Force.Zero())
+    for foot, w in zip(("LeftFoot", "RightFoot"), cw):
+        jid = hm.link_joint_id(foot)
+        fv[jid] = pin.Force(fv[jid].vector + hm.joint_H_link(foot).act(pin.Force(w)).vector)
+    tau = pin.rnea(m, d, q, zero, zero, fv)
+    assert np.abs(tau[:6]).max() < 0.5  # feet balance the weight (CoM above the feet line)
+    # the estimated proper accelerations reproduce the +g readings of all 17 IMUs
+    assert r.relative_error["accelerometers"] < 1e-4
+    tau_est = r.tau
+    np.testing.assert_allclose(tau_est[hm.joint_indices(["jLeftShoulder_rotx", "jRightElbow_roty"])],
+                               tau[6:][hm.joint_indices(["jLeftShoulder_rotx", "jRightElbow_roty"])], atol=1e-3)
