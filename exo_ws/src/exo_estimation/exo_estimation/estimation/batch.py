@@ -26,8 +26,8 @@ from exo_estimation.model.human_model import HumanModel
 class Progress:
     """Plain-text progress on a stream every `step` fraction (frames/s)."""
 
-    def __init__(self, total: int, stream=sys.stderr, step: float = 0.02):
-        self.total, self.stream, self.step = max(total, 1), stream, step
+    def __init__(self, total: int, stream=None, step: float = 0.02):
+        self.total, self.stream, self.step = max(total, 1), stream or sys.stderr, step
         self.t0 = time.perf_counter()
         self.next = step
 
