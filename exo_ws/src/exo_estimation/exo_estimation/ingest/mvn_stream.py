@@ -206,7 +206,8 @@ def _records(payload: bytes, n_items: int, n_floats: int) -> tuple[np.ndarray, n
     dt = np.dtype([("id", ">i4"), ("f", ">f4", (n_floats,))])
     rec = np.frombuffer(payload, dtype=dt, count=n_items)
     ids = rec["id"].astype(np.int64)
-    vals = rec["f"].astype(np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN/Inf are rejected just below
+        vals = rec["f"].astype(np.float64)
     if not np.all(np.isfinite(vals)):
         bad = int(np.argwhere(~np.isfinite(vals))[0][0])
         raise BadValue(f"item {bad} (segment id {ids[bad]}) has a NaN or infinite value")
@@ -259,7 +260,8 @@ def decode_message(dgram: Datagram, quat_tolerance: float = 1e-3) -> Message:
             return TrackerMessage(ids, q, v[:, 4:7], v[:, 7:10], v[:, 10:13], v[:, 13:16])
         return TrackerMessage(ids, q, v[:, 4:7], None, None, v[:, 7:10])
     if t == "24":
-        v = np.frombuffer(p, dtype=">f4").astype(np.float64)
+        with np.errstate(invalid="ignore", over="ignore"):
+            v = np.frombuffer(p, dtype=">f4").astype(np.float64)
         if not np.all(np.isfinite(v)):
             raise BadValue("type 24: centre of mass has a NaN or infinite value")
         if len(v) == 9:

@@ -1,0 +1,178 @@
+"""Cross-process: fake_mvn_sender -> (UDP) -> xsens_ingest -> (DDS) -> human_state -> this test.
+
+A known whole-body trajectory (the sender's built-in motion, recomputed here from the model's
+forward kinematics) must come back as joint angles within 0.5 deg RMS, and as IMU proper
+accelerations within 1e-6 m/s^2 of the trajectory's; datagrams are split (reassembly across
+the socket) and the sample counter wraps during the run. Start-up errors exit non-zero.
+"""
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from graph_helpers import executable, graph  # noqa: F401  (graph is a fixture)
+
+pytestmark = pytest.mark.graph
+
+URDF = "/work/shared/reference/human-gazebo/humanSubject04_48dof.urdf"
+RATE = 120.0
+DURATION = 3.0
+FIRST = 2**32 - 150  # the counter wraps after 150 frames
+
+
+def _free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class _Collector:
+    def __init__(self):
+        import rclpy
+        from exo_msgs.msg import HumanState, ImuFrame
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        from sensor_msgs.msg import JointState
+
+        rclpy.init()
+        self.rclpy = rclpy
+        self.node = rclpy.create_node("test_ingest_graph")
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+        self.imu, self.state, self.js = [], [], []
+        self.node.create_subscription(ImuFrame, "xsens/imu_frame", self.imu.append, qos)
+        self.node.create_subscription(HumanState, "human_state", self.state.append, qos)
+        self.node.create_subscription(JointState, "joint_states", self.js.append, qos)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _spin(self):
+        while not self._stop.is_set():
+            self.rclpy.spin_once(self.node, timeout_sec=0.05)
+
+    def wait_matched(self, timeout=20.0):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            n = self.node
+            if (n.count_publishers("human_state") >= 1 and n.count_publishers("xsens/imu_frame") >= 1
+                    and n.count_subscribers("xsens/segments") >= 1 and n.count_subscribers("xsens/imu_frame") >= 2):
+                return True
+            time.sleep(0.1)
+        return False
+
+    def close(self):
+        self._stop.set()
+        self._thread.join(timeout=2)
+        self.node.destroy_node()
+        self.rclpy.try_shutdown()
+
+
+def test_fake_sender_to_human_state_recovers_the_trajectory(graph):  # noqa: F811
+    from exo_estimation.ingest import fake_mvn
+    from exo_estimation.model.human_model import HumanModel
+    from exo_estimation.nodes.convert import human_state_from_msg, imu_frame_from_msg, stamp_from_msg
+
+    port = _free_udp_port()
+    ingest = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", f"port:={port}",
+                          "-p", f"mvn_rate_hz:={RATE}"], name="xsens_ingest")
+    state = graph.start([executable("exo_estimation", "human_state"), "--ros-args", "-p", f"urdf_path:={URDF}",
+                         "-p", f"rate_hz:={RATE}"], name="human_state")
+    ingest.wait_for_line(r"listening on UDP 127\.0\.0\.1", timeout=20)
+    state.wait_for_line(r"filter delay", timeout=20)
+    col = _Collector()
+    try:
+        assert col.wait_matched(), "the nodes' topics never matched"
+        sender = graph.start([executable("exo_estimation", "fake_mvn_sender"), "--port", str(port), "--rate", str(RATE),
+                              "--duration", str(DURATION), "--urdf", URDF, "--max-items", "10",
+                              "--first-sample", str(FIRST)], name="sender")
+        assert sender.wait(timeout=30) == 0, sender.tail()
+        n_sent = int(round(RATE * DURATION))
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and (len(col.state) < n_sent or len(col.imu) < n_sent):
+            time.sleep(0.1)
+    finally:
+        col.close()
+    assert ingest.stop() == 0 and state.stop() == 0
+    summary = ingest.wait_for_line(r"(\d+) frames, (\d+) published, (\d+) parse errors, (\d+) gaps")
+    assert int(summary.group(1)) == n_sent and int(summary.group(3)) == 0 and int(summary.group(4)) == 0
+
+    # the truth: the sender's motion from the model's forward kinematics
+    model = HumanModel.from_urdf(URDF)
+    motion = list(fake_mvn.builtin_motion(model, RATE, DURATION))
+    truth = {(FIRST + k) & 0xFFFFFFFF: (q, fake_mvn.frame_from_model(model, q, v, a))
+             for k, (_, q, v, a) in enumerate(motion)}
+
+    assert len(col.imu) == n_sent, f"{len(col.imu)} IMU frames of {n_sent}"
+    counters = [m.sample_counter for m in col.imu]
+    assert counters[0] == FIRST and counters[-1] == (FIRST + n_sent - 1) & 0xFFFFFFFF  # wrapped
+    acc_err = []
+    by_stamp = {}
+    for m in col.imu:
+        _, data = imu_frame_from_msg(m)
+        acc_err.append(np.abs(data.proper_acceleration - truth[m.sample_counter][1].tracker_acceleration).max())
+        by_stamp[round(stamp_from_msg(m.header.stamp), 6)] = m.sample_counter
+    assert max(acc_err) < 1e-6, f"IMU proper acceleration error {max(acc_err):.3g} m/s^2"
+
+    assert len(col.state) >= 0.98 * n_sent, f"{len(col.state)} states of {n_sent}"
+    errs = []
+    for m in col.state:
+        s = human_state_from_msg(m)
+        q = truth[by_stamp[round(s["t"], 6)]][0]
+        assert s["joint_names"] == model.joint_names
+        errs.append(s["position"] - q[7:])
+    rms_deg = np.degrees(np.sqrt(np.mean(np.square(errs))))
+    print(f"\ningest graph: {len(col.state)}/{n_sent} states, joint RMS {rms_deg:.3g} deg, "
+          f"IMU proper acceleration max error {max(acc_err):.3g} m/s^2")
+    assert rms_deg < 0.5, f"joint angle RMS {rms_deg:.4f} deg"
+    assert len(col.js) == len(col.state) and list(col.js[-1].name) == list(model.joint_names)
+
+
+def test_port_in_use_and_bad_bind_address_exit_nonzero(graph):  # noqa: F811
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as busy:
+        busy.bind(("127.0.0.1", 0))
+        port = busy.getsockname()[1]
+        p = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", f"port:={port}"])
+        assert p.wait(timeout=20) == 2
+        assert f"cannot bind UDP 127.0.0.1:{port}" in p.output
+    p = graph.start([executable("exo_estimation", "insole_ingest"), "--ros-args", "-p", "bind_address:=203.0.113.7"])
+    assert p.wait(timeout=20) == 2
+    assert "cannot bind UDP 203.0.113.7:9764" in p.output
+
+
+def test_insole_ingest_combines_the_udp_shoe_stream(graph):  # noqa: F811
+    import rclpy
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    from exo_estimation.ingest.shoe_stream import FakeShoeSender, standing_wrenches
+
+    port = _free_udp_port()
+    p = graph.start([executable("exo_estimation", "insole_ingest"), "--ros-args", "-p", f"port:={port}"])
+    p.wait_for_line("listening on UDP", timeout=20)
+    rclpy.init()
+    node = rclpy.create_node("test_insole")
+    got = []
+    node.create_subscription(WrenchStamped, "shoes/left", got.append, QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+    try:
+        deadline = time.monotonic() + 20
+        while node.count_publishers("shoes/left") < 1 and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        time.sleep(1.0)
+        sender = FakeShoeSender(port=port)
+        for k in range(200):
+            sender.send(k, k / 1000.0, standing_wrenches(k / 1000.0))
+            time.sleep(0.001)
+        sender.close()
+        deadline = time.monotonic() + 10
+        while len(got) < 200 and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    assert len(got) == 200 and got[0].header.frame_id == "LeftFoot"
+    for k, m in enumerate(got):
+        w = np.array([m.wrench.force.x, m.wrench.force.y, m.wrench.force.z,
+                      m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z])
+        assert np.allclose(w, standing_wrenches(k / 1000.0)["LeftFoot"], atol=1e-5)
+    assert p.stop() == 0
