@@ -1,0 +1,161 @@
+"""bag_recorder: record topics to a rosbag2 MCAP bag (issue 7; the core is ``bag.writer``).
+
+Parameters
+----------
+bag_path (str)            bag directory to create; refused if it exists. Default
+                          ``bags/exo_<YYYYmmdd_HHMMSS>``.
+topics (str[])            topics to record; empty = every topic whose type is exo_msgs/* or one
+                          of ``STANDARD_TYPES``, discovered every ``discovery_period`` s.
+exclude_topics (str[])    topics never recorded (besides /rosout, /parameter_events).
+discovery_period (s)      how often the graph is scanned for (new) topics/publishers.
+queue_depth (int)         minimum subscription depth (bursts are queued, not dropped).
+subject, session, profile, git_revision (str)
+                          session metadata in the bag's custom_data (git revision: ``git
+                          rev-parse HEAD`` of the working directory when empty).
+split_size_mb (MB), split_duration_s (s)
+                          start a new storage file after this size / duration (0 = never).
+chunk_size_kb (KiB), compression (none|lz4|zstd), flush_period_s (s)
+                          MCAP chunking; the open chunk is flushed every flush_period_s, which
+                          bounds what a SIGKILL can lose.
+
+QoS: per topic, matched to the publishers (reliable only if all are, transient local only if
+all are, depth >= queue_depth); the publishers' offered profiles are stored in the bag.
+SIGINT / SIGTERM: the bag is closed (summary, footer, metadata.yaml) and the node exits 0.
+Messages are taken raw (CDR bytes, no deserialization) and stamped with the reception time
+of the middleware (``received_timestamp``, ns).
+"""
+from __future__ import annotations
+
+import datetime
+import signal
+import subprocess
+import sys
+
+import rclpy
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+from exo_sim_bridge.bag.writer import BagWriter, normalize_topic
+from exo_sim_bridge.errors import BagError
+from exo_sim_bridge.nodes.bag_convert import matched_qos, message_class, qos_to_dict
+
+STANDARD_TYPES = {
+    "sensor_msgs/msg/Imu", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped",
+    "diagnostic_msgs/msg/DiagnosticArray", "visualization_msgs/msg/MarkerArray",
+    "rosgraph_msgs/msg/Clock", "geometry_msgs/msg/PoseStamped", "std_msgs/msg/String",
+}
+ALWAYS_EXCLUDED = {"/rosout", "/parameter_events"}
+
+
+def git_revision() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5)
+        return out.stdout.strip() if out.returncode == 0 else "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+class BagRecorder(Node):
+    """Record topics into a rosbag2 MCAP bag with session metadata."""
+
+    def __init__(self):
+        super().__init__("bag_recorder")
+        stamp = datetime.datetime.now().strftime("%Y%m%d_%H%M%S")
+        p = self.declare_parameter
+        self.bag_path = p("bag_path", f"bags/exo_{stamp}").value
+        self.requested = [normalize_topic(t) for t in p("topics", [""]).value if t]
+        self.excluded = {normalize_topic(t) for t in p("exclude_topics", [""]).value if t} | ALWAYS_EXCLUDED
+        self.queue_depth = int(p("queue_depth", 1000).value)
+        meta = {
+            "subject": p("subject", "").value, "session": p("session", "").value,
+            "profile": p("profile", "").value, "git_revision": p("git_revision", "").value or git_revision(),
+            "recorder": "exo_sim_bridge/bag_recorder",
+        }
+        self.writer = BagWriter(
+            self.bag_path, custom_data=meta,
+            split_size=int(float(p("split_size_mb", 0.0).value) * 1e6),
+            split_duration=float(p("split_duration_s", 0.0).value),
+            chunk_size=int(p("chunk_size_kb", 768).value) * 1024,
+            compression=p("compression", "none").value,
+            flush_period=float(p("flush_period_s", 1.0).value),
+        )
+        self.subs: dict[str, object] = {}
+        self.received: dict[str, int] = {}
+        self.get_logger().info(f"recording to {self.bag_path} ({'all exo topics' if not self.requested else self.requested})")
+        self._discover()
+        self.create_timer(float(p("discovery_period", 1.0).value), self._discover)
+
+    def _wanted(self, topic: str, types: list[str]) -> str | None:
+        if topic in self.excluded or topic in self.subs:
+            return None
+        if self.requested:
+            return types[0] if topic in self.requested and types else None
+        for t in types:
+            if t.startswith("exo_msgs/") or t in STANDARD_TYPES:
+                return t
+        return None
+
+    def _discover(self) -> None:
+        for topic, types in self.get_topic_names_and_types():
+            msgtype = self._wanted(topic, types)
+            if msgtype is None:
+                continue
+            pubs = self.get_publishers_info_by_topic(topic)
+            if not pubs:
+                continue
+            offered = [i.qos_profile for i in pubs]
+            try:
+                cls = message_class(msgtype)
+                self.writer.add_topic(topic, msgtype, qos_profiles=[qos_to_dict(q) for q in offered])
+            except (ImportError, BagError) as exc:
+                self.get_logger().error(f"cannot record {topic} ({msgtype}): {exc}")
+                self.excluded.add(topic)
+                continue
+            qos = matched_qos(offered, self.queue_depth)
+            self.received[topic] = 0
+            self.subs[topic] = self.create_subscription(
+                cls, topic, lambda data, info, t=topic: self._on_message(t, data, info), qos, raw=True)
+            self.get_logger().info(f"recording {topic} [{msgtype}] {qos.reliability.name.lower()} depth {qos.depth}")
+
+    def _on_message(self, topic: str, data: bytes, info) -> None:
+        stamp = info.get("received_timestamp") if isinstance(info, dict) else None
+        if not stamp:
+            stamp = self.get_clock().now().nanoseconds
+        self.writer.write(topic, stamp, data)
+        self.received[topic] += 1
+
+    def close(self) -> None:
+        self.writer.close()
+        self.get_logger().info(f"bag {self.bag_path} closed: {self.writer.message_count} messages "
+                               f"{dict(sorted(self.received.items()))}")
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = {"flag": False}
+
+    def _stop(signum, frame):
+        stop["flag"] = True
+
+    signal.signal(signal.SIGINT, _stop)
+    signal.signal(signal.SIGTERM, _stop)
+    try:
+        node = BagRecorder()
+    except BagError as exc:
+        print(f"bag_recorder: {exc}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 1
+    executor = rclpy.executors.SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        while not stop["flag"] and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    finally:
+        node.close()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
