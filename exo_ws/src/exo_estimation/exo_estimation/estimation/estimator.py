@@ -215,13 +215,19 @@ class Estimator:
         if session == "WE":
             if len(frame.exo_links) == 0:
                 degraded.append("exo")
-            F, pts = x["exo_forces"], x["exo_points"]
+            F = x["exo_forces"]
             for k, link in enumerate(frame.exo_links):
                 b = self.body_of(link, "exo_links")
-                f = F[k]
-                if frame.exo_force_frame == "world":
-                    f = self.link_rotation(link).T @ f
-                w = np.concatenate([f, np.cross(pts[k], f)])
+                if "exo_wrenches" in x:
+                    w = x["exo_wrenches"][k]
+                    if frame.exo_force_frame == "world":
+                        Rl = self.link_rotation(link)
+                        w = np.concatenate([Rl.T @ w[:3], Rl.T @ w[3:]])
+                else:
+                    f = F[k]
+                    if frame.exo_force_frame == "world":
+                        f = self.link_rotation(link).T @ f
+                    w = np.concatenate([f, np.cross(x["exo_points"][k], f)])
                 self._add(Y, V, measured, b, self._to_body(link, w), P.exo_cov6())
                 exo_meas.append((b, link))
         for p in P.payloads:

@@ -6,7 +6,8 @@ order of `joint_names` (model order when None); `imu_acc` proper accelerations (
 sensor frame, `imu_links` naming the link (or IMU name) of each row; `contact_wrenches` (c,6)
 [N; N m] about the link origin in link axes (`contact_wrench_frame="link"`) or world axes
 (`"mixed"`); `exo_forces` (e,3) pure forces in N at `exo_points` (e,3, link frame, m), in link or
-world axes (`exo_force_frame`). Every bad value raises MeasurementError naming the field.
+world axes (`exo_force_frame`); alternatively `exo_wrenches` (e,6) about the link origins (as
+exo_msgs/PaexoForces.wrenches), which then replace `exo_forces`/`exo_points`. Every bad value raises MeasurementError naming the field.
 """
 from __future__ import annotations
 
@@ -37,6 +38,7 @@ class EstimatorFrame:
     exo_points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     exo_forces: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     exo_force_frame: str = "link"
+    exo_wrenches: np.ndarray | None = None
     t: float = 0.0
 
 
@@ -74,8 +76,12 @@ def validate(frame: EstimatorFrame, n_joints: int) -> dict:
     c = len(frame.contact_links)
     out["contact_wrenches"] = checked("contact_wrenches", frame.contact_wrenches, (c, 6))
     e = len(frame.exo_links)
-    out["exo_forces"] = checked("exo_forces", frame.exo_forces, (e, 3))
-    out["exo_points"] = checked("exo_points", frame.exo_points, (e, 3))
+    if frame.exo_wrenches is not None:
+        out["exo_wrenches"] = checked("exo_wrenches", frame.exo_wrenches, (e, 6))
+        out["exo_forces"] = None
+    else:
+        out["exo_forces"] = checked("exo_forces", frame.exo_forces, (e, 3))
+        out["exo_points"] = checked("exo_points", frame.exo_points, (e, 3))
     if frame.contact_wrench_frame not in ("link", "mixed"):
         raise MeasurementError("contact_wrench_frame", f"must be 'link' or 'mixed', got {frame.contact_wrench_frame!r}")
     if frame.exo_force_frame not in ("link", "world"):

@@ -198,3 +198,83 @@ def wrench_stamped_to_msg(wrench, frame_id: str, t: float) -> WrenchStamped:
     m.wrench.force = _v3(wrench[:3])
     m.wrench.torque = _v3(wrench[3:6])
     return m
+
+
+# ------------------------------------------------------------------ torque estimator (estimation helper)
+def link_wrench_arrays_from_msg(msg: LinkWrenches) -> tuple[tuple[str, ...], np.ndarray, tuple[str, ...]]:
+    """exo_msgs/LinkWrenches -> (link names, wrenches (k,6) [f; tau], frames ("link"/"world"))."""
+    names = tuple(w.link_name for w in msg.wrenches)
+    W = np.array([np.r_[_a3(w.wrench.force), _a3(w.wrench.torque)] for w in msg.wrenches]).reshape(-1, 6)
+    frames = tuple(w.frame or "link" for w in msg.wrenches)
+    return names, W, frames
+
+
+def estimator_frame_from_msgs(state: HumanState, imu: ImuFrame | None, shoes: LinkWrenches | None,
+                              exo_wrenches: list | None):
+    """Synchronized messages -> `estimation.frame.EstimatorFrame` (a missing group: None).
+
+    `exo_wrenches`: the `wrenches` of exo_msgs/PaexoForces (LinkWrench list, about the link origins).
+    Link-wrench frames: "link" or "world" (world axes about the link origin = the case format's
+    "mixed"); one frame per message is required (mixed lists raise MeasurementError).
+    """
+    from exo_estimation.errors import MeasurementError
+    from exo_estimation.estimation.frame import EstimatorFrame
+
+    s = human_state_from_msg(state)
+    kw = {}
+    if imu is not None:
+        kw["imu_links"] = tuple(imu.link_names) if len(imu.link_names) == len(imu.imus) else tuple(imu.sensor_names)
+        kw["imu_acc"] = np.array([_a3(m.linear_acceleration) for m in imu.imus]).reshape(-1, 3)
+        if len(kw["imu_links"]) != len(kw["imu_acc"]):
+            raise MeasurementError("imu_frame.link_names", f"{len(kw['imu_links'])} names for {len(kw['imu_acc'])} IMUs")
+    if shoes is not None:
+        names, W, frames = link_wrench_arrays_from_msg(shoes)
+        if len(set(frames)) > 1:
+            raise MeasurementError("shoes.wrenches.frame", f"mixed frames {sorted(set(frames))}")
+        kw.update(contact_links=names, contact_wrenches=W,
+                  contact_wrench_frame="mixed" if frames and frames[0] == "world" else "link")
+    if exo_wrenches:
+        names = tuple(w.link_name for w in exo_wrenches)
+        W = np.array([np.r_[_a3(w.wrench.force), _a3(w.wrench.torque)] for w in exo_wrenches]).reshape(-1, 6)
+        frames = {w.frame or "link" for w in exo_wrenches}
+        if len(frames) > 1:
+            raise MeasurementError("paexo.wrenches.frame", f"mixed frames {sorted(frames)}")
+        kw.update(exo_links=names, exo_wrenches=W, exo_force_frame=frames.pop())
+    return EstimatorFrame(base_pos=s["base_position"], base_quat_xyzw=s["base_orientation_xyzw"],
+                          base_twist=s["base_twist"], base_acc=s["base_acceleration"], s=s["position"],
+                          ds=s["velocity"], dds=s["acceleration"], joint_names=s["joint_names"], t=s["t"], **kw)
+
+
+def joint_torques_to_msg(est, t: float):
+    """`estimation.estimator.TorqueEstimate` -> exo_msgs/JointTorques."""
+    from exo_msgs.msg import JointTorques
+
+    msg = JointTorques()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.joint_names = list(est.joint_names)
+    msg.torque = [float(x) for x in est.tau]
+    msg.variance = [float(x) for x in (est.tau_var if est.tau_var is not None else np.zeros(len(est.tau)))]
+    msg.body_area = list(est.body_area)
+    msg.mode, msg.session = est.mode, est.session
+    return msg
+
+
+def joint_torque_state_to_msg(est, position, velocity, t: float) -> JointState:
+    """TorqueEstimate -> sensor_msgs/JointState (effort = torque, N m; position/velocity echoed)."""
+    msg = joint_state_to_msg(est.joint_names, position, velocity, t)
+    msg.effort = [float(x) for x in est.tau]
+    return msg
+
+
+def effort_to_msg(est, t: float):
+    """TorqueEstimate -> exo_msgs/EffortSummary (eq. 18-19 norms, eq. 17 relative errors)."""
+    from exo_msgs.msg import EffortSummary
+
+    msg = EffortSummary()
+    msg.header.stamp = stamp_to_msg(t)
+    msg.whole_body = float(est.effort_whole_body)
+    msg.area_names = list(est.effort_area)
+    msg.area_effort = [float(v) for v in est.effort_area.values()]
+    msg.group_names = list(est.relative_error)
+    msg.relative_error = [float(v) for v in est.relative_error.values()]
+    return msg
