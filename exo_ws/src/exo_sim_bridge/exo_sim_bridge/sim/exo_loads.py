@@ -18,7 +18,8 @@ ExoSource = Callable[[float, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
 def paexo_source(subject, support_level: float = 1.0, config=None) -> ExoSource:
-    """PAEXO forces as an exo source (``config``: an ``exo_control.paexo.forces.PaexoConfig``)."""
+    """PAEXO forces as an exo source (``subject``: a SimSubject or a HumanModel; ``config``: an
+    ``exo_control.paexo.forces.PaexoConfig``)."""
     from exo_control.paexo.forces import PaexoConfig, paexo_forces
     from exo_control.paexo.kinematics import paexo_link_placements, shoulder_angles
 
@@ -26,7 +27,7 @@ def paexo_source(subject, support_level: float = 1.0, config=None) -> ExoSource:
         if not np.isfinite(support_level) or support_level < 0:
             raise SimParameterError("support_level", f"must be >= 0, got {support_level}")
         config = PaexoConfig(support_level=float(support_level))
-    model = subject.human.model
+    model = getattr(subject, "human", subject).model
     data = model.createData()
 
     def source(t: float, q: np.ndarray):

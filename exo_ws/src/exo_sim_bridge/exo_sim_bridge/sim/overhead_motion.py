@@ -25,6 +25,7 @@ current reference state).
 """
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass, field
 from typing import Sequence
 
@@ -94,17 +95,15 @@ class BuiltinSequence:
             t += reach_duration + dwell
             pos = geometry.target
         self.duration = t
+        self._starts = [s[0] for s in self.segments]
 
     def reference(self, t: float):
         """(x, xd, xdd, trial, phase) of the tool tip at time t."""
-        cur = None
-        for t0, seg, i, ph in self.segments:
-            if t >= t0:
-                cur = (seg, i, ph)
-        if cur is None:
+        k = bisect.bisect_right(self._starts, t) - 1
+        if k < 0:
             z = np.zeros(3)
             return self.start.copy(), z, z.copy(), 0, "pause"
-        seg, i, ph = cur
+        _, seg, i, ph = self.segments[k]
         x, xd, xdd = seg(t)
         if t >= seg.end_time:
             ph = "dwell" if ph == "reach" else "pause"

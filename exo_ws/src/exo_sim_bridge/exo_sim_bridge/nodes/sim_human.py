@@ -1,0 +1,244 @@
+"""sim_human: the simulated subject of the overhead task with a MuJoCo ground truth (issue 5).
+
+Core: ``exo_sim_bridge.sim.streamer.SimStreamer`` (prescribed motion, MuJoCo truth, noise).
+Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple) either
+- ``output: udp``: MVN datagrams (MXTP, ``exo_estimation.ingest.mvn_stream``) to
+  ``mvn_host:mvn_port`` for ``xsens_ingest`` and the ftShoes line protocol
+  (``exo_estimation.ingest.shoe_stream``) to ``shoe_host:shoe_port`` for ``insole_ingest``; or
+- ``output: direct``: ``xsens/imu_frame`` (exo_msgs/ImuFrame), ``xsens/segments``
+  (exo_msgs/SegmentKinematics) and ``shoes/wrenches`` (exo_msgs/LinkWrenches, feet, link frame).
+Always publishes the truth: ``sim/truth/joint_torques`` (exo_msgs/JointTorques, mode "truth")
+and ``sim/truth/wrenches`` (exo_msgs/LinkWrenches, source "ground_truth": feet, hands, exo;
+link frame, about the link origin), and ``/diagnostics`` every second.
+Follows ``game/target`` (exo_msgs/GameTarget, game "overhead") once one arrives, else loops the
+built-in sequence. The clock is the node's own: sample k is stamped ``t0 + k / rate``; slow
+consumers do not slow it (publishing never blocks); if the simulation itself falls behind the
+wall clock, the late samples are counted in the diagnostics.
+Parameters are validated at start-up: a bad one stops the node with a message naming it.
+"""
+from __future__ import annotations
+
+import socket
+import sys
+import time
+
+import numpy as np
+import rclpy
+import rclpy.exceptions
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from exo_msgs.msg import GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from exo_sim_bridge.errors import SimError, SimParameterError, TargetOutOfReach
+from exo_sim_bridge.sim.noise import NoiseParams
+from exo_sim_bridge.sim.session import SessionConfig
+from exo_sim_bridge.sim.subject import EXO_LINKS
+from exo_sim_bridge.sim.truth import FEET, HAND_LINKS
+
+OUTPUTS = ("direct", "udp")
+
+
+class SimHuman(Node):
+    def __init__(self):
+        super().__init__("sim_human")
+        d = self.declare_parameter
+        d("urdf", "")
+        d("output", "direct")
+        d("rate", 60.0)
+        d("shoe_rate", 60.0)
+        d("seed", 0)
+        d("n_trials", 24)
+        d("duration", 0.0)  # s, 0 = run until stopped
+        d("tool_mass", 0.66)
+        d("tool_length", 0.20)
+        d("left_hand_force", [0.0, 0.0, 15.0])
+        d("posture_variation", 0.05)
+        d("sway_amplitude", 0.01)
+        d("reach_duration", 0.8)
+        d("noise", True)
+        d("paexo", False)
+        d("paexo_support_level", 1.0)
+        d("mvn_host", "127.0.0.1")
+        d("mvn_port", 9763)
+        d("shoe_host", "127.0.0.1")
+        d("shoe_port", 9764)
+        d("imu_topic", "xsens/imu_frame")
+        d("segments_topic", "xsens/segments")
+        d("shoes_topic", "shoes/wrenches")
+        d("target_topic", "game/target")
+        d("truth_torques_topic", "sim/truth/joint_torques")
+        d("truth_wrenches_topic", "sim/truth/wrenches")
+        p = lambda name: self.get_parameter(name).value  # noqa: E731
+        self.output = str(p("output"))
+        if self.output not in OUTPUTS:
+            raise SimParameterError("output", f"must be one of {OUTPUTS}, got '{self.output}'")
+        self.duration = float(p("duration"))
+        if not np.isfinite(self.duration) or self.duration < 0:
+            raise SimParameterError("duration", f"must be >= 0 s, got {self.duration}")
+        exo = None
+        if p("paexo"):
+            from exo_estimation.model import HumanModel
+            from exo_sim_bridge.sim.exo_loads import paexo_source
+            from exo_sim_bridge.sim.subject import DEFAULT_URDF
+            exo = paexo_source(HumanModel.from_urdf(p("urdf") or DEFAULT_URDF),
+                               support_level=float(p("paexo_support_level")))
+        config = SessionConfig(
+            urdf=p("urdf") or None, n_trials=int(p("n_trials")), rate=float(p("rate")),
+            shoe_rate=float(p("shoe_rate")), seed=int(p("seed")), tool_mass=float(p("tool_mass")),
+            tool_length=float(p("tool_length")), left_hand_force=tuple(float(x) for x in p("left_hand_force")),
+            posture_variation=float(p("posture_variation")), sway_amplitude=float(p("sway_amplitude")),
+            reach_duration=float(p("reach_duration")), noise=NoiseParams() if p("noise") else None, exo=exo)
+        from exo_sim_bridge.sim.streamer import SimStreamer
+        self.sim = SimStreamer(config)  # validates every parameter (SimParameterError names it)
+        self.rate = config.rate
+        self.session = "WE" if exo is not None else "NE"
+        s = self.sim.subject
+        self.body_area = [s.human.body_area[j] for j in s.joint_names]
+        if self.output == "udp":
+            from exo_estimation.ingest.fake_mvn import FakeMvnSender
+            self.mvn = FakeMvnSender(str(p("mvn_host")), int(p("mvn_port")), rate_hz=self.rate)
+            self.shoe_sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            self.shoe_addr = (str(p("shoe_host")), int(p("shoe_port")))
+        else:
+            self.pub_imu = self.create_publisher(ImuFrame, p("imu_topic"), 10)
+            self.pub_seg = self.create_publisher(SegmentKinematics, p("segments_topic"), 10)
+            self.pub_shoes = self.create_publisher(LinkWrenches, p("shoes_topic"), 10)
+        self.pub_tau = self.create_publisher(JointTorques, p("truth_torques_topic"), 10)
+        self.pub_wr = self.create_publisher(LinkWrenches, p("truth_wrenches_topic"), 10)
+        self.diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        # game_targets publishes its target latched (reliable, transient local)
+        qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.create_subscription(GameTarget, p("target_topic"), self.on_target, qos)
+        self.sent, self.late, self.rejected, self.targets = 0, 0, 0, 0
+        self.last_target_id = None
+        self.t0_wall = time.monotonic()
+        self.t0_ros = self.get_clock().now().nanoseconds * 1e-9
+        self.done = False
+        self.create_timer(1.0 / self.rate, self.tick)
+        self.create_timer(1.0, self.publish_diagnostics)
+        self.get_logger().info(f"sim_human: {self.output} output at {self.rate:g} Hz (shoes {config.shoe_rate:g} Hz), "
+                               f"session {self.session}, screen at {self.sim.geometry.screen_height:.3f} m")
+
+    # ----------------------------------------------------------------- inputs
+    def on_target(self, msg: GameTarget) -> None:
+        if msg.game not in ("", "overhead") or msg.target_id == self.last_target_id:
+            return
+        self.last_target_id = msg.target_id
+        point = np.array([msg.position.x, msg.position.y, msg.position.z])
+        try:
+            self.sim.follow_target(point)
+            self.targets += 1
+        except TargetOutOfReach as exc:
+            self.rejected += 1
+            self.get_logger().warning(f"target {msg.target_id} ignored: {exc}")
+
+    # ----------------------------------------------------------------- output
+    def tick(self) -> None:
+        if self.done:
+            return
+        k = self.sent
+        if self.duration and k / self.rate > self.duration:
+            self.done = True
+            self.get_logger().info(f"sim_human: duration {self.duration:g} s reached ({k} samples)")
+            return
+        due = int((time.monotonic() - self.t0_wall) * self.rate)
+        if due - k > 2:
+            self.late += 1
+        try:
+            sample = self.sim.next_sample()
+        except SimError as exc:
+            self.get_logger().error(f"simulation step failed: {exc}")
+            self.done = True
+            return
+        stamp = self.t0_ros + sample.frame.t
+        if self.output == "udp":
+            self._send_udp(sample, stamp)
+        else:
+            self._publish_direct(sample, stamp)
+        self._publish_truth(sample, stamp)
+        self.sent += 1
+
+    def _send_udp(self, sample, stamp: float) -> None:
+        from exo_estimation.ingest.shoe_stream import ShoeReading, format_line
+        from exo_sim_bridge.sim.streamer import mvn_frame
+        self.mvn.send(mvn_frame(sample, self.sim.subject))
+        sensors = self.sim.subject.shoe_sensors
+        decim = len(sample.shoe_t)
+        for j, (t, readings) in enumerate(zip(sample.shoe_t, sample.shoe_readings)):
+            seq = sample.index * decim + j
+            lines = "".join(format_line(ShoeReading(seq, float(t), s.foot, s.name.split("_")[-1], w))
+                            for s, w in zip(sensors, readings))
+            self.shoe_sock.sendto(lines.encode("ascii"), self.shoe_addr)
+
+    def _publish_direct(self, sample, stamp: float) -> None:
+        from exo_estimation.ingest.imu_from_mvn import ImuFrameData
+        from exo_estimation.nodes.convert import imu_frame_to_msg, link_wrenches_to_msg, segment_kinematics_to_msg
+        from exo_sim_bridge.sim.streamer import mvn_frame
+        s = self.sim.subject
+        data = ImuFrameData(sample.index, s.imu_names, s.imu_links, sample.imu_quat_xyzw,
+                            sample.imu_gyro, sample.imu_acc)
+        self.pub_imu.publish(imu_frame_to_msg(data, stamp))
+        self.pub_seg.publish(segment_kinematics_to_msg(mvn_frame(sample, s), stamp))
+        feet = sample.foot_wrenches_measured(s.shoe_sensors)
+        self.pub_shoes.publish(link_wrenches_to_msg({f: feet[k] for k, f in enumerate(FEET)}, "shoes", stamp))
+
+    def _publish_truth(self, sample, stamp: float) -> None:
+        from exo_estimation.nodes.convert import link_wrenches_to_msg, stamp_to_msg
+        tr = sample.truth
+        msg = JointTorques()
+        msg.header.stamp = stamp_to_msg(stamp)
+        msg.joint_names = list(self.sim.subject.joint_names)
+        msg.torque = [float(x) for x in tr.tau]
+        msg.variance = [0.0] * len(msg.torque)
+        msg.body_area = self.body_area
+        msg.mode = "truth"
+        msg.session = self.session
+        self.pub_tau.publish(msg)
+        wr = {f: tr.foot_wrenches[k] for k, f in enumerate(FEET)}
+        wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
+        if self.session == "WE":
+            pts = self.sim.config.exo(sample.frame.t, sample.frame.q)[1]
+            wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k])]
+                       for k, e in enumerate(EXO_LINKS)})
+        self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
+
+    def publish_diagnostics(self) -> None:
+        st = DiagnosticStatus(name="sim_human", hardware_id="sim_human")
+        st.level = DiagnosticStatus.WARN if self.late or self.rejected else DiagnosticStatus.OK
+        st.message = "done" if self.done else ("running, late samples" if self.late else "running")
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
+            ("samples", self.sent), ("late_samples", self.late), ("sim_time_s", f"{self.sim.t:.3f}"),
+            ("targets_followed", self.targets), ("targets_rejected", self.rejected),
+            ("output", self.output), ("session", self.session))]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.diag.publish(arr)
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = SimHuman()
+    except (SimParameterError, rclpy.exceptions.InvalidParameterTypeException) as exc:
+        print(f"sim_human: bad parameter: {exc}", file=sys.stderr)
+        rclpy.shutdown()
+        return 2
+    except SimError as exc:
+        print(f"sim_human: cannot start: {exc}", file=sys.stderr)
+        rclpy.shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,64 @@
+"""Cross-process test of the sim_human node: streams at its rate, truth and readings as the core."""
+import os
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.graph
+
+
+def _executable(name):
+    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+
+    return str(find_executable("exo_sim_bridge", name, search_prefixes()))
+
+
+def test_sim_human_streams_direct_topics_and_truth():
+    import rclpy
+    from exo_msgs.msg import ImuFrame, JointTorques, LinkWrenches
+
+    from exo_sim_bridge.sim.session import SessionConfig
+    from exo_sim_bridge.sim.streamer import SimStreamer
+
+    proc = subprocess.Popen([_executable("sim_human"), "--ros-args", "-p", "seed:=4", "-p", "duration:=4.0"],
+                            env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rclpy.init()
+    node = rclpy.create_node("test_sim_human")
+    imus, taus, wrenches, arrivals = [], [], [], []
+    try:
+        node.create_subscription(ImuFrame, "xsens/imu_frame", lambda m: (imus.append(m), arrivals.append(time.monotonic())), 100)
+        node.create_subscription(JointTorques, "sim/truth/joint_torques", taus.append, 100)
+        node.create_subscription(LinkWrenches, "sim/truth/wrenches", wrenches.append, 100)
+        end = time.monotonic() + 15.0
+        while time.monotonic() < end and (len(imus) < 120 or proc.poll() is None):
+            rclpy.spin_once(node, timeout_sec=0.05)
+            if proc.poll() is not None and len(imus) >= 120:
+                break
+    finally:
+        node.destroy_node()
+        rclpy.shutdown()
+        if proc.poll() is None:
+            proc.terminate()
+        out = proc.communicate(timeout=10)[0]
+    assert len(imus) >= 120, out
+    span = arrivals[-1] - arrivals[0]
+    rate = (len(arrivals) - 1) / span
+    print(f"sim_human direct: {len(imus)} IMU frames, {rate:.1f} Hz, {len(taus)} truth torque messages")
+    assert 50.0 < rate < 70.0
+    assert len(taus[0].joint_names) == 48 and taus[0].mode == "truth"
+    assert {w.link_name for w in wrenches[0].wrenches} >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
+    # the readings of sample k are those of the core with the same seed (noise included)
+    core = SimStreamer(SessionConfig(seed=4, n_trials=24))
+    msg = imus[5]
+    samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
+    got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
+    np.testing.assert_array_equal(got, samples[-1].imu_acc)
+
+
+def test_sim_human_bad_parameter_names_it():
+    res = subprocess.run([_executable("sim_human"), "--ros-args", "-p", "tool_mass:=-1.0"],
+                         env=os.environ.copy(), capture_output=True, text=True, timeout=30)
+    assert res.returncode == 2
+    assert "tool_mass" in res.stderr
