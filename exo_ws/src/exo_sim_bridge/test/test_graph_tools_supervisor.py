@@ -17,14 +17,30 @@ def plan(name, code, **kw):
     return ProcessPlan(name=name, argv=(sys.executable, "-c", code), env=dict(os.environ), extra_env={}, **kw)
 
 
-def run(plans, **kw):
+def run(plans, stop_on=(), **kw):
+    """Run `plans`; stop (SIGINT) once each (name, text, n) of `stop_on` was seen in n output lines.
+
+    Stopping on output rather than after a fixed time keeps the tests free of start-up races
+    (a Python process interrupted while still importing exits with code 1) on a loaded machine.
+    """
     out = io.StringIO()
-    result = Supervisor(plans, out=out, stop_timeout=kw.pop("stop_timeout", 2.0)).run(**kw)
+    seen = {key: 0 for key in stop_on}
+
+    def on_line(name, line):
+        for key in seen:
+            if key[0] == name and key[1] in line:
+                seen[key] += 1
+        if seen and all(seen[key] >= key[2] for key in seen):
+            sup.request_stop(signal.SIGINT)
+
+    sup = Supervisor(plans, out=out, stop_timeout=kw.pop("stop_timeout", 2.0), on_line=on_line)
+    result = sup.run(**kw)
     return result, out.getvalue().splitlines()
 
 
 def test_lines_are_prefixed_and_a_duration_stop_is_clean():
-    result, lines = run([plan("alpha", SLEEPER), plan("beta", SLEEPER)], duration=0.5)
+    result, lines = run([plan("alpha", SLEEPER), plan("beta", SLEEPER)],
+                         stop_on=[("alpha", "up", 1), ("beta", "up", 1)], duration=30)
     assert result.exit_code == 0, lines
     assert "[alpha] up" in lines and "[beta] up" in lines
     # an uncaught KeyboardInterrupt ends Python with -SIGINT (or 130): a clean reaction to SIGINT
@@ -33,7 +49,7 @@ def test_lines_are_prefixed_and_a_duration_stop_is_clean():
 
 def test_required_crash_stops_all_and_names_the_node():
     t0 = time.monotonic()
-    crash = "import time, sys\ntime.sleep(0.3)\nprint('boom', flush=True)\nsys.exit(3)"
+    crash = "import time, sys\ntime.sleep(1.0)\nprint('boom', flush=True)\nsys.exit(3)"
     result, lines = run([plan("steady", SLEEPER), plan("crasher", crash)], duration=20)
     assert time.monotonic() - t0 < 5
     assert result.exit_code == 1
@@ -43,18 +59,19 @@ def test_required_crash_stops_all_and_names_the_node():
 
 
 def test_optional_node_may_finish_and_others_keep_running():
-    result, lines = run([plan("steady", SLEEPER), plan("player", "import time; time.sleep(0.3); print('done')", required=False)], duration=0.6)
+    result, lines = run([plan("steady", SLEEPER), plan("player", "print('done')", required=False)],
+                         stop_on=[("steady", "up", 1), ("exo launch", "'player' finished", 1)], duration=30)
     assert result.exit_code == 0, lines
-    assert "[exo launch] 'player' finished (exit code 0)" in lines
+    assert "[exo launch] 'player' finished (exit code 0)" in lines and result.return_codes["player"] == 0
 
 
 def test_required_node_ending_with_zero_is_a_failure():
-    result, _ = run([plan("steady", SLEEPER), plan("oneshot", "import time; time.sleep(0.3)")], duration=10)
+    result, _ = run([plan("steady", SLEEPER), plan("oneshot", "import time; time.sleep(1.0)")], duration=10)
     assert result.failures == ["required node 'oneshot' ended on its own (exit code 0)"]
 
 
 def test_node_ignoring_sigint_is_killed_after_the_timeout():
-    result, lines = run([plan("stubborn", STUBBORN)], duration=0.5, stop_timeout=0.5)
+    result, lines = run([plan("stubborn", STUBBORN)], stop_on=[("stubborn", "up", 1)], duration=30, stop_timeout=0.5)
     assert result.failures == ["node 'stubborn' did not stop within 0.5 s (killed)"]
     assert result.return_codes["stubborn"] == -signal.SIGKILL
     assert 0.5 <= result.stop_seconds < 1.5
@@ -62,15 +79,18 @@ def test_node_ignoring_sigint_is_killed_after_the_timeout():
 
 def test_respawn_restarts_a_node():
     result, lines = run([plan("steady", SLEEPER), plan("flaky", "print('hi')", required=False,
-                                                       respawn=True, respawn_delay=0.1)], duration=0.8)
-    assert result.exit_code == 0
-    assert lines.count("[flaky] hi") >= 2
+                                                       respawn=True, respawn_delay=0.1)],
+                        stop_on=[("steady", "up", 1), ("flaky", "hi", 3)], duration=30)
+    assert result.exit_code == 0, result.failures
+    assert lines.count("[flaky] hi") == 3
+    assert lines.count("[exo launch] 'flaky' ended (exit code 0); respawning in 0.1 s") >= 2
 
 
 def test_request_stop_from_another_thread_forwards_sigterm():
     out = io.StringIO()
-    sup = Supervisor([plan("steady", SLEEPER)], out=out, stop_timeout=2.0)
-    threading.Timer(0.4, sup.request_stop, args=(signal.SIGTERM,)).start()
+    up = threading.Event()
+    sup = Supervisor([plan("steady", SLEEPER)], out=out, stop_timeout=2.0, on_line=lambda *_: up.set())
+    threading.Thread(target=lambda: up.wait(20) and sup.request_stop(signal.SIGTERM)).start()
     result = sup.run(duration=20)
     assert result.exit_code == 0 and result.return_codes["steady"] == -signal.SIGTERM
     assert "[exo launch] stopping 1 node(s) with SIGTERM" in out.getvalue()

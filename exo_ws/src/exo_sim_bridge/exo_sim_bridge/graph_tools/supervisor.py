@@ -81,6 +81,8 @@ class Supervisor:
         on_line: LineCallback | None = None,
         label: str = "exo launch",
     ):
+        """`on_line(name, line)` is called for every output line (nodes' and the supervisor's
+        own, whose name is `label`), from reader threads: keep it short and thread-safe."""
         self._children = [_Child(p) for p in plans]
         self._stop_timeout = stop_timeout
         self._out = out if out is not None else sys.stdout
@@ -172,7 +174,7 @@ class Supervisor:
                 self._out.flush()
             except (BrokenPipeError, ValueError):
                 pass  # our stdout is gone (`exo launch ... | head`): keep draining the node's pipe
-        if self._on_line is not None and name != self._label:
+        if self._on_line is not None:
             self._on_line(name, line)
 
     def _reap(self, child: _Child) -> int | None:
