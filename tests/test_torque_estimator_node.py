@@ -1,0 +1,151 @@
+"""Cross-process test of torque_estimator: a published frame's torques equal the core's.
+
+One synchronized frame of a generated case (exact inverse dynamics: overhead motion, exo forces,
+tool payload, unmeasured left-hand support) is published as HumanState + ImuFrame + shoe
+LinkWrenches + PaexoForces; the node's JointTorques must equal `Estimator.estimate` on the same
+frame, and the truth within an RMSE of 1e-3 N m. A NaN frame is rejected with a diagnostic naming the field.
+"""
+import os
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+URDF = "/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf"
+PAYLOAD_POINT = (0.0, 0.0, -0.05)
+
+pytestmark = pytest.mark.graph
+
+
+def _executable(name):
+    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+
+    return str(find_executable("exo_estimation", name, search_prefixes()))
+
+
+def _messages(hm, case, f, sec):
+    import pinocchio as pin
+    from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches, PaexoForces
+    from sensor_msgs.msg import Imu
+
+    from exo_estimation.nodes import convert
+
+    stamp = convert.stamp_to_msg(sec)
+    st = HumanState()
+    st.header.stamp = stamp
+    st.base_link = "Pelvis"
+    p, q = case["base_pos"][f], case["base_quat_xyzw"][f]
+    st.base_pose.position.x, st.base_pose.position.y, st.base_pose.position.z = (float(x) for x in p)
+    o = st.base_pose.orientation
+    o.x, o.y, o.z, o.w = (float(x) for x in q)
+    tw, ac = case["base_twist"][f], case["base_acc"][f]
+    (st.base_twist.linear.x, st.base_twist.linear.y, st.base_twist.linear.z,
+     st.base_twist.angular.x, st.base_twist.angular.y, st.base_twist.angular.z) = (float(x) for x in tw)
+    (st.base_acceleration.linear.x, st.base_acceleration.linear.y, st.base_acceleration.linear.z,
+     st.base_acceleration.angular.x, st.base_acceleration.angular.y, st.base_acceleration.angular.z) = (float(x) for x in ac)
+    st.joint_names = list(case["joint_names"])
+    st.position = [float(x) for x in case["s"][f]]
+    st.velocity = [float(x) for x in case["ds"][f]]
+    st.acceleration = [float(x) for x in case["dds"][f]]
+    imu = ImuFrame()
+    imu.header.stamp = stamp
+    imu.sensor_names = list(case["imu_names"])
+    imu.link_names = list(case["imu_links"])
+    msgs = []
+    for k in range(len(imu.link_names)):
+        m = Imu()
+        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (float(x) for x in case["imu_acc"][f, k])
+        m.orientation.w = 1.0
+        msgs.append(m)
+    imu.imus = msgs
+    shoes = convert.link_wrenches_to_msg(dict(zip(case["contact_links"], case["contact_wrenches"][f])), "shoes", sec)
+    # PAEXO wrenches in world axes about the link origins: [F; (R p) x F]
+    m, d = hm.model, hm.create_data()
+    pin.framesForwardKinematics(m, d, hm.configuration(p, q, case["s"][f], case["joint_names"]))
+    exo = {}
+    for link, pt, F in zip(case["exo_links"], case["exo_points"], case["exo_forces"][f]):
+        R = d.oMf[hm.link_frame_id(link)].rotation
+        exo[link] = np.r_[F, np.cross(R @ pt, F)]
+    px = PaexoForces()
+    px.header.stamp = stamp
+    px.wrenches = convert.link_wrenches_to_msg(exo, "paexo", sec, frame="world").wrenches
+    return st, imu, shoes, px
+
+
+def test_torque_estimator_node_matches_core():
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from sensor_msgs.msg import JointState
+
+    from exo_estimation.estimation.case_generator import generate_case
+    from exo_estimation.estimation.case_io import case_frames
+    from exo_estimation.estimation.estimator import Estimator
+    from exo_estimation.estimation.params import EstimatorParams, Payload
+    from exo_estimation.model.human_model import HumanModel
+
+    hm = HumanModel.from_urdf(URDF)
+    case = generate_case(hm, 3, payload_point=PAYLOAD_POINT)
+    f = 2
+    core = Estimator(hm, EstimatorParams(payloads=(Payload("RightHand", 0.66, PAYLOAD_POINT),)))
+    expected = core.estimate(list(case_frames(case))[f])
+
+    proc = subprocess.Popen(
+        [_executable("torque_estimator"), "--ros-args", "-p", f"urdf_path:={URDF}", "-p", "mode:=sot",
+         "-p", "session:=WE", "-p", "payload_point:=[0.0, 0.0, -0.05]", "-p", "diagnostic_period_s:=0.0",
+         "-p", "stale_timeout_s:=5.0"],
+        env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rclpy.init()
+    node = rclpy.create_node("test_torque_estimator_node")
+    got, states, wrenches, efforts, diags = [], [], [], [], []
+    try:
+        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        node.create_subscription(JointTorques, "joint_torques", got.append, qos)
+        node.create_subscription(JointState, "joint_torques/joint_states", states.append, qos)
+        node.create_subscription(LinkWrenches, "estimator/wrenches", wrenches.append, qos)
+        node.create_subscription(EffortSummary, "effort", efforts.append, qos)
+        node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
+        pubs = [node.create_publisher(t, n, qos) for t, n in (
+            (HumanState, "human_state"), (ImuFrame, "xsens/imu_frame"), (LinkWrenches, "shoes/wrenches"),
+            (PaexoForces, "paexo/forces"))]
+        sec = 100
+        deadline = time.monotonic() + 25.0
+        while time.monotonic() < deadline and not (got and efforts and wrenches and states and any(
+                s.level == s.ERROR for d in diags for s in d.status)):
+            good = _messages(hm, case, f, float(sec))
+            bad = _messages(hm, case, f, float(sec) + 0.5)
+            bad[1].imus[3].linear_acceleration.y = float("nan")
+            for pub, m in zip(pubs[::-1], good[::-1]):  # sensors first, then the state
+                pub.publish(m)
+            for pub, m in zip(pubs[::-1], bad[::-1]):
+                pub.publish(m)
+            for _ in range(5):
+                rclpy.spin_once(node, timeout_sec=0.1)
+            sec += 1
+            assert proc.poll() is None, proc.stdout.read()
+        assert got, "no JointTorques received"
+        assert all(m.header.stamp.nanosec == 0 for m in got), "the NaN frame must not be published"
+        m = got[0]
+        assert list(m.joint_names) == list(hm.joint_names) and m.mode == "sot" and m.session == "WE"
+        np.testing.assert_allclose(m.torque, expected.tau, atol=1e-9)
+        np.testing.assert_allclose(m.variance, expected.tau_var, rtol=1e-9)
+        assert np.sqrt(np.mean((np.array(m.torque) - case["tau_true"][f]) ** 2)) < 1e-3
+        np.testing.assert_allclose(states[0].effort, expected.tau, atol=1e-9)
+        est_w = {w.link_name: [w.wrench.force.x, w.wrench.force.y, w.wrench.force.z] for w in wrenches[0].wrenches}
+        np.testing.assert_allclose(est_w["LeftHand"], expected.ext_wrenches[expected.ext_wrench_links.index("LeftHand")][:3],
+                                   atol=1e-9)
+        assert efforts[0].whole_body == pytest.approx(expected.effort_whole_body, rel=1e-12)
+        errors = [s for d in diags for s in d.status if s.level == s.ERROR]
+        assert "imu_acc" in errors[0].message
+        assert proc.poll() is None  # still running after the bad frame
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"
