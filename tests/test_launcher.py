@@ -58,7 +58,7 @@ def test_two_nodes_with_a_params_file_exchange_data_and_stop_on_sigint(graph, tm
 def test_crashing_node_makes_launch_fail_naming_it(graph, tmp_path):  # noqa: F811
     profile = write_profile(tmp_path, [
         {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "doomed_imu",
-         "parameters": [{"rate_hz": 20.0, "crash_after_s": 1.0}]},
+         "parameters": [{"rate_hz": 20.0, "crash_after_s": 2.0}]},
         {"package": "exo_sim_bridge", "executable": "rate_listener", "name": "survivor"},
     ])
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
@@ -76,7 +76,7 @@ def test_crashing_node_makes_launch_fail_naming_it(graph, tmp_path):  # noqa: F8
 def test_crashing_script_from_an_install_prefix(graph, tmp_path):  # noqa: F811
     exe = tmp_path / "prefix" / "lib" / "crashpkg" / "crasher"
     exe.parent.mkdir(parents=True)
-    exe.write_text("#!/bin/sh\necho \"crasher args: $*\"\nsleep 0.5\nexit 7\n")
+    exe.write_text("#!/bin/sh\necho \"crasher args: $*\"\nsleep 2\nexit 7\n")
     exe.chmod(0o755)
     profile = write_profile(tmp_path, [
         {"package": "exo_sim_bridge", "executable": "rate_listener", "name": "listener"},
