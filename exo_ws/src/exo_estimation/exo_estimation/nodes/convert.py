@@ -278,3 +278,178 @@ def effort_to_msg(est, t: float):
     msg.group_names = list(est.relative_error)
     msg.relative_error = [float(v) for v in est.relative_error.values()]
     return msg
+
+
+# ------------------------------------------------------------------ fast CDR decoding (ingest helper)
+# rclpy's Python message conversion costs ~1.7 ms for a SegmentKinematics and ~0.6 ms for an
+# ImuFrame; human_state subscribes with `raw=True` and decodes the serialized bytes directly.
+# Layout: XCDR1 (OMG CDR) little endian, 4-byte encapsulation header 00 01 00 00, primitives
+# aligned to their size relative to the byte after that header. Any other encapsulation falls
+# back on rclpy's deserializer. Checked against rclpy in test_ingest_convert.py.
+class _Cdr:
+    def __init__(self, raw: bytes):
+        self.b = memoryview(raw)
+        self.p = 4
+
+    def align(self, n: int) -> None:
+        r = (self.p - 4) % n
+        if r:
+            self.p += n - r
+
+    def u32(self) -> int:
+        self.align(4)
+        v = int.from_bytes(self.b[self.p:self.p + 4], "little")
+        self.p += 4
+        return v
+
+    def i32(self) -> int:
+        v = self.u32()
+        return v - (1 << 32) if v >= 1 << 31 else v
+
+    def string(self) -> str:
+        n = self.u32()
+        s = bytes(self.b[self.p:self.p + n - 1]).decode("utf-8") if n else ""
+        self.p += n
+        return s
+
+    def strings(self) -> list:
+        return [self.string() for _ in range(self.u32())]
+
+    def doubles(self, n: int) -> np.ndarray:
+        self.align(8)
+        v = np.frombuffer(self.b, dtype="<f8", count=n, offset=self.p)
+        self.p += 8 * n
+        return v
+
+    def stamp(self) -> float:
+        sec = self.i32()
+        return sec + self.u32() * 1e-9
+
+
+def _is_cdr_le(raw: bytes) -> bool:
+    return len(raw) >= 4 and raw[0] == 0 and raw[1] == 1
+
+
+def segment_kinematics_from_cdr(raw: bytes) -> dict:
+    """Serialized exo_msgs/SegmentKinematics -> the dict of `segment_kinematics_from_msg`."""
+    if not _is_cdr_le(raw):
+        from rclpy.serialization import deserialize_message
+        return segment_kinematics_from_msg(deserialize_message(raw, SegmentKinematics))
+    c = _Cdr(raw)
+    t = c.stamp()
+    c.string()  # frame_id
+    counter = c.u32()
+    names = tuple(c.strings())
+    n = c.u32()
+    poses = c.doubles(7 * n).reshape(n, 7) if n else np.zeros((0, 7))
+    nt = c.u32()
+    tw = c.doubles(6 * nt).reshape(nt, 6) if nt else None
+    na = c.u32()
+    ac = c.doubles(6 * na).reshape(na, 6) if na else None
+    com = c.doubles(3).copy()
+    ok_t = tw is not None and nt == n and n > 0
+    ok_a = ac is not None and na == n and n > 0
+    return {"t": t, "sample_counter": counter, "names": names, "position": poses[:, :3].copy(),
+            "orientation_xyzw": poses[:, 3:7].copy(),
+            "velocity": tw[:, :3].copy() if ok_t else None, "angular_velocity": tw[:, 3:].copy() if ok_t else None,
+            "acceleration": ac[:, :3].copy() if ok_a else None,
+            "angular_acceleration": ac[:, 3:].copy() if ok_a else None, "com": com}
+
+
+def imu_frame_from_cdr(raw: bytes):
+    """Serialized exo_msgs/ImuFrame -> (t seconds, ImuFrameData), as `imu_frame_from_msg`."""
+    from exo_estimation.ingest.imu_from_mvn import ImuFrameData
+
+    if not _is_cdr_le(raw):
+        from rclpy.serialization import deserialize_message
+        return imu_frame_from_msg(deserialize_message(raw, ImuFrame))
+    c = _Cdr(raw)
+    t = c.stamp()
+    c.string()
+    counter = c.u32()
+    sensors, links = tuple(c.strings()), tuple(c.strings())
+    n = c.u32()
+    q, w, a = np.empty((n, 4)), np.empty((n, 3)), np.empty((n, 3))
+    for k in range(n):
+        c.stamp()
+        c.string()
+        v = c.doubles(4 + 9 + 3 + 9 + 3 + 9)
+        q[k], w[k], a[k] = v[0:4], v[13:16], v[25:28]
+    return t, ImuFrameData(counter, sensors, links, q, w, a)
+
+
+class _CdrWriter:
+    """XCDR1 little-endian writer (the inverse of `_Cdr`), for `Publisher.publish(bytes)`."""
+
+    def __init__(self):
+        self.b = bytearray(b"\x00\x01\x00\x00")
+
+    def align(self, n: int) -> None:
+        r = (len(self.b) - 4) % n
+        if r:
+            self.b += bytes(n - r)
+
+    def u32(self, v: int) -> None:
+        self.align(4)
+        self.b += int(v & 0xFFFFFFFF).to_bytes(4, "little")
+
+    def string(self, s: str) -> None:
+        raw = s.encode("utf-8") + b"\x00"
+        self.u32(len(raw))
+        self.b += raw
+
+    def strings(self, items) -> None:
+        self.u32(len(items))
+        for s in items:
+            self.string(s)
+
+    def doubles(self, v) -> None:
+        self.align(8)
+        self.b += np.ascontiguousarray(v, dtype="<f8").tobytes()
+
+    def stamp(self, t: float) -> None:
+        st = stamp_to_msg(t)
+        self.u32(st.sec)
+        self.u32(st.nanosec)
+
+
+def segment_kinematics_to_cdr(frame, t: float) -> bytes:
+    """Serialized exo_msgs/SegmentKinematics of an MvnFrame (same content as `segment_kinematics_to_msg`)."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string("world")
+    w.u32(int(frame.sample_counter))
+    w.strings(frame.segment_names)
+    S = len(frame.segment_ids)
+    w.u32(S)
+    w.doubles(np.hstack([frame.position, frame.orientation_xyzw]))
+    if frame.velocity is not None and frame.angular_velocity is not None:
+        w.u32(S)
+        w.doubles(np.hstack([frame.velocity, frame.angular_velocity]))
+    else:
+        w.u32(0)
+    if frame.acceleration is not None and frame.angular_acceleration is not None:
+        w.u32(S)
+        w.doubles(np.hstack([frame.acceleration, frame.angular_acceleration]))
+    else:
+        w.u32(0)
+    w.doubles(frame.com_position if frame.com_position is not None else np.full(3, np.nan))
+    return bytes(w.b)
+
+
+def imu_frame_to_cdr(data, t: float) -> bytes:
+    """Serialized exo_msgs/ImuFrame of an ImuFrameData (same content as `imu_frame_to_msg`; covariances 0)."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string("world")
+    w.u32(int(data.sample_counter))
+    w.strings(data.sensor_names)
+    w.strings(data.link_names)
+    w.u32(len(data.sensor_names))
+    zeros9 = np.zeros(9)
+    for k, name in enumerate(data.sensor_names):
+        w.stamp(t)
+        w.string(name)
+        w.doubles(np.concatenate([data.orientation_xyzw[k], zeros9, data.angular_velocity[k], zeros9,
+                                  data.proper_acceleration[k], zeros9]))
+    return bytes(w.b)

@@ -65,8 +65,10 @@ class HumanStateNode(Node):
         self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos)
-        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos)
+        # raw subscriptions decoded by convert.*_from_cdr (rclpy's message conversion costs ~2 ms a frame)
+        self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos,
+                                 raw=True)
+        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
         period = float(P("diagnostic_period_s", 1.0))
         if period > 0:
             self.create_timer(period, self.publish_diagnostics)
@@ -77,18 +79,26 @@ class HumanStateNode(Node):
         self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), filter delay "
                                f"{self.tracker.diff.delay * 1e3:.2f} ms")
 
-    def on_imu(self, msg: ImuFrame) -> None:
+    def on_imu(self, raw: bytes) -> None:
         if not self.use_gyros:
             return
-        _, data = convert.imu_frame_from_msg(msg)
+        try:
+            _, data = convert.imu_frame_from_cdr(raw)
+        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            self.errors += 1
+            self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
+            return
         R = rotation_matrices(data.orientation_xyzw)
-        self._imu[msg.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
         while len(self._imu) > 50:
             self._imu.popitem(last=False)
 
-    def on_segments(self, msg: SegmentKinematics) -> None:
+    def on_segments(self, raw: bytes) -> None:
         try:
-            seg = convert.segment_kinematics_from_msg(msg)
+            try:
+                seg = convert.segment_kinematics_from_cdr(raw)
+            except (ValueError, IndexError, UnicodeDecodeError) as exc:
+                raise ExoEstimationError(f"xsens/segments: undecodable message: {exc}") from None
             index = {n: k for k, n in enumerate(seg["names"])}
             missing = [s for s in SEGMENT_NAMES if s not in index]
             if missing:
@@ -97,7 +107,7 @@ class HumanStateNode(Node):
             omegas = {}
             if seg["angular_velocity"] is not None:
                 omegas = {s: seg["angular_velocity"][index[s]] for s in SEGMENT_NAMES}
-            gyros = self._imu.pop(msg.sample_counter, None)
+            gyros = self._imu.pop(seg["sample_counter"], None)
             if gyros:
                 omegas.update(gyros)
                 self.with_gyros += 1

@@ -143,11 +143,11 @@ class XsensIngest(Node):
         if frame.tracker_segment_ids is not None:
             try:
                 imu = imu_frame_from_mvn(frame, gyro_source=self.gyro_source)
-                self.pub_imu.publish(convert.imu_frame_to_msg(imu, t))
+                self.pub_imu.publish(convert.imu_frame_to_cdr(imu, t))  # serialized: 10x cheaper
             except MeasurementError as exc:
                 self.imu_errors += 1
                 self.last_imu_error = str(exc)
-        self.pub_seg.publish(convert.segment_kinematics_to_msg(frame, t))
+        self.pub_seg.publish(convert.segment_kinematics_to_cdr(frame, t))
         self.published += 1
 
     def publish_diagnostics(self) -> None:

@@ -1,0 +1,54 @@
+"""Message conversions of the ingest nodes: array -> message -> (rclpy serialization) -> arrays."""
+import numpy as np
+import pytest
+from rclpy.serialization import serialize_message
+
+from exo_estimation.ingest import fake_mvn
+from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn
+from exo_estimation.model.human_model import HumanModel
+from exo_estimation.nodes import convert
+
+
+@pytest.fixture(scope="module")
+def frame():
+    model = HumanModel.from_urdf("/work/shared/reference/human-gazebo/humanSubject06_48dof.urdf")
+    _, q, v, a = next(iter(fake_mvn.builtin_motion(model, 240.0, 0.1)))
+    return fake_mvn.frame_from_model(model, q, v, a, sample_counter=4_000_000_000, time_code_ms=5)
+
+
+def test_segment_kinematics_cdr_decoder_matches_the_message(frame):
+    msg = convert.segment_kinematics_to_msg(frame, 1234.5678)
+    ref = convert.segment_kinematics_from_msg(msg)
+    fast = convert.segment_kinematics_from_cdr(serialize_message(msg))
+    assert fast["names"] == frame.segment_names and fast["sample_counter"] == 4_000_000_000
+    assert fast["t"] == pytest.approx(1234.5678, abs=1e-9)
+    for k in ("position", "orientation_xyzw", "velocity", "angular_velocity", "acceleration", "angular_acceleration", "com"):
+        assert np.array_equal(fast[k], ref[k]), k
+    assert np.array_equal(fast["position"], frame.position) and np.array_equal(fast["velocity"], frame.velocity)
+    frame_pose_only = fake_mvn.MvnFrame(**{**frame.__dict__, "velocity": None, "acceleration": None})
+    fast = convert.segment_kinematics_from_cdr(serialize_message(convert.segment_kinematics_to_msg(frame_pose_only, 1.0)))
+    assert fast["velocity"] is None and fast["acceleration"] is None and np.array_equal(fast["position"], frame.position)
+
+
+def test_imu_frame_cdr_decoder_matches_the_arrays(frame):
+    data = imu_frame_from_mvn(frame)
+    t, back = convert.imu_frame_from_cdr(serialize_message(convert.imu_frame_to_msg(data, 7.25)))
+    assert t == 7.25 and back.sensor_names == data.sensor_names and back.link_names == data.link_names
+    for k in ("orientation_xyzw", "angular_velocity", "proper_acceleration"):
+        assert np.array_equal(getattr(back, k), getattr(data, k)), k
+
+
+def test_cdr_encoders_are_what_rclpy_deserializes(frame):
+    from exo_msgs.msg import ImuFrame, SegmentKinematics
+    from rclpy.serialization import deserialize_message
+
+    raw = convert.segment_kinematics_to_cdr(frame, 99.5)
+    ref = convert.segment_kinematics_from_msg(deserialize_message(raw, SegmentKinematics))
+    assert ref["names"] == frame.segment_names and ref["t"] == 99.5 and ref["sample_counter"] == 4_000_000_000
+    assert np.array_equal(ref["orientation_xyzw"], frame.orientation_xyzw)
+    assert np.array_equal(ref["angular_acceleration"], frame.angular_acceleration)
+    assert np.array_equal(ref["com"], frame.com_position)
+    data = imu_frame_from_mvn(frame)
+    raw = convert.imu_frame_to_cdr(data, 3.0)
+    _, back = convert.imu_frame_from_msg(deserialize_message(raw, ImuFrame))
+    assert np.array_equal(back.proper_acceleration, data.proper_acceleration)
