@@ -241,6 +241,13 @@ class BagWriter:
         self._mcap.flush()
         self._last_flush = time.monotonic()
 
+    def flush_if_due(self) -> bool:
+        """Flush when ``flush_period`` has passed since the last flush (call from a timer)."""
+        if self._closed or self.flush_period <= 0 or time.monotonic() - self._last_flush < self.flush_period:
+            return False
+        self.flush()
+        return True
+
     def close(self) -> None:
         """Finish the storage file (summary, footer) and write ``metadata.yaml``. Idempotent."""
         if self._closed:

@@ -79,6 +79,9 @@ class BagRecorder(Node):
             compression=p("compression", "none").value,
             flush_period=float(p("flush_period_s", 1.0).value),
         )
+        flush_period = float(self.get_parameter("flush_period_s").value)
+        if flush_period > 0:  # bounds what a SIGKILL loses even when no message arrives
+            self.create_timer(min(flush_period, 0.5), self.writer.flush_if_due)
         self.subs: dict[str, object] = {}
         self.received: dict[str, int] = {}
         self.get_logger().info(f"recording to {self.bag_path} ({'all exo topics' if not self.requested else self.requested})")
