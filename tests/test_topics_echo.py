@@ -30,7 +30,7 @@ def publisher():
 @pytest.mark.graph
 def test_topics_lists_type_and_rate(publisher):
     with GraphSession() as session:
-        topics = session.start(exo_command("topics", "--duration", "2"), name="topics")
+        topics = session.start(exo_command("topics", "--duration", "3", "--discovery", "1.5"), name="topics")
         assert topics.wait(timeout=20) == 0, topics.tail()
     row = [line for line in topics.lines if line.startswith("/echo_test/imu/frame ")]
     assert row, topics.output

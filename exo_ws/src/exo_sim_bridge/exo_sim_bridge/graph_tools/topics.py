@@ -6,7 +6,7 @@ Usage::
 
 Waits ``--discovery`` s (default 1) for the graph, then counts each topic's messages for
 ``--duration`` s (default 2) with raw (not deserialized) subscriptions whose QoS matches the
-publishers. Rate = (n - 1) / (t_last - t_first) Hz (:mod:`.rate`); '-' when fewer than two
+publishers (topics appearing during the measurement are added when seen). Rate = (n - 1) / (t_last - t_first) Hz (:mod:`.rate`); '-' when fewer than two
 messages arrived, '?' when the type's Python module is not importable here.
 """
 from __future__ import annotations
@@ -34,26 +34,39 @@ class TopicRow:
 
 
 def survey(duration: float, discovery: float) -> list[TopicRow]:
-    """Discover the topics and measure their rates (s)."""
+    """Discover the topics (s) and measure their rates for `duration` s.
+
+    Topics discovered during the measurement are subscribed when seen (the graph is re-read
+    every 0.5 s), so their rate is measured over the rest of the window.
+    """
     with graph_node("exo_topics") as (node, executor):
         spin_for(executor, discovery)
-        names_types = sorted(node.get_topic_names_and_types())
+        types_of: dict[str, list[str]] = {}
         meters: dict[str, RateMeter] = {}
-        for name, types in names_types:
-            try:
-                msg_type = import_message(types[0])
-            except MessageTypeError:
-                continue
-            meter = meters[name] = RateMeter()
-            node.create_subscription(
-                msg_type, name, lambda _raw, m=meter: m.tick(time.monotonic()),
-                matching_qos(node, name), raw=True,
-            )
-        spin_for(executor, duration)
+
+        def subscribe_new() -> None:
+            for name, types in node.get_topic_names_and_types():
+                if name in types_of:
+                    continue
+                types_of[name] = list(types)
+                try:
+                    msg_type = import_message(types[0])
+                except MessageTypeError:
+                    continue
+                meter = meters[name] = RateMeter()
+                node.create_subscription(
+                    msg_type, name, lambda _raw, m=meter: m.tick(time.monotonic()),
+                    matching_qos(node, name), raw=True,
+                )
+
+        deadline = time.monotonic() + duration
+        while (remaining := deadline - time.monotonic()) > 0:
+            subscribe_new()
+            spin_for(executor, min(0.5, remaining))
         return [
-            TopicRow(name, list(types), node.count_publishers(name),
+            TopicRow(name, types_of[name], node.count_publishers(name),
                      meters[name].rate() if name in meters else None, name in meters)
-            for name, types in names_types
+            for name in sorted(types_of)
         ]
 
 
