@@ -101,3 +101,27 @@ def test_static_feet_carry_the_weight_minus_the_hand_support(sim):
     assert total == pytest.approx(subject.mass() * 9.81 - 15.0, abs=1e-6)
     assert np.abs(tr.foot_wrenches_world[:, :2].sum(axis=0)).max() < 1e-8
     assert np.abs(tr.base_residual).max() < 1e-8
+
+
+def test_centre_of_mass_acceleration_is_the_external_force_balance(sim):
+    """MuJoCo-side COM acceleration (sum of forces / m + g) vs Pinocchio's kinematic COM (+ tool)."""
+    subject, geo, frames = sim
+    tc = TruthComputer(subject)
+    h = subject.human
+    m = pin.Model(h.model)
+    hand = h.link_frame_id("RightHand")
+    tool_f = m.addFrame(pin.Frame("tool", m.frames[hand].parentJoint, hand,
+                                  m.frames[hand].placement * pin.SE3(np.eye(3), subject.tool.com),
+                                  pin.FrameType.OP_FRAME))
+    d = m.createData()
+    mh, mt = h.total_mass, subject.tool.mass
+    for f in frames[::10]:
+        tr = tc.compute(f.q, f.v, f.a, AppliedLoads(np.array([0, 0, 15.0]), geo.left_hand_link_point, EXO_F, EXO_P))
+        pin.centerOfMass(m, d, f.q, f.v, f.a)
+        pin.forwardKinematics(m, d, f.q, f.v, f.a)
+        pin.updateFramePlacements(m, d)
+        p_t = d.oMf[tool_f].translation
+        v_t = pin.getFrameVelocity(m, d, tool_f, pin.LOCAL_WORLD_ALIGNED).linear
+        a_t = pin.getFrameClassicalAcceleration(m, d, tool_f, pin.LOCAL_WORLD_ALIGNED).linear
+        for k, (ch, xt) in enumerate(((d.com[0], p_t), (d.vcom[0], v_t), (d.acom[0], a_t))):
+            np.testing.assert_allclose(tr.com[k], (mh * ch + mt * xt) / (mh + mt), atol=1e-7)

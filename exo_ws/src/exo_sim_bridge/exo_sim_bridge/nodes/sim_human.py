@@ -119,7 +119,8 @@ class SimHuman(Node):
         self.create_timer(1.0 / self.rate, self.tick)
         self.create_timer(1.0, self.publish_diagnostics)
         self.get_logger().info(f"sim_human: {self.output} output at {self.rate:g} Hz (shoes {config.shoe_rate:g} Hz), "
-                               f"session {self.session}, screen at {self.sim.geometry.screen_height:.3f} m")
+                               f"session {self.session}, target (screen centre) "
+                               f"{np.round(self.sim.geometry.target, 4).tolist()} m")
 
     # ----------------------------------------------------------------- inputs
     def on_target(self, msg: GameTarget) -> None:

@@ -101,7 +101,7 @@ class SimStreamer:
 
 def mvn_frame(sample: SimSample, subject) -> MvnFrame:
     """The MVN frame of a sample (segments, trackers: orientation, free and proper acceleration,
-    gyro; no magnetic field, no centre of mass)."""
+    gyro; centre of mass; the magnetic field is not simulated: zeros)."""
     pos, quat, lv, av, la, aa = sample.segments
     R = np.array([_rot(q) for q in sample.imu_quat_xyzw])
     free = np.einsum("kij,kj->ki", R, sample.imu_acc) + GRAVITY
@@ -113,6 +113,8 @@ def mvn_frame(sample: SimSample, subject) -> MvnFrame:
         tracker_orientation_xyzw=sample.imu_quat_xyzw, tracker_free_acceleration=free,
         tracker_acceleration=sample.imu_acc, tracker_angular_velocity=sample.imu_gyro,
         tracker_magnetic_field=np.zeros((len(subject.imu_links), 3)),
+        com_position=sample.truth.com[0].copy(), com_velocity=sample.truth.com[1].copy(),
+        com_acceleration=sample.truth.com[2].copy(),
         message_types=("02", "21", "22", "23", "24", "25"))
 
 

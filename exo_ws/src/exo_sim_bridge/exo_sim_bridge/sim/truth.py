@@ -71,6 +71,8 @@ class TruthFrame:
     shoe_wrenches: np.ndarray  # (4, 6) in the shoe sensor frames, subject.shoe_sensors order
     base_residual: np.ndarray  # (6,) base rows of qfrc_inverse - sum J^T w (should be ~0)
     qfrc_inverse: np.ndarray  # (nv,) Pinocchio coordinates and order
+    com: np.ndarray  # (3, 3) whole-body (tool included) centre of mass: position m, velocity m/s,
+    #                  acceleration m/s^2 = sum of external forces / mass + g (world)
 
 
 class TruthComputer:
@@ -139,6 +141,7 @@ class TruthComputer:
             mujoco.mj_objectAcceleration(m, d, mujoco.mjtObj.mjOBJ_BODY, self.tool_body, acc, 0)
             F_tool = -s.tool.mass * acc[3:]  # acc includes -g: proper acceleration of the point
             hand[1] = self._to_link(self.hand_bodies[1], F_tool, np.zeros(3), d.xpos[self.tool_body])
+        F_ext = F_lh.copy() if loads.exo_forces is None else F_lh + Fx.sum(axis=0)
         # foot split: weighted minimum norm in the 6 base rows
         r = qfrc[:6] - known[:6]
         G = np.zeros((6, 12))
@@ -158,6 +161,11 @@ class TruthComputer:
         feet_link = np.array([self._to_link(b, feet_world[k, :3], feet_world[k, 3:], d.xpos[b])
                               for k, b in enumerate(self.foot_bodies)])
         sd = d.sensordata
+        mujoco.mj_subtreeVel(m, d)
+        root = s.base_body
+        mass = float(m.body_subtreemass[root])
+        com = np.array([d.subtree_com[root], d.subtree_linvel[root],
+                        (F_ext + feet_world[:, :3].sum(axis=0)) / mass + m.opt.gravity])
         adr = s.imu_sensor_adr
         imu_acc = np.array([sd[i:i + 3] for i in adr["acc"]])
         imu_gyro = np.array([sd[i:i + 3] for i in adr["gyro"]])
@@ -166,7 +174,7 @@ class TruthComputer:
                           hand_wrenches=hand, exo_forces_link=exo_link, imu_acc=imu_acc,
                           imu_gyro=imu_gyro, imu_quat_xyzw=imu_quat,
                           shoe_wrenches=self._shoe_readings(feet_link), base_residual=gen[:6].copy(),
-                          qfrc_inverse=mj_force_to_pin(s, q, qfrc))
+                          qfrc_inverse=mj_force_to_pin(s, q, qfrc), com=com)
 
     # ----------------------------------------------------------------- segments
     def segment_kinematics(self, bodies) -> tuple[np.ndarray, ...]:
