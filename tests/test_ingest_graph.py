@@ -83,6 +83,7 @@ def test_fake_sender_to_human_state_recovers_the_trajectory(graph):  # noqa: F81
     col = _Collector()
     try:
         assert col.wait_matched(), "the nodes' topics never matched"
+        time.sleep(1.5)  # discovery seen here does not mean the reliable writer/reader pairs are matched
         sender = graph.start([executable("exo_estimation", "fake_mvn_sender"), "--port", str(port), "--rate", str(RATE),
                               "--duration", str(DURATION), "--urdf", URDF, "--max-items", "10",
                               "--first-sample", str(FIRST)], name="sender")
@@ -126,6 +127,8 @@ def test_fake_sender_to_human_state_recovers_the_trajectory(graph):  # noqa: F81
           f"IMU proper acceleration max error {max(acc_err):.3g} m/s^2")
     assert rms_deg < 0.5, f"joint angle RMS {rms_deg:.4f} deg"
     assert len(col.js) == len(col.state) and list(col.js[-1].name) == list(model.joint_names)
+    gyros = state.wait_for_line(r"(\d+) frames, (\d+) errors, (\d+) with gyros")
+    assert int(gyros.group(2)) == 0 and int(gyros.group(3)) >= 0.95 * int(gyros.group(1))
 
 
 def test_port_in_use_and_bad_bind_address_exit_nonzero(graph):  # noqa: F811

@@ -52,3 +52,24 @@ def test_cdr_encoders_are_what_rclpy_deserializes(frame):
     raw = convert.imu_frame_to_cdr(data, 3.0)
     _, back = convert.imu_frame_from_msg(deserialize_message(raw, ImuFrame))
     assert np.array_equal(back.proper_acceleration, data.proper_acceleration)
+
+
+def test_wrench_cdr_encoders_are_what_rclpy_deserializes():
+    from exo_msgs.msg import LinkWrenches
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.serialization import deserialize_message
+
+    w = {"LeftFoot": np.arange(6.0), "RightFoot": -np.arange(6.0)}
+    msg = deserialize_message(convert.link_wrenches_to_cdr(w, "shoes", 2.5), LinkWrenches)
+    assert msg.source == "shoes" and msg.header.stamp.sec == 2 and msg.header.stamp.nanosec == 500_000_000
+    back = convert.link_wrenches_from_msg(msg)
+    assert set(back) == set(w) and all(np.array_equal(back[k], w[k]) for k in w)
+    assert msg.wrenches[0].frame == "link" and list(msg.wrenches[0].covariance) == [0.0] * 36
+    raw = deserialize_message(convert.link_wrenches_to_cdr({("LeftFoot", "front"): np.ones(6)}, "shoe_sensors", 1.0,
+                                                           frames={("LeftFoot", "front"): ("LeftFoot", "LeftFoot_front_ft")},
+                                                           points={("LeftFoot", "front"): np.array([0.1, 0.0, -0.09])}),
+                              LinkWrenches)
+    assert raw.wrenches[0].link_name == "LeftFoot" and raw.wrenches[0].frame == "LeftFoot_front_ft"
+    assert raw.wrenches[0].application_point.x == 0.1 and raw.wrenches[0].wrench.torque.z == 1.0
+    ws = deserialize_message(convert.wrench_stamped_to_cdr(np.arange(6.0), "LeftFoot", 3.0), WrenchStamped)
+    assert ws.header.frame_id == "LeftFoot" and ws.wrench.force.y == 1.0 and ws.wrench.torque.z == 5.0

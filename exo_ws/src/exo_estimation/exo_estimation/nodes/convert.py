@@ -453,3 +453,31 @@ def imu_frame_to_cdr(data, t: float) -> bytes:
         w.doubles(np.concatenate([data.orientation_xyzw[k], zeros9, data.angular_velocity[k], zeros9,
                                   data.proper_acceleration[k], zeros9]))
     return bytes(w.b)
+
+
+def link_wrenches_to_cdr(wrenches: dict, source: str, t: float, frames: dict | None = None,
+                         points: dict | None = None, default_frame: str = "link") -> bytes:
+    """Serialized exo_msgs/LinkWrenches: {name: (6,)} (name = link, or any key with `frames[key]`
+    giving (link_name, frame)); application points (3,) per key, covariances 0."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string("")
+    w.string(source)
+    w.u32(len(wrenches))
+    zeros36 = np.zeros(36)
+    for key, wr in wrenches.items():
+        link, frame = (frames or {}).get(key, (key, default_frame))
+        w.string(link)
+        w.string(frame)
+        p = (points or {}).get(key, np.zeros(3))
+        w.doubles(np.concatenate([p, np.asarray(wr, dtype=float)[:6], zeros36]))
+    return bytes(w.b)
+
+
+def wrench_stamped_to_cdr(wrench, frame_id: str, t: float) -> bytes:
+    """Serialized geometry_msgs/WrenchStamped."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string(frame_id)
+    w.doubles(np.asarray(wrench, dtype=float)[:6])
+    return bytes(w.b)

@@ -5,8 +5,8 @@ orientations + pelvis position, gyro-consistent joint rates, causal acceleration
 delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 
 Per SegmentKinematics message: angular velocities are taken from the ImuFrame with the same
-sample counter when one has arrived (`use_gyros`, sensor gyro rotated to world with the sensor
-orientation) and from the segments' twists for the other segments; the base linear velocity
+sample counter (`use_gyros`, sensor gyro rotated to world with the sensor orientation; once
+IMU frames flow, a segments message waits for its ImuFrame until the next segments message) and from the segments' twists for the other segments; the base linear velocity
 from the Pelvis twist. Without twists or gyros the rates are finite differences of the IK.
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
@@ -15,7 +15,7 @@ Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topi
 use_gyros (true), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
 ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
-diagnostic_period_s (1.0).
+diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 """
 from __future__ import annotations
 
@@ -61,7 +61,7 @@ class HumanStateNode(Node):
         self.model = HumanModel.from_urdf(urdf)
         self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
                                          float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
@@ -73,6 +73,8 @@ class HumanStateNode(Node):
         if period > 0:
             self.create_timer(period, self.publish_diagnostics)
         self._imu: OrderedDict[int, dict] = OrderedDict()
+        self._waiting: dict[int, dict] = {}
+        self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
         self.ik_time = []
         self.last_error = ""
@@ -90,15 +92,30 @@ class HumanStateNode(Node):
             return
         R = rotation_matrices(data.orientation_xyzw)
         self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        self._imu_seen = True
         while len(self._imu) > 50:
             self._imu.popitem(last=False)
+        waiting = self._waiting.pop(data.sample_counter, None)
+        if waiting is not None:
+            self._process(waiting)
 
     def on_segments(self, raw: bytes) -> None:
         try:
-            try:
-                seg = convert.segment_kinematics_from_cdr(raw)
-            except (ValueError, IndexError, UnicodeDecodeError) as exc:
-                raise ExoEstimationError(f"xsens/segments: undecodable message: {exc}") from None
+            seg = convert.segment_kinematics_from_cdr(raw)
+        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            self.errors += 1
+            self.last_error = f"xsens/segments: undecodable message: {exc}"
+            return
+        # frames older than this one that still wait for their IMU frame go without gyros
+        for counter in list(self._waiting):
+            self._process(self._waiting.pop(counter))
+        if self.use_gyros and self._imu_seen and seg["sample_counter"] not in self._imu:
+            self._waiting[seg["sample_counter"]] = seg  # its ImuFrame is on its way (other topic)
+            return
+        self._process(seg)
+
+    def _process(self, seg: dict) -> None:
+        try:
             index = {n: k for k, n in enumerate(seg["names"])}
             missing = [s for s in SEGMENT_NAMES if s not in index]
             if missing:

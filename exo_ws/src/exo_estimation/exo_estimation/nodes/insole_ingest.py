@@ -16,7 +16,7 @@ in `decimation`):
   the sensor origin in the foot frame; unfiltered);
 - `/diagnostics` (readings, samples, bad lines, incomplete, gaps, out of order).
 Sensor poses: parameters `<LeftFoot|RightFoot>_<front|rear>_xyz` (m) and `_rpy` (rad), defaults
-in ingest/shoes.py. Stamps: ROS time at the first sample + (t - t_first) of the sender's `t`.
+in ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: ROS time at the first sample + (t - t_first) of the sender's `t`.
 """
 from __future__ import annotations
 
@@ -28,7 +28,7 @@ import time
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import LinkWrenches
-from geometry_msgs.msg import Point, WrenchStamped
+from geometry_msgs.msg import WrenchStamped
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -68,7 +68,7 @@ class InsoleIngest(Node):
         self.assembler = ss.ShoeSampleAssembler(self.geometry)
         self.filters = {f: WrenchLowPass(rate_in, cutoff, order) for f in FEET} if cutoff > 0 else None
         self.decimator = Decimator(int(P("decimation", 1)))
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_w = self.create_publisher(LinkWrenches, str(P("wrenches_topic", "shoes/wrenches")), qos)
         self.pub_l = self.create_publisher(WrenchStamped, str(P("left_topic", "shoes/left")), qos)
         self.pub_r = self.create_publisher(WrenchStamped, str(P("right_topic", "shoes/right")), qos)
@@ -178,16 +178,13 @@ class InsoleIngest(Node):
             feet = {f: self.filters[f].update(w) for f, w in feet.items()}
         if not self.decimator.keep():
             return
-        raw = convert.link_wrenches_to_msg({}, "shoe_sensors", t)
-        for (foot, sensor), w in s.raw.items():
-            m = convert.link_wrench_to_msg(foot, w, frame=f"{foot}_{sensor}_ft")
-            p = self.geometry.pose(foot, sensor).p
-            m.application_point = Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
-            raw.wrenches.append(m)
-        self.pub_raw.publish(raw)
-        self.pub_w.publish(convert.link_wrenches_to_msg(feet, "shoes", t))
-        self.pub_l.publish(convert.wrench_stamped_to_msg(feet["LeftFoot"], "LeftFoot", t))
-        self.pub_r.publish(convert.wrench_stamped_to_msg(feet["RightFoot"], "RightFoot", t))
+        # serialized publishing (convert.*_to_cdr): 4 messages per sample at 1 kHz
+        frames = {key: (key[0], f"{key[0]}_{key[1]}_ft") for key in s.raw}
+        points = {key: self.geometry.pose(*key).p for key in s.raw}
+        self.pub_raw.publish(convert.link_wrenches_to_cdr(s.raw, "shoe_sensors", t, frames, points))
+        self.pub_w.publish(convert.link_wrenches_to_cdr(feet, "shoes", t))
+        self.pub_l.publish(convert.wrench_stamped_to_cdr(feet["LeftFoot"], "LeftFoot", t))
+        self.pub_r.publish(convert.wrench_stamped_to_cdr(feet["RightFoot"], "RightFoot", t))
         self.published += 1
 
     def publish_diagnostics(self) -> None:

@@ -16,7 +16,7 @@ Parameters: source (udp | mvnx), bind_address (127.0.0.1), port (9763), mvnx_fil
 replay_speed (1.0 = the file's rate, 0 = as fast as possible), character_id (0),
 expected_types ("" = learned from the stream, else e.g. "02,21,22,23"), quat_tolerance (1e-3),
 mvn_rate_hz (240), stamp_mode (sample_counter), gyro_source (auto | tracker | segment),
-imu_topic, segments_topic, diagnostic_period_s (1.0).
+imu_topic, segments_topic, diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 A port in use or an address that cannot be bound: error message and exit code 2.
 """
 from __future__ import annotations
@@ -58,7 +58,7 @@ class XsensIngest(Node):
         self.assembler = FrameAssembler(types, int(P("character_id", 0)), float(P("quat_tolerance", 1e-3)))
         self.stamps = StampMapper(float(P("mvn_rate_hz", 240.0)), str(P("stamp_mode", "sample_counter")))
         self.gyro_source = str(P("gyro_source", "auto"))
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_imu = self.create_publisher(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), qos)
         self.pub_seg = self.create_publisher(SegmentKinematics, str(P("segments_topic", "xsens/segments")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
