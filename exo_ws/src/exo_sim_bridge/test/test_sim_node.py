@@ -62,3 +62,59 @@ def test_sim_human_bad_parameter_names_it():
                          env=os.environ.copy(), capture_output=True, text=True, timeout=30)
     assert res.returncode == 2
     assert "tool_mass" in res.stderr
+
+
+def _free_udp_port():
+    import socket
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def test_sim_human_over_udp_through_the_real_ingest_nodes():
+    import rclpy
+    from exo_msgs.msg import ImuFrame, LinkWrenches
+    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    from exo_sim_bridge.sim.session import SessionConfig
+    from exo_sim_bridge.sim.streamer import SimStreamer
+
+    mvn_port, shoe_port = _free_udp_port(), _free_udp_port()
+    ing = lambda n: str(find_executable("exo_estimation", n, search_prefixes()))  # noqa: E731
+    procs = [subprocess.Popen([ing("xsens_ingest"), "--ros-args", "-p", f"port:={mvn_port}", "-p", "mvn_rate_hz:=60.0"],
+                              env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL),
+             subprocess.Popen([ing("insole_ingest"), "--ros-args", "-p", f"port:={shoe_port}", "-p", "input_rate_hz:=60.0"],
+                              env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    rclpy.init()
+    node = rclpy.create_node("test_sim_human_udp")
+    imus, shoes = [], []
+    try:
+        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        node.create_subscription(ImuFrame, "xsens/imu_frame", imus.append, qos)
+        node.create_subscription(LinkWrenches, "shoes/wrenches", shoes.append, qos)
+        end = time.monotonic() + 3.0
+        while time.monotonic() < end:  # let the ingest nodes bind and be discovered
+            rclpy.spin_once(node, timeout_sec=0.05)
+        procs.append(subprocess.Popen([_executable("sim_human"), "--ros-args", "-p", "output:=udp", "-p", "seed:=2",
+                                       "-p", "duration:=3.0", "-p", f"mvn_port:={mvn_port}", "-p", f"shoe_port:={shoe_port}"],
+                                      env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        end = time.monotonic() + 15.0
+        while time.monotonic() < end and (len(imus) < 150 or len(shoes) < 150):
+            rclpy.spin_once(node, timeout_sec=0.05)
+    finally:
+        node.destroy_node()
+        rclpy.shutdown()
+        for p in procs:
+            if p.poll() is None:
+                p.terminate()
+            p.wait(timeout=10)
+    print(f"sim_human over UDP: {len(imus)} IMU frames from xsens_ingest, {len(shoes)} shoe samples from insole_ingest")
+    assert len(imus) >= 150 and len(shoes) >= 150
+    core = SimStreamer(SessionConfig(seed=2, n_trials=24))
+    msg = imus[10]
+    samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
+    got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
+    np.testing.assert_allclose(got, samples[-1].imu_acc, atol=1e-5)  # MXTP carries float32
