@@ -36,3 +36,21 @@ def test_estimator_on_noisy_simulated_case(recording, tmp_path):
     print(f"estimator vs MuJoCo truth, default noise: RMSE {rmse:.3f} N m, max {worst:.3f} N m, "
           f"jRightShoulder_roty RMSE {np.sqrt(np.mean(err[:, j] ** 2)):.3f} N m")
     assert rmse <= 1.0
+
+
+def test_estimator_on_exact_we_case_with_paexo(tmp_path):
+    """WE session: the PAEXO forces act on the MuJoCo subject and are measured by the estimator."""
+    pytest.importorskip("exo_control.paexo.forces")
+    from exo_estimation.model import HumanModel
+    from exo_sim_bridge.sim.exo_loads import paexo_source
+    from exo_sim_bridge.sim.subject import DEFAULT_URDF
+
+    exo = paexo_source(HumanModel.from_urdf(DEFAULT_URDF))
+    we = run_session(SessionConfig(duration=0.5, seed=1, exo=exo))
+    ne = run_session(SessionConfig(duration=0.5, seed=1))
+    rmse, worst, _ = _rmse(we, tmp_path / "we.npz", measured=False)
+    j = list(we["joint_names"]).index("jRightShoulder_roty")
+    print(f"WE exact: RMSE {rmse:.2e} N m; right shoulder roty truth NE {ne['tau_true'][:, j].mean():.2f}, "
+          f"WE {we['tau_true'][:, j].mean():.2f} N m")
+    assert rmse <= 0.05
+    assert abs(we["tau_true"][:, j].mean()) < abs(ne["tau_true"][:, j].mean())  # PAEXO supports the arm
