@@ -15,12 +15,13 @@ start_delay (s)         pause after creating the publishers (discovery) before t
 qos_depth (int)         publisher depth. QoS reliability/durability follow the bag's offered profiles.
 
 Timing: message k is published at ``t0 + (stamp_k - stamp_first) / rate`` of the monotonic
-clock (sleep, then a short busy wait for the last 2 ms), so inter-message intervals follow
+clock (sleep, then a short busy wait for the last 3 ms), so inter-message intervals follow
 the bag's reception timestamps independently of how long publishing takes.
 Payloads are published as raw CDR bytes (no deserialization).
 """
 from __future__ import annotations
 
+import gc
 import signal
 import sys
 import time
@@ -35,7 +36,7 @@ from exo_sim_bridge.bag.writer import normalize_topic
 from exo_sim_bridge.errors import BagError
 from exo_sim_bridge.nodes.bag_convert import message_class, qos_from_dicts
 
-SPIN_WAIT_S = 0.002  # busy-wait window before each publish, s
+SPIN_WAIT_S = 0.003  # busy-wait window before each publish, s
 
 
 def sleep_until(deadline: float, stop) -> None:
@@ -134,6 +135,7 @@ def main(args=None) -> int:
         rclpy.try_shutdown()
         return 1
     code = 0
+    gc.disable()  # no collector pauses inside the timed loop (payloads are plain bytes)
     try:
         node.wait_ready(stop)
         while not stop():
