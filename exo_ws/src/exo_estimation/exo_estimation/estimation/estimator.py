@@ -31,6 +31,7 @@ from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.payload import payload_wrench
 from exo_estimation.estimation.task1 import centroidal_maps, solve_task1
 from exo_estimation.estimation.task2 import Task2Solver
+from exo_estimation.estimation.task2_tree import TreeTask2Solver
 from exo_estimation.model.human_model import HumanModel
 
 MODES = ("sot", "task2")
@@ -84,11 +85,13 @@ def _se3(x) -> pin.SE3:
 
 class Estimator:
     """See the module docstring. `imus`: sequence of (link, link_H_sensor 4x4 or pin.SE3)
-    (default: the model's 17 IMUs); `contact_links`: links whose wrench is expected measured."""
+    (default: the model's 17 IMUs); `contact_links`: links whose wrench is expected measured;
+    `solver`: "tree" (block elimination along the kinematic tree, `task2_tree`, the default) or
+    "sparse" (SuperLU on the assembled 924 x 924 information matrix, `task2`); same MAP."""
 
     def __init__(self, model: HumanModel, params: EstimatorParams | None = None, mode: str = "sot",
                  session: str = "WE", imus: Sequence[tuple[str, object]] | None = None,
-                 contact_links: Sequence[str] = ("LeftFoot", "RightFoot")):
+                 contact_links: Sequence[str] = ("LeftFoot", "RightFoot"), solver: str = "tree"):
         self.hm = model
         self.params = params or EstimatorParams()
         self.mode = self._check_mode(mode)
@@ -112,7 +115,10 @@ class Estimator:
         for c in self.contact_links:
             self.body_of(c, "contact_links")
         self.kin = FrameKinematics(model)
-        self.task2 = Task2Solver(model, bodies, Rs, ps, self.params)
+        if solver not in ("tree", "sparse"):
+            raise MeasurementError("solver", f"must be 'tree' or 'sparse', got {solver!r}")
+        cls = TreeTask2Solver if solver == "tree" else Task2Solver
+        self.task2 = cls(model, bodies, Rs, ps, self.params)
         areas = model.body_areas
         self._area_idx = np.array([areas.index(model.body_area[j]) for j in model.joint_names])
         self._g = np.asarray(self.params.gravity, dtype=float)

@@ -24,16 +24,25 @@ def skew(p: np.ndarray) -> np.ndarray:
     return out
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b for (..., 3) arrays (np.cross without its per-call overhead)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def motion_cross(v: np.ndarray, m: np.ndarray) -> np.ndarray:
     """Spatial motion cross product v x m, both (..., 6) [linear; angular] (Featherstone)."""
     w, vl = v[..., 3:], v[..., :3]
-    return np.concatenate([np.cross(w, m[..., :3]) + np.cross(vl, m[..., 3:]), np.cross(w, m[..., 3:])], axis=-1)
+    return np.concatenate([cross(w, m[..., :3]) + cross(vl, m[..., 3:]), cross(w, m[..., 3:])], axis=-1)
 
 
 def force_cross(v: np.ndarray, f: np.ndarray) -> np.ndarray:
     """Spatial force cross product v x* f, (..., 6) [force; torque] (Featherstone)."""
     w, vl = v[..., 3:], v[..., :3]
-    return np.concatenate([np.cross(w, f[..., :3]), np.cross(w, f[..., 3:]) + np.cross(vl, f[..., :3])], axis=-1)
+    return np.concatenate([cross(w, f[..., :3]), cross(w, f[..., 3:]) + cross(vl, f[..., :3])], axis=-1)
 
 
 class FrameKinematics:

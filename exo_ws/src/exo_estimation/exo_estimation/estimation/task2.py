@@ -33,7 +33,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from exo_estimation.errors import MeasurementError
-from exo_estimation.estimation.kinematics_terms import FrameKinematics, force_cross, motion_cross, skew
+from exo_estimation.estimation.kinematics_terms import FrameKinematics, cross, force_cross, motion_cross, skew
 from exo_estimation.model.human_model import HumanModel
 
 # entries of the parent->child motion transform X = [[R^T, -R^T [p]x], [0, R^T]] that can be non-zero
@@ -169,10 +169,23 @@ class Task2Solver:
         Xs[:, 3:, 3:] = R
         return X, Xs
 
+    def model_terms(self, kin: FrameKinematics, sd: np.ndarray):
+        """X (n,6,6), X* (n,6,6) and the known right-hand sides of the model equations:
+        c_acc (n,6) = w_b - X_b w_p + v_b x (S s_dot), h (N_B,6) = -I_b w_b + v_b x* I_b v_b."""
+        X, Xs = self.transforms(kin)
+        v = kin.v
+        wb = np.zeros((self.nb, 6))
+        wb[:, :3] = cross(v[:, 3:], v[:, :3])
+        vJ = self.S * sd[:, None]
+        c_acc = wb[1:] - np.einsum("kij,kj->ki", X, wb[self.parent]) + motion_cross(v[1:], vJ)
+        Iv = np.einsum("bij,bj->bi", self.inertia, v)
+        h = -np.einsum("bij,bj->bi", self.inertia, wb) + force_cross(v, Iv)
+        return X, Xs, c_acc, h
+
     def imu_prediction_bias(self, kin: FrameKinematics) -> np.ndarray:
         """b_Y of the accelerometers: R_s^T omega x (omega x p_s), (K,3) m/s^2."""
         om = kin.v[self.imu_bodies, 3:]
-        cc = np.cross(om, np.cross(om, self.imu_p))
+        cc = cross(om, cross(om, self.imu_p))
         return np.einsum("kji,kj->ki", self.imu_R, cc)
 
     def solve(self, kin: FrameKinematics, sd: np.ndarray, dds: np.ndarray, imu_acc: np.ndarray,
@@ -182,20 +195,14 @@ class Task2Solver:
         sensor frames; `imu_weight` (K,) 1 = use, 0 = missing; `wrench` (N_B,6) external wrench
         measurements in body frames, `wrench_var` (N_B,6) their variances (inf = not measured)."""
         n, nb = self.n, self.nb
-        X, Xs = self.transforms(kin)
+        X, Xs, c_acc, h = self.model_terms(kin, sd)
         M = self._M
         M.data[self._pos_x] = -X[:, _X_IJ[:, 0], _X_IJ[:, 1]].ravel()
         M.data[self._pos_xs] = -Xs[:, _XS_IJ[:, 0], _XS_IJ[:, 1]].ravel()
-        v = kin.v
-        wb = np.zeros((nb, 6))
-        wb[:, :3] = np.cross(v[:, 3:], v[:, :3])
-        vJ = self.S * sd[:, None]
         y = self._y
         r = self.rows
-        y[r["acc"]:r["dyn"]] = (wb[1:] - np.einsum("kij,kj->ki", X, wb[self.parent])
-                                + motion_cross(v[1:], vJ)).ravel()
-        Iv = np.einsum("bij,bj->bi", self.inertia, v)
-        y[r["dyn"]:r["sdd"]] = (-np.einsum("bij,bj->bi", self.inertia, wb) + force_cross(v, Iv)).ravel()
+        y[r["acc"]:r["dyn"]] = c_acc.ravel()
+        y[r["dyn"]:r["sdd"]] = h.ravel()
         y[r["sdd"]:r["imu"]] = dds
         y[r["imu"]:r["fext"]] = (imu_acc - self.imu_prediction_bias(kin)).ravel()
         y[r["fext"]:] = wrench.ravel()
@@ -222,7 +229,7 @@ class Task2Solver:
     def predicted_imu(self, kin: FrameKinematics, alpha: np.ndarray) -> np.ndarray:
         """Accelerometer readings implied by the estimated proper accelerations, (K,3)."""
         a = alpha[self.imu_bodies]
-        lin = a[:, :3] - np.cross(self.imu_p, a[:, 3:])
+        lin = a[:, :3] - cross(self.imu_p, a[:, 3:])
         return np.einsum("kji,kj->ki", self.imu_R, lin) + self.imu_prediction_bias(kin)
 
 

@@ -1,0 +1,170 @@
+"""Task 2 MAP solved by exact block elimination along the kinematic tree (a multifrontal sparse
+Cholesky with the fixed leaves-to-root ordering). Same problem and result as `task2.Task2Solver`
+(seed 003 eq. 8, PRODUCT.md §3); this is the per-frame production solver.
+
+Grouping that makes every factor pairwise between a body and its parent: group H_b holds
+`[alpha_b (6), f_ext_b (6), s_ddot_b (1), f_c (6) for each child joint c of b]` (padded to a common
+size m with inert unit-information slots). Then
+- the acceleration equation of body c couples H_c (alpha_c, s_ddot_c) with H_p (alpha_p),
+- the wrench balance of body b couples H_b (alpha_b, f_ext_b, the children's f_c) with H_p (f_b),
+- every measurement and the prior are local to a group.
+Information blocks Lambda_bb, Lambda_bp and vectors eta_b are assembled vectorized over bodies;
+elimination runs level by level from the deepest bodies (batched over each level):
+    K_b = Lambda_bb^-1 [Lambda_bp | eta_b],  Lambda_pp -= Lambda_bp^T K_b,  eta_p -= ...,
+then back-substitution from the root, `x_b = K_b,eta - K_b,p x_p`, and (optionally) the marginal
+covariances `Sigma_b = Lambda_bb^-1 + G_b Sigma_p G_b^T` (G_b = Lambda_bb^-1 Lambda_bp), from which
+the torque variances `S_c^T Sigma[f_c] S_c` follow. No dense 924 x 924 matrix is formed.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from exo_estimation.estimation.kinematics_terms import FrameKinematics, skew
+from exo_estimation.estimation.task2 import Task2Result, Task2Solver
+
+A0, F0, S0, C0 = 0, 6, 12, 13  # offsets in a group: alpha, f_ext, s_ddot, children's f
+
+
+class TreeTask2Solver(Task2Solver):
+    """Drop-in replacement of `Task2Solver.solve` (same arguments and `Task2Result`)."""
+
+    def __init__(self, hm, imu_bodies, imu_R, imu_p, params):
+        super().__init__(hm, imu_bodies, imu_R, imu_p, params)
+        nb, n = self.nb, self.n
+        par = self.parent  # (n,) parent body of body k+1
+        children = [[] for _ in range(nb)]
+        for k in range(n):
+            children[par[k]].append(k + 1)
+        self.m = m = C0 + 6 * max(len(c) for c in children)
+        slot = np.zeros(nb, dtype=int)  # offset of f_b in its parent's group
+        for b in range(nb):
+            for j, c in enumerate(children[b]):
+                slot[c] = C0 + 6 * j
+        self.slot = slot
+        depth = np.zeros(nb, dtype=int)
+        for b in range(1, nb):
+            depth[b] = depth[par[b - 1]] + 1
+        self.levels = [np.flatnonzero(depth == d) for d in range(depth.max(), 0, -1)]
+        self._plan = [(B, B - 1, par[B - 1], len(np.unique(par[B - 1])) == len(B)) for B in self.levels]
+        P = params
+        wm = 1.0 / P.model_cov
+        self.wm = wm
+        # constant information: prior, inert padding, acceleration equations on H_c, joint accelerations
+        L0 = np.zeros((nb, m, m))
+        used = np.zeros((nb, m), dtype=bool)
+        used[:, :C0] = True
+        used[0, S0] = False  # the base has no joint acceleration
+        for b in range(nb):
+            used[b, C0:C0 + 6 * len(children[b])] = True
+        self.used = used
+        idx = np.arange(m)
+        L0[:, idx, idx] = np.where(used, 1.0 / P.prior_cov, 1.0)
+        for b in range(1, nb):
+            Jc = np.zeros((6, m))
+            Jc[:, A0:A0 + 6] = np.eye(6)
+            Jc[:, S0] = -self.S[b - 1]
+            L0[b] += wm * Jc.T @ Jc
+            L0[b, S0, S0] += 1.0 / P.joint_acc_cov
+        # the wrench balance of a child b contributes w I6 on the f_b slot of its parent
+        for b in range(1, nb):
+            p, s = par[b - 1], slot[b]
+            L0[p, s:s + 6, s:s + 6] += wm * np.eye(6)
+        self.L0 = L0
+        self.eta0 = np.where(used, P.prior_mean / P.prior_cov, 0.0)
+        # dynamics Jacobian of body b in H_b: [-I_b | I6 | 0 | -X*_c ...] (X* filled per frame)
+        Jd0 = np.zeros((nb, 6, m))
+        Jd0[:, :, A0:A0 + 6] = -self.inertia
+        Jd0[:, :, F0:F0 + 6] = np.eye(6)
+        self.Jd0 = Jd0
+        self.child_b = np.arange(1, nb)
+        self.child_cols = slot[1:, None] + np.arange(6)[None, :]  # (n,6)
+        # accelerometers: H^T H and H^T per IMU on the alpha block
+        H = np.array([np.hstack([self.imu_R[s].T, -self.imu_R[s].T @ skew(self.imu_p[s])]) for s in range(self.K)])
+        self.imu_H = H.reshape(-1, 3, 6)
+        self.imu_HtH = np.einsum("kji,kjl->kil", self.imu_H, self.imu_H) if self.K else np.zeros((0, 6, 6))
+        self.w_imu = 1.0 / P.accelerometer_cov
+        self.w_sdd = 1.0 / P.joint_acc_cov
+        Sm = np.zeros((n, 6))
+        Sm[:] = self.S
+        self._Sm = Sm
+
+    def solve(self, kin: FrameKinematics, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
+              want_var: bool = True) -> Task2Result:
+        nb, n, m, wm = self.nb, self.n, self.m, self.wm
+        par = self.parent
+        X, Xs, c_acc, h = self.model_terms(kin, sd)
+        L = self.L0.copy()
+        eta = self.eta0.copy()
+        # --- wrench balance of every body (H_b part): w Jd^T Jd, w Jd^T h
+        Jd = self.Jd0.copy()
+        Jd[par[:, None, None], np.arange(6)[None, :, None], self.child_cols[:, None, :]] = -Xs
+        JdT = Jd.transpose(0, 2, 1)
+        L += wm * (JdT @ Jd)
+        eta += wm * (JdT @ h[:, :, None])[:, :, 0]
+        # f_b slot of the parent gets w h_b
+        np.add.at(eta, (par[:, None], self.child_cols), wm * h[1:])
+        # --- acceleration equation of body c: alpha_p part and the cross blocks
+        XtX = X.transpose(0, 2, 1) @ X
+        np.add.at(L, (par[:, None, None], np.arange(6)[None, :, None], np.arange(6)[None, None, :]), wm * XtX)
+        eta[1:, A0:A0 + 6] += wm * c_acc
+        eta[1:, S0] += -wm * np.einsum("ki,ki->k", self.S, c_acc) + self.w_sdd * dds
+        np.add.at(eta, (par[:, None], np.arange(6)[None, :]), -wm * np.einsum("kri,kr->ki", X, c_acc))
+        Lbp = np.zeros((n, m, m))
+        Lbp[:, A0:A0 + 6, A0:A0 + 6] = -wm * X
+        Lbp[:, S0, A0:A0 + 6] = wm * np.einsum("ki,kij->kj", self.S, X)
+        # wrench balance of b couples H_b with the f_b slot of H_p: w Jd_b^T [I6 at slot]
+        Lbp[np.arange(n)[:, None, None], np.arange(m)[None, :, None], self.child_cols[:, None, :]] += \
+            wm * JdT[1:]
+        # --- measurements local to a group
+        if self.K:
+            wi = self.w_imu * imu_weight
+            yb = imu_acc - self.imu_prediction_bias(kin)
+            np.add.at(L, (self.imu_bodies[:, None, None], np.arange(6)[None, :, None], np.arange(6)[None, None, :]),
+                      wi[:, None, None] * self.imu_HtH)
+            np.add.at(eta, (self.imu_bodies[:, None], np.arange(6)[None, :]),
+                      wi[:, None] * np.einsum("kji,kj->ki", self.imu_H, yb))
+        with np.errstate(divide="ignore"):
+            wf = np.where(np.isfinite(wrench_var), 1.0 / wrench_var, 0.0)
+        fi = np.arange(F0, F0 + 6)
+        L[:, fi, fi] += wf
+        eta[:, F0:F0 + 6] += wf * wrench
+        # --- elimination, leaves to root
+        LbpT = Lbp.transpose(0, 2, 1)
+        saved = []
+        for B, k, P, unique in self._plan:
+            Li = np.linalg.inv(L[B])
+            Kb = Li @ Lbp[k]
+            xe = Li @ eta[B][:, :, None]
+            LT = LbpT[k]
+            upd = LT @ Kb
+            ue = (LT @ xe)[:, :, 0]
+            if unique:
+                L[P] -= upd
+                eta[P] -= ue
+            else:
+                np.subtract.at(L, P, upd)
+                np.subtract.at(eta, P, ue)
+            saved.append((Li, Kb, xe[:, :, 0]))
+        x = np.zeros((nb, m))
+        Sig = None
+        if want_var:
+            Sig = np.zeros((nb, m, m))
+            Sig[0] = np.linalg.inv(L[0])
+            x[0] = Sig[0] @ eta[0]
+        else:
+            x[0] = np.linalg.solve(L[0], eta[0])
+        for (B, k, P, _), (Li, Kb, xe) in zip(self._plan[::-1], saved[::-1]):
+            x[B] = xe - (Kb @ x[P][:, :, None])[:, :, 0]
+            if want_var:
+                Sig[B] = Li + Kb @ Sig[P] @ Kb.transpose(0, 2, 1)
+        f = x[par[:, None], self.child_cols]  # (n,6) joint wrenches from the parents' groups
+        tau = np.einsum("ki,ki->k", f, self.S)
+        tau_var = None
+        if want_var:
+            blocks = Sig[par[:, None, None], self.child_cols[:, :, None], self.child_cols[:, None, :]]
+            tau_var = np.einsum("ki,kij,kj->k", self.S, blocks, self.S)
+        alpha = x[:, A0:A0 + 6]
+        fext = x[:, F0:F0 + 6]
+        sdd = x[1:, S0]
+        d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
+        return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
