@@ -179,3 +179,31 @@ def test_insole_ingest_combines_the_udp_shoe_stream(graph):  # noqa: F811
                       m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z])
         assert np.allclose(w, standing_wrenches(k / 1000.0)["LeftFoot"], atol=1e-5)
     assert p.stop() == 0
+
+
+def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noqa: F811
+    from exo_estimation.ingest import fake_mvn
+    from exo_estimation.ingest.mvnx import write_mvnx
+    from exo_estimation.model.human_model import HumanModel
+    from exo_estimation.nodes.convert import human_state_from_msg
+
+    model = HumanModel.from_urdf(URDF)
+    motion = list(fake_mvn.builtin_motion(model, 60.0, 2.0))
+    path = str(tmp_path / "take.mvnx")
+    write_mvnx(path, fake_mvn.model_frames(model, motion), 60.0)
+    state = graph.start([executable("exo_estimation", "human_state"), "--ros-args", "-p", f"urdf_path:={URDF}",
+                         "-p", "rate_hz:=60.0"], name="human_state")
+    state.wait_for_line(r"filter delay", timeout=20)
+    col = _Collector()
+    try:
+        ingest = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", "source:=mvnx",
+                              "-p", f"mvnx_file:={path}", "-p", "replay_speed:=0.0"], name="xsens_ingest")
+        ingest.wait_for_line(r"MVNX replay done, 120 frames", timeout=30)
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and len(col.state) < len(motion):
+            time.sleep(0.1)
+    finally:
+        col.close()
+    assert len(col.state) == len(motion) and len(col.imu) == len(motion)
+    errs = [human_state_from_msg(m)["position"] - q[7:] for m, (_, q, _, _) in zip(col.state, motion)]
+    assert np.degrees(np.sqrt(np.mean(np.square(errs)))) < 1e-3

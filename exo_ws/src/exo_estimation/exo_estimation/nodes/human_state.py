@@ -13,7 +13,7 @@ Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
 use_gyros (true), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
-ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([] = identity; else
+ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
 diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 """

@@ -13,7 +13,8 @@ unwrapped MVN sample counter and (n0, t0) the first sample and its ROS receive t
 frames with the replay start time + the file's `time` (ms).
 
 Parameters: source (udp | mvnx), bind_address (127.0.0.1), port (9763), mvnx_file,
-replay_speed (1.0 = the file's rate, 0 = as fast as possible), character_id (0),
+replay_speed (1.0 = the file's rate, 0 = as fast as possible), replay_wait_s (5: wait up to
+this for a `segments_topic` subscriber before replaying), character_id (0),
 expected_types ("" = learned from the stream, else e.g. "02,21,22,23"), quat_tolerance (1e-3),
 mvn_rate_hz (240), stamp_mode (sample_counter), gyro_source (auto | tracker | segment),
 imu_topic, segments_topic, diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
@@ -54,6 +55,7 @@ class XsensIngest(Node):
         port = int(P("port", 9763))
         self.mvnx_file = str(P("mvnx_file", ""))
         self.replay_speed = float(P("replay_speed", 1.0))
+        self.replay_wait = float(P("replay_wait_s", 5.0))
         types = [t.strip() for t in str(P("expected_types", "")).split(",") if t.strip()]
         self.assembler = FrameAssembler(types, int(P("character_id", 0)), float(P("quat_tolerance", 1e-3)))
         self.stamps = StampMapper(float(P("mvn_rate_hz", 240.0)), str(P("stamp_mode", "sample_counter")))
@@ -108,6 +110,11 @@ class XsensIngest(Node):
 
     def _replay_loop(self) -> None:
         rate = self.mvnx_info.frame_rate or 60.0
+        deadline = time.monotonic() + self.replay_wait  # give subscribers a chance to match first
+        while time.monotonic() < deadline and self.pub_seg.get_subscription_count() == 0 and not self._stop.is_set():
+            time.sleep(0.05)
+        if self.pub_seg.get_subscription_count():
+            time.sleep(0.5)
         start = time.perf_counter()
         t_ros0 = self._now()
         first_ms = None
