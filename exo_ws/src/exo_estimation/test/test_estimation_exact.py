@@ -219,3 +219,29 @@ def test_imu_at_rest_reads_plus_g_and_static_torques_match_rnea():
     tau_est = r.tau
     np.testing.assert_allclose(tau_est[hm.joint_indices(["jLeftShoulder_rotx", "jRightElbow_roty"])],
                                tau[6:][hm.joint_indices(["jLeftShoulder_rotx", "jRightElbow_roty"])], atol=1e-3)
+
+
+def test_tree_solver_equals_sparse_lu_solver():
+    """The tree elimination (production) and SuperLU on the assembled matrix give the same MAP,
+    also with a missing IMU and a link without wrench measurement (infinite variance)."""
+    from exo_estimation.estimation.task2_tree import TreeTask2Solver
+
+    hm = model("08")
+    q, v, a, fx, tau, d, f = _consistent_random_state(hm, 5)
+    imus = hm.imus
+    args = ([i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],
+            [i.joint_H_sensor.translation for i in imus], EstimatorParams())
+    sparse, tree = Task2Solver(hm, *args), TreeTask2Solver(hm, *args)
+    kin = FrameKinematics(hm).update(q, v)
+    w = np.ones(len(imus))
+    w[4] = 0.0
+    var = np.full(fx.shape, 1e-6)
+    var[hm.link_joint_id("LeftFoot") - 1] = [0.059, 0.059, 0.036, 2.25e-3, 2.25e-3, 5.6e-4]
+    var[hm.link_joint_id("LeftHand") - 1] = np.inf
+    acc = _imu_readings(hm, d)
+    r1 = sparse.solve(kin, v[6:], a[6:], acc, w, fx, var)
+    r2 = tree.solve(kin, v[6:], a[6:], acc, w, fx, var)
+    np.testing.assert_allclose(r2.d, r1.d, atol=1e-7 * np.abs(r1.d).max())
+    np.testing.assert_allclose(r2.tau_var, r1.tau_var, rtol=1e-7)
+    r3 = tree.solve(kin, v[6:], a[6:], acc, w, fx, var, want_var=False)
+    np.testing.assert_allclose(r3.tau, r2.tau, atol=1e-9)

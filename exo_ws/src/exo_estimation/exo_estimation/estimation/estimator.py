@@ -25,7 +25,7 @@ import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError, ModelError
 from exo_estimation.estimation.frame import EstimatorFrame, validate
-from exo_estimation.estimation.kinematics_terms import FrameKinematics
+from exo_estimation.estimation.kinematics_terms import FrameKinematics, cross
 from exo_estimation.estimation.metrics import effort, relative_error
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.payload import payload_wrench
@@ -233,7 +233,7 @@ class Estimator:
                     f = F[k]
                     if frame.exo_force_frame == "world":
                         f = self.link_rotation(link).T @ f
-                    w = np.concatenate([f, np.cross(x["exo_points"][k], f)])
+                    w = np.concatenate([f, cross(x["exo_points"][k], f)])
                 self._add(Y, V, measured, b, self._to_body(link, w), P.exo_cov6())
                 exo_meas.append((b, link))
         for p in P.payloads:

@@ -10,16 +10,21 @@ from __future__ import annotations
 import numpy as np
 
 
+def _norm(x: np.ndarray) -> float:
+    return float(np.sqrt(np.sum(x * x)))
+
+
 def effort(tau: np.ndarray, area_of_joint: np.ndarray, areas: tuple[str, ...]) -> tuple[float, dict[str, float]]:
-    per_area = {a: float(np.linalg.norm(tau[area_of_joint == i])) for i, a in enumerate(areas)}
-    return float(np.linalg.norm(tau)), per_area
+    sq = tau * tau
+    per_area = {a: float(np.sqrt(np.sum(sq[area_of_joint == i]))) for i, a in enumerate(areas)}
+    return float(np.sqrt(np.sum(sq))), per_area
 
 
 def relative_error(meas: np.ndarray, estim: np.ndarray) -> float:
     meas = np.asarray(meas, dtype=float).ravel()
     if meas.size == 0:
         return float("nan")
-    den = np.linalg.norm(meas)
+    den = _norm(meas)
     if den == 0.0:
         return float("nan")
-    return float(np.linalg.norm(meas - np.asarray(estim, dtype=float).ravel()) / den)
+    return _norm(meas - np.asarray(estim, dtype=float).ravel()) / den

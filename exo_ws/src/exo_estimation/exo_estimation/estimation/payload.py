@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from exo_estimation.estimation.kinematics_terms import cross
+
 
 def payload_wrench(mass: float, point: np.ndarray, R_world_link: np.ndarray, v_link: np.ndarray,
                    a_link: np.ndarray, gravity: np.ndarray) -> np.ndarray:
     """Wrench [N; N m] of the payload on its link, link frame, about the link origin."""
     c = np.asarray(point, dtype=float)
     w, vl = v_link[3:], v_link[:3]
-    acc = a_link[:3] + np.cross(w, vl) + np.cross(a_link[3:], c) + np.cross(w, np.cross(w, c))
+    acc = a_link[:3] + cross(w, vl) + cross(a_link[3:], c) + cross(w, cross(w, c))
     F = -mass * (acc - R_world_link.T @ np.asarray(gravity, dtype=float))
-    return np.concatenate([F, np.cross(c, F)])
+    return np.concatenate([F, cross(c, F)])

@@ -45,7 +45,14 @@ class TreeTask2Solver(Task2Solver):
         for b in range(1, nb):
             depth[b] = depth[par[b - 1]] + 1
         self.levels = [np.flatnonzero(depth == d) for d in range(depth.max(), 0, -1)]
-        self._plan = [(B, B - 1, par[B - 1], len(np.unique(par[B - 1])) == len(B)) for B in self.levels]
+        gsize = C0 + 6 * np.array([len(c) for c in children])
+        # the coupled variables of a child's parent: alpha_p (6) and the child's f slot (6)
+        self.pidx = np.concatenate([np.tile(np.arange(6), (n, 1)), slot[1:, None] + np.arange(6)[None, :]], axis=1)
+        self._plan = []
+        for B in self.levels:
+            P = par[B - 1]
+            self._plan.append((B, B - 1, P, int(gsize[B].max()), self.pidx[B - 1],
+                               len(np.unique(P)) == len(B)))
         P = params
         wm = 1.0 / P.model_cov
         self.wm = wm
@@ -109,12 +116,11 @@ class TreeTask2Solver(Task2Solver):
         eta[1:, A0:A0 + 6] += wm * c_acc
         eta[1:, S0] += -wm * np.einsum("ki,ki->k", self.S, c_acc) + self.w_sdd * dds
         np.add.at(eta, (par[:, None], np.arange(6)[None, :]), -wm * np.einsum("kri,kr->ki", X, c_acc))
-        Lbp = np.zeros((n, m, m))
-        Lbp[:, A0:A0 + 6, A0:A0 + 6] = -wm * X
-        Lbp[:, S0, A0:A0 + 6] = wm * np.einsum("ki,kij->kj", self.S, X)
-        # wrench balance of b couples H_b with the f_b slot of H_p: w Jd_b^T [I6 at slot]
-        Lbp[np.arange(n)[:, None, None], np.arange(m)[None, :, None], self.child_cols[:, None, :]] += \
-            wm * JdT[1:]
+        # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 12)
+        Lbp = np.zeros((n, m, 12))
+        Lbp[:, A0:A0 + 6, 0:6] = -wm * X
+        Lbp[:, S0, 0:6] = wm * np.einsum("ki,kij->kj", self.S, X)
+        Lbp[:, :, 6:12] += wm * JdT[1:]
         # --- measurements local to a group
         if self.K:
             wi = self.w_imu * imu_weight
@@ -128,23 +134,26 @@ class TreeTask2Solver(Task2Solver):
         fi = np.arange(F0, F0 + 6)
         L[:, fi, fi] += wf
         eta[:, F0:F0 + 6] += wf * wrench
-        # --- elimination, leaves to root
-        LbpT = Lbp.transpose(0, 2, 1)
+        # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns)
         saved = []
-        for B, k, P, unique in self._plan:
-            Li = np.linalg.inv(L[B])
-            Kb = Li @ Lbp[k]
-            xe = Li @ eta[B][:, :, None]
-            LT = LbpT[k]
-            upd = LT @ Kb
-            ue = (LT @ xe)[:, :, 0]
-            if unique:
-                L[P] -= upd
-                eta[P] -= ue
+        for B, k, P, ml, pidx, unique in self._plan:
+            Lb = L[B][:, :ml, :ml]
+            rhs = np.concatenate([Lbp[k][:, :ml, :], eta[B][:, :ml, None]], axis=2)
+            if want_var:
+                Li = np.linalg.inv(Lb)
+                sol = Li @ rhs
             else:
-                np.subtract.at(L, P, upd)
-                np.subtract.at(eta, P, ue)
-            saved.append((Li, Kb, xe[:, :, 0]))
+                Li = None
+                sol = np.linalg.solve(Lb, rhs)
+            upd = Lbp[k][:, :ml, :].transpose(0, 2, 1) @ sol  # (k, 12, 13)
+            r_, c_ = pidx[:, :, None], pidx[:, None, :]
+            if unique:
+                L[P[:, None, None], r_, c_] -= upd[:, :, :12]
+                eta[P[:, None], pidx] -= upd[:, :, 12]
+            else:
+                np.subtract.at(L, (P[:, None, None], r_, c_), upd[:, :, :12])
+                np.subtract.at(eta, (P[:, None], pidx), upd[:, :, 12])
+            saved.append((Li, sol))
         x = np.zeros((nb, m))
         Sig = None
         if want_var:
@@ -153,10 +162,13 @@ class TreeTask2Solver(Task2Solver):
             x[0] = Sig[0] @ eta[0]
         else:
             x[0] = np.linalg.solve(L[0], eta[0])
-        for (B, k, P, _), (Li, Kb, xe) in zip(self._plan[::-1], saved[::-1]):
-            x[B] = xe - (Kb @ x[P][:, :, None])[:, :, 0]
+        for (B, k, P, ml, pidx, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+            G = sol[:, :, :12]
+            xp = x[P[:, None], pidx]
+            x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
             if want_var:
-                Sig[B] = Li + Kb @ Sig[P] @ Kb.transpose(0, 2, 1)
+                Sp = Sig[P[:, None, None], pidx[:, :, None], pidx[:, None, :]]
+                Sig[B, :ml, :ml] = Li + G @ Sp @ G.transpose(0, 2, 1)
         f = x[par[:, None], self.child_cols]  # (n,6) joint wrenches from the parents' groups
         tau = np.einsum("ki,ki->k", f, self.S)
         tau_var = None
