@@ -189,3 +189,20 @@ def test_frame_holds_all_types_of_one_sample():
                  "com_position", "com_acceleration"):
         assert np.allclose(getattr(g, name), getattr(f, name), atol=1e-6), name
     assert g.time_code == "00:00:09.000" and g.sample_counter == 9 and g.time_code_ms == 9000
+
+
+def test_periodic_stream_equals_the_model_frames_with_running_counters():
+    from exo_estimation.ingest import fake_mvn
+    from exo_estimation.model.human_model import HumanModel
+    model = HumanModel.from_urdf("/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf")
+    rate, period = 20.0, 4.0
+    stream = list(fake_mvn.periodic_stream(model, rate, 2 * period, period, first_sample=2**32 - 10))
+    direct = list(fake_mvn.model_frames(model, fake_mvn.builtin_motion(model, rate, 2 * period, period), 2**32 - 10))
+    fa = FrameAssembler(expected_types=fake_mvn.ALL_TYPES)
+    got = [f for dgs in stream for d in dgs for f in fa.push(d)]
+    assert [f.sample_counter for f in got] == [f.sample_counter for f in direct]
+    assert [f.time_code_ms for f in got] == [f.time_code_ms for f in direct]
+    for g, d in zip(got, direct):  # the second period repeats the first (the motion is periodic)
+        assert np.allclose(g.orientation_xyzw, d.orientation_xyzw, atol=1e-6)
+        assert np.allclose(g.tracker_acceleration, d.tracker_acceleration, atol=1e-5)
+        assert g.time_code == mx.format_time_code(d.time_code_ms / 1000.0)

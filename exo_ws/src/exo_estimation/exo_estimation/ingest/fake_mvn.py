@@ -11,8 +11,10 @@ Library API (used by tests and by the simulation bridge to stream its own subjec
 - `encode_frame(frame, types, max_items)`: the datagrams of one sample (one per type, or split).
 - `builtin_motion(model, rate_hz, duration_s)`: a periodic whole-body motion (q, v, a) inside
   the joint limits, analytic derivatives.
-- `FakeMvnSender(host, port, rate_hz)`: `send(frame)` / `stream(frames, duration)` paced at the
-  rate (absolute schedule, no drift).
+- `FakeMvnSender(host, port, rate_hz)`: `send(frame)` / `send_datagrams(list)` /
+  `stream(frames, duration)` paced at the rate (absolute schedule, no drift).
+- `periodic_stream(model, rate, duration)`: the built-in motion's datagrams, one period computed
+  and repeated with running counters (`restamp`), so that the sender costs little CPU.
 Command: `fake_mvn_sender --port 9763 --rate 240 --duration 10 [--urdf F] [--host 127.0.0.1]
 [--types 02,21,22,23,24,25] [--max-items N]` sends the built-in motion.
 """
@@ -174,6 +176,31 @@ def model_frames(model, motion: Iterable[tuple[float, np.ndarray, np.ndarray, np
         yield frame_from_model(model, q, v, a, (first_sample + k) & 0xFFFFFFFF, int(round(t * 1000.0)))
 
 
+def restamp(datagrams: Sequence[bytes], sample_counter: int, time_code_ms: int) -> list[bytes]:
+    """The same datagrams with another sample counter and time code (header bytes 6-9, 12-15);
+    a type-25 datagram gets the matching "HH:MM:SS.mmm" string."""
+    out = []
+    for dg in datagrams:
+        b = bytearray(dg)
+        mx.struct.pack_into(">I", b, 6, sample_counter & 0xFFFFFFFF)
+        mx.struct.pack_into(">I", b, 12, time_code_ms & 0xFFFFFFFF)
+        if b[4:6] == b"25":
+            b[28:40] = mx.format_time_code(time_code_ms / 1000.0).encode("ascii")
+        out.append(bytes(b))
+    return out
+
+
+def periodic_stream(model, rate_hz: float, duration_s: float, period_s: float = 4.0, first_sample: int = 0,
+                    types: Sequence[str] = ALL_TYPES, max_items: int | None = None) -> Iterator[list[bytes]]:
+    """Datagrams of the built-in motion, one list per frame: one period is computed with the
+    model and then repeated with running counters (the motion has period `period_s`)."""
+    n_period = int(round(period_s * rate_hz))
+    cycle = [encode_frame(f, types, max_items)
+             for f in model_frames(model, builtin_motion(model, rate_hz, min(period_s, duration_s), period_s))]
+    for k in range(int(round(duration_s * rate_hz))):
+        yield restamp(cycle[k % n_period], first_sample + k, int(round(k / rate_hz * 1000.0)))
+
+
 class FakeMvnSender:
     """Sends MvnFrames as MXTP datagrams over UDP to (host, port) at `rate_hz`."""
 
@@ -192,8 +219,15 @@ class FakeMvnSender:
             self.sent_datagrams += 1
         self.sent_frames += 1
 
-    def stream(self, frames: Iterable[MvnFrame], duration_s: float | None = None) -> int:
-        """Send frames on an absolute schedule (frame k at start + k / rate); returns frames sent."""
+    def send_datagrams(self, datagrams: Sequence[bytes]) -> None:
+        for dg in datagrams:
+            self.sock.sendto(dg, self.addr)
+            self.sent_datagrams += 1
+        self.sent_frames += 1
+
+    def stream(self, frames: Iterable[MvnFrame | Sequence[bytes]], duration_s: float | None = None) -> int:
+        """Send frames (MvnFrames, or the datagram lists of `periodic_stream`) on an absolute
+        schedule (frame k at start + k / rate); returns frames sent."""
         start = time.perf_counter()
         for k, frame in enumerate(frames):
             due = start + k / self.rate
@@ -202,7 +236,10 @@ class FakeMvnSender:
             delay = due - time.perf_counter()
             if delay > 0:
                 time.sleep(delay)
-            self.send(frame)
+            if isinstance(frame, MvnFrame):
+                self.send(frame)
+            else:
+                self.send_datagrams(frame)
         return self.sent_frames
 
     def close(self) -> None:
@@ -228,7 +265,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"fake_mvn_sender: {exc}", file=sys.stderr)
         return 2
     sender = FakeMvnSender(args.host, args.port, args.rate, args.types.split(","), args.max_items or None)
-    frames = model_frames(model, builtin_motion(model, args.rate, args.duration), args.first_sample)
+    types = args.types.split(",")
+    for t in types:
+        if t not in ALL_TYPES:
+            print(f"fake_mvn_sender: --types: {t!r} is not one of {','.join(ALL_TYPES)}", file=sys.stderr)
+            return 2
+    frames = periodic_stream(model, args.rate, args.duration, first_sample=args.first_sample, types=types,
+                             max_items=args.max_items or None)
     try:
         n = sender.stream(frames, args.duration)
     except KeyboardInterrupt:

@@ -220,16 +220,23 @@ class FakeShoeSender:
         self.sock.sendto(lines.encode("ascii"), self.addr)
         self.sent += 1
 
-    def stream_standing(self, rate_hz: float = 1000.0, duration_s: float = 10.0, mass_kg: float = 75.0) -> int:
+    def stream_standing(self, rate_hz: float = 1000.0, duration_s: float = 10.0, mass_kg: float = 75.0,
+                        period_s: float = 4.0) -> int:
+        """The built-in standing motion (period 4 s) at `rate_hz`; one period of wrench text is
+        formatted in advance, each datagram only gets its seq and t."""
+        n_period = int(round(period_s * rate_hz))
+        cycle = []
+        for k in range(n_period):
+            rs = readings_of_foot_wrenches(self.geometry, 0, 0.0, standing_wrenches(k / rate_hz, mass_kg))
+            cycle.append([f"{r.foot} {r.sensor} " + " ".join(f"{x:.9g}" for x in r.wrench) + "\n" for r in rs])
         start = time.perf_counter()
-        n = int(round(duration_s * rate_hz))
-        for k in range(n):
-            due = start + k / rate_hz
-            delay = due - time.perf_counter()
+        for k in range(int(round(duration_s * rate_hz))):
+            delay = start + k / rate_hz - time.perf_counter()
             if delay > 0:
                 time.sleep(delay)
-            t = k / rate_hz
-            self.send(k, t, standing_wrenches(t, mass_kg))
+            prefix = f"FTS {k & 0xFFFFFFFF} {k / rate_hz:.6f} "
+            self.sock.sendto("".join(prefix + line for line in cycle[k % n_period]).encode("ascii"), self.addr)
+            self.sent += 1
         return self.sent
 
     def close(self) -> None:
