@@ -113,3 +113,23 @@ def test_screen_height_is_the_90_90_posture(recording):
     assert geo.screen_height == pytest.approx(geo.target[2])
     r = np.linalg.norm(geo.start_points - geo.target, axis=1)
     np.testing.assert_allclose(r, geo.height / 6)
+
+
+@pytest.mark.parametrize("source", ["humanSubject05_48dof.urdf", "anthropometric"])
+def test_other_subjects_load_and_move(source):
+    """A second reference subject and a generated one load in MuJoCo and perform a reach."""
+    from exo_sim_bridge.sim.overhead_motion import BuiltinSequence
+    from exo_sim_bridge.sim.subject import REFERENCE_DIR
+    from exo_sim_bridge.sim.truth import AppliedLoads, TruthComputer
+
+    if source == "anthropometric":
+        pytest.importorskip("exo_estimation.model.anthropometric")
+        subject = SimSubject.from_anthropometrics(1.79, 72.7)
+    else:
+        subject = SimSubject.from_urdf(REFERENCE_DIR / source)
+    geo = build_task_geometry(subject)
+    frames = OverheadMotion(subject, geo, BuiltinSequence(geo, n_trials=1)).run(60)
+    tr = TruthComputer(subject).compute(frames[-1].q, frames[-1].v, frames[-1].a,
+                                        AppliedLoads(np.zeros(3), geo.left_hand_link_point))
+    assert np.abs(tr.base_residual).max() < 1e-8
+    assert tr.foot_wrenches_world[:, 2].sum() == pytest.approx(subject.mass() * 9.81, rel=0.05)

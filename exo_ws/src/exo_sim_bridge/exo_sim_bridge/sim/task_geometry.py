@@ -7,8 +7,8 @@
   the right-arm joints by least squares within the joint limits); the target is the tool tip in
   that posture (screen centre).
 - Start points: 4 points equally spaced on a circle of radius ``height / 6`` centred on the
-  target, in the screen plane (front, left, back, right of the target; ``start_angle_deg``
-  rotates them).
+  target, in the screen plane, at 45, 135, 225, 315 deg from the forward axis by default
+  (``start_angle_deg``; at 0 deg the front point can lie beyond the reach of short arms).
 - Left hand: on the screen frame overhead; the contact point is the left-hand centre of mass in a
   reference posture with the left arm raised (upper arm forward-up, forearm vertical), which
   fixes where the frame is; the frame exerts a force on the hand there (a session parameter).
@@ -106,7 +106,7 @@ def _solve_arm(model, data, q, joints, dirs, tool_axis, hand_link, ua, fa):
     return q, float(np.sqrt(2 * best.cost))
 
 
-def build_task_geometry(subject, *, height: float | None = None, start_angle_deg: float = 0.0,
+def build_task_geometry(subject, *, height: float | None = None, start_angle_deg: float = 45.0,
                         left_upper_arm_dir=(0.6, 0.35, 1.0)) -> TaskGeometry:
     """The task geometry of ``subject`` (see module docstring); ``height`` defaults to the model's."""
     h = subject.human
