@@ -53,13 +53,13 @@ def make_messages():
     return {"/xsens/imu_frame": f, "/shoes/left": w, "/shoes/right": w, "/joint_torques": jt}
 
 
-def run_publisher(duration: float) -> None:
+def run_publisher(duration: float, depth: int) -> None:
     import rclpy
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     rclpy.init()
     node = rclpy.create_node("bench_publisher")
     msgs = make_messages()
-    qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+    qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)
     pubs = {t: node.create_publisher(type(m), t, qos) for t, m in msgs.items()}
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline and not all(p.get_subscription_count() for p in pubs.values()):
@@ -114,6 +114,9 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=600.0, help="seconds of publishing (default 600)")
     ap.add_argument("--bag", default="", help="bag directory (default: a temporary one, removed)")
     ap.add_argument("--keep", action="store_true", help="keep the bag")
+    ap.add_argument("--pub-depth", type=int, default=100,
+                    help="publishers' history depth (reliable KEEP_LAST): a recorder stall longer than "
+                         "depth/rate loses messages at the publisher")
     args = ap.parse_args(argv)
     import psutil
 
@@ -130,7 +133,7 @@ def main(argv=None) -> int:
     pub = None
     try:
         proc = psutil.Process(rec.pid)
-        pub = subprocess.Popen([sys.executable, __file__, "--publish", str(args.duration)], env=env,
+        pub = subprocess.Popen([sys.executable, __file__, "--publish", str(args.duration), str(args.pub_depth)], env=env,
                                stdout=subprocess.PIPE, text=True)
         proc.cpu_percent(None)
         t_start = time.monotonic()
@@ -144,7 +147,8 @@ def main(argv=None) -> int:
         result = json.loads(out.strip().splitlines()[-1])
         reader = BagReader(bag)
         size = sum(f.stat().st_size for f in bag.glob("*.mcap"))
-        print(f"duration {result['elapsed']:.1f} s (publisher), recorder exit code {rec.returncode}")
+        print(f"duration {result['elapsed']:.1f} s (publisher, reliable, depth {args.pub_depth}), "
+              f"recorder exit code {rec.returncode}")
         print(f"{'topic':<20}{'rate Hz':>9}{'sent':>10}{'in bag':>10}{'lost':>8}")
         lost_total = 0
         for t in RATES:
@@ -173,6 +177,6 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     if len(sys.argv) > 2 and sys.argv[1] == "--publish":
-        run_publisher(float(sys.argv[2]))
+        run_publisher(float(sys.argv[2]), int(sys.argv[3]))
         sys.exit(0)
     sys.exit(main())
