@@ -71,14 +71,11 @@ class FrameKinematics:
         else:
             pin.computeCentroidalMomentumTimeVariation(self.model, d, q, nu, a)
         self.q, self.nu = q, nu
-        for i in range(1, self.model.njoints):
-            b = i - 1
-            M = d.oMi[i]
-            self.oR[b] = M.rotation
-            self.op[b] = M.translation
-            self.v[b] = d.v[i].vector
-            if i > 1:
-                L = d.liMi[i]
-                self.R_lp[b - 1] = L.rotation
-                self.p_lp[b - 1] = L.translation
+        H = np.array([M.homogeneous for M in d.oMi])
+        self.oR[:] = H[1:, :3, :3]
+        self.op[:] = H[1:, :3, 3]
+        self.v[:] = np.array([m.vector for m in d.v])[1:]
+        Hl = np.array([M.homogeneous for M in d.liMi])
+        self.R_lp[:] = Hl[2:, :3, :3]
+        self.p_lp[:] = Hl[2:, :3, 3]
         return self

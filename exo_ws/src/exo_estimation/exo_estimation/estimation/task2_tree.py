@@ -51,8 +51,11 @@ class TreeTask2Solver(Task2Solver):
         self._plan = []
         for B in self.levels:
             P = par[B - 1]
+            to_root = bool(np.all(P == 0))
+            if not to_root and np.any(P == 0):
+                raise AssertionError("a level mixes children of the base with others")
             self._plan.append((B, B - 1, P, int(gsize[B].max()), self.pidx[B - 1],
-                               len(np.unique(P)) == len(B)))
+                               len(np.unique(P)) == len(B), P - 1, to_root))
         P = params
         wm = 1.0 / P.model_cov
         self.wm = wm
@@ -117,7 +120,7 @@ class TreeTask2Solver(Task2Solver):
         eta[1:, S0] += -wm * np.einsum("ki,ki->k", self.S, c_acc) + self.w_sdd * dds
         np.add.at(eta, (par[:, None], np.arange(6)[None, :]), -wm * np.einsum("kri,kr->ki", X, c_acc))
         # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 12)
-        Lbp = np.zeros((n, m, 12))
+        Lbp = np.zeros((n, m, 13))
         Lbp[:, A0:A0 + 6, 0:6] = -wm * X
         Lbp[:, S0, 0:6] = wm * np.einsum("ki,kij->kj", self.S, X)
         Lbp[:, :, 6:12] += wm * JdT[1:]
@@ -134,35 +137,39 @@ class TreeTask2Solver(Task2Solver):
         fi = np.arange(F0, F0 + 6)
         L[:, fi, fi] += wf
         eta[:, F0:F0 + 6] += wf * wrench
-        # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns)
+        # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns).
+        # The 13th column of the coupling block carries eta_b (kept current by the children's updates).
+        Lbp[:, :, 12] = eta[1:]
+        eta_root = eta[0].copy()
         saved = []
-        for B, k, P, ml, pidx, unique in self._plan:
-            Lb = L[B][:, :ml, :ml]
-            rhs = np.concatenate([Lbp[k][:, :ml, :], eta[B][:, :ml, None]], axis=2)
+        for B, k, P, ml, pidx, unique, Pk, to_root in self._plan:
+            rhs = Lbp[k, :ml]
             if want_var:
-                Li = np.linalg.inv(Lb)
+                Li = np.linalg.inv(L[B, :ml, :ml])
                 sol = Li @ rhs
             else:
                 Li = None
-                sol = np.linalg.solve(Lb, rhs)
-            upd = Lbp[k][:, :ml, :].transpose(0, 2, 1) @ sol  # (k, 12, 13)
+                sol = np.linalg.solve(L[B, :ml, :ml], rhs)
+            upd = rhs[:, :, :12].transpose(0, 2, 1) @ sol  # (k, 12, 13)
             r_, c_ = pidx[:, :, None], pidx[:, None, :]
             if unique:
                 L[P[:, None, None], r_, c_] -= upd[:, :, :12]
-                eta[P[:, None], pidx] -= upd[:, :, 12]
             else:
                 np.subtract.at(L, (P[:, None, None], r_, c_), upd[:, :, :12])
-                np.subtract.at(eta, (P[:, None], pidx), upd[:, :, 12])
+            if to_root:  # the parent is the base: its eta lives outside the coupling blocks
+                np.subtract.at(eta_root, pidx, upd[:, :, 12])
+            else:
+                np.subtract.at(Lbp, (Pk[:, None], pidx, 12), upd[:, :, 12])
             saved.append((Li, sol))
         x = np.zeros((nb, m))
         Sig = None
         if want_var:
             Sig = np.zeros((nb, m, m))
             Sig[0] = np.linalg.inv(L[0])
-            x[0] = Sig[0] @ eta[0]
+            x[0] = Sig[0] @ eta_root
         else:
-            x[0] = np.linalg.solve(L[0], eta[0])
-        for (B, k, P, ml, pidx, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+            x[0] = np.linalg.solve(L[0], eta_root)
+        for (B, k, P, ml, pidx, _, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
             G = sol[:, :, :12]
             xp = x[P[:, None], pidx]
             x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
