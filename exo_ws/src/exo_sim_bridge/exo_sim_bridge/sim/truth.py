@@ -44,6 +44,11 @@ HAND_LINKS = ("LeftHand", "RightHand")  # unmeasured hand wrenches (support, too
 MOMENT_LENGTH = 0.05  # m
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """3-vector cross product (numpy's np.cross is slow for single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 @dataclass
 class AppliedLoads:
     """Known external loads of one sample, world coordinates (N).
@@ -104,7 +109,7 @@ class TruthComputer:
     def _to_link(self, body: int, F: np.ndarray, M: np.ndarray, point: np.ndarray) -> np.ndarray:
         """World wrench (F, M about ``point``) -> link frame about the link origin."""
         R = self.d.xmat[body].reshape(3, 3)
-        M0 = M + np.cross(point - self.d.xpos[body], F)
+        M0 = M + _cross(point - self.d.xpos[body], F)
         return np.concatenate([R.T @ F, R.T @ M0])
 
     # ----------------------------------------------------------------- main
@@ -221,7 +226,7 @@ class TruthComputer:
                 alpha = float(np.clip((x_cop - pr[0]) / (pf[0] - pr[0]), 0.0, 1.0))
             else:
                 alpha = 0.5
-            M_res = M - np.cross(pf, alpha * F) - np.cross(pr, (1 - alpha) * F)
+            M_res = M - _cross(pf, alpha * F) - _cross(pr, (1 - alpha) * F)
             for i, share in ((i_f, alpha), (i_r, 1.0 - alpha)):
                 # foot frame wrench about the sensor origin -> world -> sensor (MuJoCo site) frame
                 body = self.foot_bodies[k]
