@@ -10,7 +10,8 @@ sim_human:
     n_trials: 24                 # built-in sequence (looped), used until a game/target arrives
     duration: 0.0                # s, 0 = until stopped
     tool_mass: 0.66              # kg (power drill)
-    tool_length: 0.25            # m, grip (hand centre of mass) to tip along the hand axis; as game_overhead.yaml
+    tool_length: 0.166           # m, grip (hand centre of mass, 0.084 m from the wrist in humanSubject01) to tip
+                                 # along the hand axis: tip 0.25 m from the wrist, as game_overhead.yaml
     left_hand_force: [0.0, 0.0, 15.0]   # N, world: the screen frame supports the left hand
     posture_variation: 0.05      # rad, trunk and head joint offsets per 4 s
     sway_amplitude: 0.01         # m, pelvis sway (0.2 Hz)
