@@ -24,55 +24,6 @@ def _executable(name):
     return str(find_executable("exo_estimation", name, search_prefixes()))
 
 
-def _messages(hm, case, f, sec):
-    import pinocchio as pin
-    from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches, PaexoForces
-    from sensor_msgs.msg import Imu
-
-    from exo_estimation.nodes import convert
-
-    stamp = convert.stamp_to_msg(sec)
-    st = HumanState()
-    st.header.stamp = stamp
-    st.base_link = "Pelvis"
-    p, q = case["base_pos"][f], case["base_quat_xyzw"][f]
-    st.base_pose.position.x, st.base_pose.position.y, st.base_pose.position.z = (float(x) for x in p)
-    o = st.base_pose.orientation
-    o.x, o.y, o.z, o.w = (float(x) for x in q)
-    tw, ac = case["base_twist"][f], case["base_acc"][f]
-    (st.base_twist.linear.x, st.base_twist.linear.y, st.base_twist.linear.z,
-     st.base_twist.angular.x, st.base_twist.angular.y, st.base_twist.angular.z) = (float(x) for x in tw)
-    (st.base_acceleration.linear.x, st.base_acceleration.linear.y, st.base_acceleration.linear.z,
-     st.base_acceleration.angular.x, st.base_acceleration.angular.y, st.base_acceleration.angular.z) = (float(x) for x in ac)
-    st.joint_names = list(case["joint_names"])
-    st.position = [float(x) for x in case["s"][f]]
-    st.velocity = [float(x) for x in case["ds"][f]]
-    st.acceleration = [float(x) for x in case["dds"][f]]
-    imu = ImuFrame()
-    imu.header.stamp = stamp
-    imu.sensor_names = list(case["imu_names"])
-    imu.link_names = list(case["imu_links"])
-    msgs = []
-    for k in range(len(imu.link_names)):
-        m = Imu()
-        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (float(x) for x in case["imu_acc"][f, k])
-        m.orientation.w = 1.0
-        msgs.append(m)
-    imu.imus = msgs
-    shoes = convert.link_wrenches_to_msg(dict(zip(case["contact_links"], case["contact_wrenches"][f])), "shoes", sec)
-    # PAEXO wrenches in world axes about the link origins: [F; (R p) x F]
-    m, d = hm.model, hm.create_data()
-    pin.framesForwardKinematics(m, d, hm.configuration(p, q, case["s"][f], case["joint_names"]))
-    exo = {}
-    for link, pt, F in zip(case["exo_links"], case["exo_points"], case["exo_forces"][f]):
-        R = d.oMf[hm.link_frame_id(link)].rotation
-        exo[link] = np.r_[F, np.cross(R @ pt, F)]
-    px = PaexoForces()
-    px.header.stamp = stamp
-    px.wrenches = convert.link_wrenches_to_msg(exo, "paexo", sec, frame="world").wrenches
-    return st, imu, shoes, px
-
-
 def test_torque_estimator_node_matches_core():
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
@@ -85,6 +36,7 @@ def test_torque_estimator_node_matches_core():
     from exo_estimation.estimation.estimator import Estimator
     from exo_estimation.estimation.params import EstimatorParams, Payload
     from exo_estimation.model.human_model import HumanModel
+    from exo_estimation.nodes.convert import case_frame_to_msgs
 
     hm = HumanModel.from_urdf(URDF)
     case = generate_case(hm, 3, payload_point=PAYLOAD_POINT)
@@ -114,8 +66,8 @@ def test_torque_estimator_node_matches_core():
         deadline = time.monotonic() + 25.0
         while time.monotonic() < deadline and not (got and efforts and wrenches and states and any(
                 s.level == s.ERROR for d in diags for s in d.status)):
-            good = _messages(hm, case, f, float(sec))
-            bad = _messages(hm, case, f, float(sec) + 0.5)
+            good = case_frame_to_msgs(hm, case, f, float(sec))
+            bad = case_frame_to_msgs(hm, case, f, float(sec) + 0.5)
             bad[1].imus[3].linear_acceleration.y = float("nan")
             for pub, m in zip(pubs[::-1], good[::-1]):  # sensors first, then the state
                 pub.publish(m)

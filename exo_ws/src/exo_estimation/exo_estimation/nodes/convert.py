@@ -481,3 +481,55 @@ def wrench_stamped_to_cdr(wrench, frame_id: str, t: float) -> bytes:
     w.string(frame_id)
     w.doubles(np.asarray(wrench, dtype=float)[:6])
     return bytes(w.b)
+
+
+def case_frame_to_msgs(hm, case: dict, f: int, sec: float):
+    """Frame f of an estimator case (estimator-case-format.md) -> (HumanState, ImuFrame, shoe
+    LinkWrenches, PaexoForces) stamped `sec`; PAEXO forces as wrenches in world axes about the link
+    origins ([F; (R p) x F]). For tests, replays and the simulation."""
+    import pinocchio as pin
+    from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches, PaexoForces
+    from sensor_msgs.msg import Imu
+
+    stamp = stamp_to_msg(sec)
+    st = HumanState()
+    st.header.stamp = stamp
+    st.base_link = "Pelvis"
+    p, q = case["base_pos"][f], case["base_quat_xyzw"][f]
+    st.base_pose.position.x, st.base_pose.position.y, st.base_pose.position.z = (float(x) for x in p)
+    o = st.base_pose.orientation
+    o.x, o.y, o.z, o.w = (float(x) for x in q)
+    tw, ac = case["base_twist"][f], case["base_acc"][f]
+    (st.base_twist.linear.x, st.base_twist.linear.y, st.base_twist.linear.z,
+     st.base_twist.angular.x, st.base_twist.angular.y, st.base_twist.angular.z) = (float(x) for x in tw)
+    (st.base_acceleration.linear.x, st.base_acceleration.linear.y, st.base_acceleration.linear.z,
+     st.base_acceleration.angular.x, st.base_acceleration.angular.y, st.base_acceleration.angular.z) = (float(x) for x in ac)
+    st.joint_names = list(case["joint_names"])
+    st.position = [float(x) for x in case["s"][f]]
+    st.velocity = [float(x) for x in case["ds"][f]]
+    st.acceleration = [float(x) for x in case["dds"][f]]
+    imu = ImuFrame()
+    imu.header.stamp = stamp
+    imu.sensor_names = list(case["imu_names"])
+    imu.link_names = list(case["imu_links"])
+    msgs = []
+    for k in range(len(imu.link_names)):
+        m = Imu()
+        m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z = (float(x) for x in case["imu_acc"][f, k])
+        m.orientation.w = 1.0
+        msgs.append(m)
+    imu.imus = msgs
+    shoes = link_wrenches_to_msg(dict(zip(case["contact_links"], case["contact_wrenches"][f])), "shoes", sec)
+    # PAEXO wrenches in world axes about the link origins: [F; (R p) x F]
+    m, d = hm.model, hm.create_data()
+    pin.framesForwardKinematics(m, d, hm.configuration(p, q, case["s"][f], case["joint_names"]))
+    exo = {}
+    for link, pt, F in zip(case.get("exo_links", ()), case.get("exo_points", ()),
+                           case["exo_forces"][f] if "exo_forces" in case else ()):
+        R = d.oMf[hm.link_frame_id(link)].rotation
+        exo[link] = np.r_[F, np.cross(R @ pt, F)]
+    px = PaexoForces()
+    px.header.stamp = stamp
+    if "exo_links" in case and len(case["exo_links"]):
+        px.wrenches = link_wrenches_to_msg(exo, "paexo", sec, frame="world").wrenches
+    return st, imu, shoes, px

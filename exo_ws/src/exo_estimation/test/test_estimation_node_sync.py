@@ -1,0 +1,61 @@
+"""torque_estimator's synchronization in-process (no spinning): stamp matching within the
+tolerance, a group that stops arriving is removed (never reused stale) and flagged."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from exo_estimation.estimation.case_generator import generate_case  # noqa: E402
+from test_estimation_exact import REF, model  # noqa: E402
+
+URDF = f"{REF}/humanSubject02_48dof.urdf"
+
+
+@pytest.fixture()
+def node():
+    from exo_estimation.nodes.torque_estimator import TorqueEstimatorNode
+
+    rclpy.init(args=["--ros-args", "-p", f"urdf_path:={URDF}", "-p", "mode:=task2", "-p", "session:=WE",
+                     "-p", "stale_timeout_s:=0.0", "-p", "sync_tolerance_s:=0.002",
+                     "-p", "diagnostic_period_s:=0.0", "-p", "payload_point:=[0.0, 0.0, -0.05]"])
+    n = TorqueEstimatorNode()
+    n.out = []
+    n.pub_tau.publish = n.out.append
+    n.diag = []
+    n.pub_diag.publish = n.diag.append
+    yield n
+    n.destroy_node()
+    rclpy.try_shutdown()
+
+
+def test_stale_group_removed_and_flagged(node):
+    from exo_estimation.nodes.convert import case_frame_to_msgs as _messages
+
+    hm = model("02")
+    case = generate_case(hm, 2, payload_point=(0.0, 0.0, -0.05), left_hand_support=False)
+    st, imu, shoes, px = _messages(hm, case, 0, 10.0)
+    for name, m in (("imu", imu), ("shoes", shoes), ("exo", px)):
+        node.on_group(name, m)
+    node.on_state(st)
+    assert len(node.out) == 1 and node.degraded == 0
+    full = np.array(node.out[0].torque)
+    assert np.sqrt(np.mean((full - case["tau_true"][0]) ** 2)) < 1e-3
+    # next frame: IMU and exo at t = 11 s, the shoes stopped (last message at 10 s): not reused
+    st2, imu2, _, px2 = _messages(hm, case, 1, 11.0)
+    node.on_group("imu", imu2)
+    node.on_group("exo", px2)
+    node.on_state(st2)
+    assert len(node.out) == 2 and node.degraded == 1
+    node.publish_diagnostics()
+    # (flags are reported once, then cleared)
+    assert node.frames == 2 and node.dropped == 0
+    # a message with a NaN is rejected with its field named, the node keeps going
+    st3, imu3, shoes3, px3 = _messages(hm, case, 1, 12.0)
+    imu3.imus[0].linear_acceleration.x = float("nan")
+    for name, m in (("imu", imu3), ("shoes", shoes3), ("exo", px3)):
+        node.on_group(name, m)
+    node.on_state(st3)
+    assert node.dropped == 1 and len(node.out) == 2
+    assert "imu_acc" in node.diag[-1].status[0].message
