@@ -7,7 +7,7 @@ sim_human:
     rate: 60.0                   # Hz, Xsens suit (seed 003 §III-A)
     shoe_rate: 60.0              # Hz, integer multiple of rate (the real shoes: 1000)
     seed: 0                      # trial order, posture variation and sensor noise
-    n_trials: 24                 # built-in sequence (looped), used until a game/target arrives
+    n_trials: 120                # built-in sequence (5 blocks x 24, no breaks) until a game/target arrives; then holds
     duration: 0.0                # s, 0 = until stopped
     tool_mass: 0.66              # kg (power drill)
     tool_length: 0.166           # m, grip (hand centre of mass, 0.084 m from the wrist in humanSubject01) to tip

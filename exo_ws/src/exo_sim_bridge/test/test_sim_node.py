@@ -50,7 +50,7 @@ def test_sim_human_streams_direct_topics_and_truth():
     assert len(taus[0].joint_names) == 48 and taus[0].mode == "truth"
     assert {w.link_name for w in wrenches[0].wrenches} >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
     # the readings of sample k are those of the core with the same seed (noise included)
-    core = SimStreamer(SessionConfig(seed=4, n_trials=24))
+    core = SimStreamer(SessionConfig(seed=4, n_trials=120))
     msg = imus[5]
     samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
     got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
@@ -113,7 +113,7 @@ def test_sim_human_over_udp_through_the_real_ingest_nodes():
             p.wait(timeout=10)
     print(f"sim_human over UDP: {len(imus)} IMU frames from xsens_ingest, {len(shoes)} shoe samples from insole_ingest")
     assert len(imus) >= 150 and len(shoes) >= 150
-    core = SimStreamer(SessionConfig(seed=2, n_trials=24))
+    core = SimStreamer(SessionConfig(seed=2, n_trials=120))
     msg = imus[10]
     samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
     got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])

@@ -10,8 +10,9 @@ Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple)
 Always publishes the truth: ``sim/truth/joint_torques`` (exo_msgs/JointTorques, mode "truth")
 and ``sim/truth/wrenches`` (exo_msgs/LinkWrenches, source "ground_truth": feet, hands, exo;
 link frame, about the link origin), and ``/diagnostics`` every second.
-Follows ``game/target`` (exo_msgs/GameTarget, game "overhead") once one arrives, else loops the
-built-in sequence. The clock is the node's own: sample k is stamped ``t0 + k / rate``; slow
+Follows ``game/target`` (exo_msgs/GameTarget, game "overhead") once one arrives, else runs the
+built-in sequence (``n_trials``, then holds the target).
+The clock is the node's own: sample k is stamped ``t0 + k / rate``; slow
 consumers do not slow it (publishing never blocks); if the simulation itself falls behind the
 wall clock, the late samples are counted in the diagnostics.
 Parameters are validated at start-up: a bad one stops the node with a message naming it.
@@ -48,7 +49,7 @@ class SimHuman(Node):
         d("rate", 60.0)
         d("shoe_rate", 60.0)
         d("seed", 0)
-        d("n_trials", 24)
+        d("n_trials", 120)  # one session of seed 003 §III (5 x 24, without the breaks); then holds
         d("duration", 0.0)  # s, 0 = run until stopped
         d("tool_mass", 0.66)
         d("tool_length", 0.20)

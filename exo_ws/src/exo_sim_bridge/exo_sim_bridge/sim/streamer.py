@@ -44,7 +44,8 @@ class SimSample:
 
 
 class SimStreamer:
-    """The simulated subject, one suit sample at a time (``config.n_trials`` built-in trials, looped)."""
+    """The simulated subject, one suit sample at a time (``config.n_trials`` built-in trials, then
+    holding the target, until ``follow_target`` switches to external targets)."""
 
     def __init__(self, config: SessionConfig) -> None:
         self.config = config
