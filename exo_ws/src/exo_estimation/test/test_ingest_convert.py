@@ -73,3 +73,27 @@ def test_wrench_cdr_encoders_are_what_rclpy_deserializes():
     assert raw.wrenches[0].application_point.x == 0.1 and raw.wrenches[0].wrench.torque.z == 1.0
     ws = deserialize_message(convert.wrench_stamped_to_cdr(np.arange(6.0), "LeftFoot", 3.0), WrenchStamped)
     assert ws.header.frame_id == "LeftFoot" and ws.wrench.force.y == 1.0 and ws.wrench.torque.z == 5.0
+
+
+def test_state_cdr_encoders_are_what_rclpy_deserializes():
+    from exo_msgs.msg import HumanState
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+
+    from exo_estimation.kinematics.state_tracker import HumanStateData
+
+    rng = np.random.default_rng(2)
+    n = 48
+    names = [f"j{k}" for k in range(n)]
+    st = HumanStateData(12.125, rng.normal(size=3), np.array([0.1, 0.2, 0.3, 0.9]), rng.normal(size=6),
+                        rng.normal(size=6), rng.normal(size=n), rng.normal(size=n), rng.normal(size=n), 0.0083)
+    back = convert.human_state_from_msg(deserialize_message(convert.human_state_to_cdr(st, names, "Pelvis", 12.125),
+                                                            HumanState))
+    assert back["t"] == 12.125 and back["base_link"] == "Pelvis" and list(back["joint_names"]) == names
+    for k in ("base_position", "base_orientation_xyzw", "base_twist", "base_acceleration", "position", "velocity",
+              "acceleration"):
+        assert np.array_equal(back[k], getattr(st, k)), k
+    assert back["filter_delay"] == 0.0083
+    js = deserialize_message(convert.joint_state_to_cdr(names, st.position, st.velocity, 1.5), JointState)
+    assert list(js.name) == names and np.array_equal(js.position, st.position) and list(js.effort) == []
+    assert np.array_equal(js.velocity, st.velocity)

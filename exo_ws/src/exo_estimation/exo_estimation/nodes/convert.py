@@ -483,6 +483,41 @@ def wrench_stamped_to_cdr(wrench, frame_id: str, t: float) -> bytes:
     return bytes(w.b)
 
 
+def _double_seq(w: _CdrWriter, values) -> None:
+    v = np.asarray(values, dtype=float)
+    w.u32(len(v))
+    if len(v):
+        w.doubles(v)
+
+
+def human_state_to_cdr(state, joint_names, base_link: str, t: float) -> bytes:
+    """Serialized exo_msgs/HumanState (same content as `human_state_to_msg`)."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string("world")
+    w.string(base_link)
+    w.doubles(np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
+                              state.base_acceleration]))
+    w.strings(list(joint_names))
+    _double_seq(w, state.position)
+    _double_seq(w, state.velocity)
+    _double_seq(w, state.acceleration)
+    w.doubles([state.filter_delay])
+    return bytes(w.b)
+
+
+def joint_state_to_cdr(joint_names, position, velocity, t: float) -> bytes:
+    """Serialized sensor_msgs/JointState (position, velocity; effort empty)."""
+    w = _CdrWriter()
+    w.stamp(t)
+    w.string("")
+    w.strings(list(joint_names))
+    _double_seq(w, position)
+    _double_seq(w, velocity)
+    w.u32(0)
+    return bytes(w.b)
+
+
 def case_frame_to_msgs(hm, case: dict, f: int, sec: float):
     """Frame f of an estimator case (estimator-case-format.md) -> (HumanState, ImuFrame, shoe
     LinkWrenches, PaexoForces) stamped `sec`; PAEXO forces as wrenches in world axes about the link

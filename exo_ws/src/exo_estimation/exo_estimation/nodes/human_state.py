@@ -137,8 +137,8 @@ class HumanStateNode(Node):
             self.errors += 1
             self.last_error = str(exc)
             return
-        self.pub_state.publish(convert.human_state_to_msg(st, self.model.joint_names, self.model.base_link, seg["t"]))
-        self.pub_js.publish(convert.joint_state_to_msg(self.model.joint_names, st.position, st.velocity, seg["t"]))
+        self.pub_state.publish(convert.human_state_to_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]))
+        self.pub_js.publish(convert.joint_state_to_cdr(self.model.joint_names, st.position, st.velocity, seg["t"]))
         self.frames += 1
 
     def timing(self) -> tuple[float, float]:
