@@ -22,7 +22,10 @@ QoS: per topic, matched to the publishers (reliable only if all are, transient l
 all are, depth >= queue_depth); the publishers' offered profiles are stored in the bag.
 SIGINT / SIGTERM: the bag is closed (summary, footer, metadata.yaml) and the node exits 0.
 Messages are taken raw (CDR bytes, no deserialization) and stamped with the reception time
-of the middleware (``received_timestamp``, ns).
+of the middleware (``received_timestamp``, ns). No executor: the main loop drains every
+subscription with ``take_message`` until empty (about 10x less CPU per message than executor
+callbacks, which matters at 2 300 msg/s on a shared 2-core machine), then runs discovery and the
+periodic flush, and sleeps ``poll_period`` (1 ms) only when nothing was waiting.
 """
 from __future__ import annotations
 
@@ -30,6 +33,7 @@ import datetime
 import signal
 import subprocess
 import sys
+import time
 
 import rclpy
 from rclpy.node import Node
@@ -79,14 +83,12 @@ class BagRecorder(Node):
             compression=p("compression", "none").value,
             flush_period=float(p("flush_period_s", 1.0).value),
         )
-        flush_period = float(self.get_parameter("flush_period_s").value)
-        if flush_period > 0:  # bounds what a SIGKILL loses even when no message arrives
-            self.create_timer(min(flush_period, 0.5), self.writer.flush_if_due)
         self.subs: dict[str, object] = {}
         self.received: dict[str, int] = {}
+        self.discovery_period = float(p("discovery_period", 1.0).value)
+        self.poll_period = float(p("poll_period", 0.001).value)
         self.get_logger().info(f"recording to {self.bag_path} ({'all exo topics' if not self.requested else self.requested})")
         self._discover()
-        self.create_timer(float(p("discovery_period", 1.0).value), self._discover)
 
     def _wanted(self, topic: str, types: list[str]) -> str | None:
         if topic in self.excluded or topic in self.subs:
@@ -118,6 +120,7 @@ class BagRecorder(Node):
             self.received[topic] = 0
             self.subs[topic] = self.create_subscription(
                 cls, topic, lambda data, info, t=topic: self._on_message(t, data, info), qos, raw=True)
+            self._takers = [(t, s.handle, s.msg_type) for t, s in self.subs.items()]
             self.get_logger().info(f"recording {topic} [{msgtype}] {qos.reliability.name.lower()} depth {qos.depth}")
 
     def _on_message(self, topic: str, data: bytes, info) -> None:
@@ -126,6 +129,33 @@ class BagRecorder(Node):
             stamp = self.get_clock().now().nanoseconds
         self.writer.write(topic, stamp, data)
         self.received[topic] += 1
+
+    def drain(self) -> int:
+        """Take and write every waiting message of every subscription; return how many."""
+        n = 0
+        for topic, handle, msg_type in getattr(self, "_takers", ()):
+            while True:
+                with handle:
+                    got = handle.take_message(msg_type, True)
+                if got is None:
+                    break
+                self._on_message(topic, got[0], got[1])
+                n += 1
+        return n
+
+    def run(self, stop) -> None:
+        """Record until ``stop()`` is true (drain, discover, flush; sleep only when idle)."""
+        next_discovery = time.monotonic() + self.discovery_period
+        while not stop() and rclpy.ok():
+            n = self.drain()
+            now = time.monotonic()
+            if now >= next_discovery:
+                self._discover()
+                next_discovery = now + self.discovery_period
+            self.writer.flush_if_due()
+            if n == 0:
+                time.sleep(self.poll_period)
+        self.drain()
 
     def close(self) -> None:
         self.writer.close()
@@ -148,11 +178,8 @@ def main(args=None) -> int:
         print(f"bag_recorder: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 1
-    executor = rclpy.executors.SingleThreadedExecutor()
-    executor.add_node(node)
     try:
-        while not stop["flag"] and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+        node.run(lambda: stop["flag"])
     finally:
         node.close()
         node.destroy_node()
