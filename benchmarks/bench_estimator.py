@@ -31,16 +31,6 @@ from exo_estimation.model.human_model import HumanModel
 URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
 
 
-def time_ours(est: Estimator, frames, want_var: bool):
-    taus, times = [], []
-    for fr in frames:
-        t0 = time.perf_counter()
-        r = est.estimate(fr, want_var=want_var)
-        times.append(time.perf_counter() - t0)
-        taus.append(r.tau)
-    return np.array(taus), np.array(times)
-
-
 class IDynTreeBerdy:
     """BerdySparseMAPSolver configured like our Task 2 (BERDY_FLOATING_BASE)."""
 
@@ -160,46 +150,61 @@ def main(argv=None) -> int:
     P2 = P.replace(payloads=case_payloads(case2), unknown_wrench_links=())
     frames2 = list(case_frames(case2))
     est2 = Estimator(hm, P2, mode="task2", session="WE")
-    est2.estimate(frames2[0])
-    tau_ours, t_ours = time_ours(est2, frames2, want_var=True)
-    _, t_ours_nv = time_ours(est2, frames2, want_var=False)
-    # SoT: unmeasured left-hand support
     case1 = generate_case(hm, args.frames, noise=args.noise)
+    frames1 = list(case_frames(case1))
     est1 = Estimator(hm, P.replace(payloads=case_payloads(case1)), mode="sot", session="WE")
-    tau_sot, t_sot = time_ours(est1, list(case_frames(case1)), want_var=True)
-    _, t_sot_nv = time_ours(est1, list(case_frames(case1)), want_var=False)
-    rmse = lambda a, b: float(np.sqrt(np.mean((a - b) ** 2)))  # noqa: E731
-    print(f"ours Task 2          : median {1e3 * np.median(t_ours):.3f} ms/frame (with torque variances), "
-          f"{1e3 * np.median(t_ours_nv):.3f} ms without; torque RMSE vs truth {rmse(tau_ours, case2['tau_true']):.2e} N m")
-    print(f"ours Task 1 + Task 2 : median {1e3 * np.median(t_sot):.3f} ms/frame (with variances), "
-          f"{1e3 * np.median(t_sot_nv):.3f} ms without; torque RMSE vs truth {rmse(tau_sot, case1['tau_true']):.2e} N m")
-    # the same wrench measurements for iDynTree, body frames = link frames of the 49 bodies
-    link_names = est2.body_links
     try:
         berdy = IDynTreeBerdy(args.urdf, hm, P, None)
     except Exception as exc:  # report what failed, keep our figures
+        berdy = None
         print(f"iDynTree: configuration failed: {exc!r}")
-        return 1
-    wvar = None
-    t_idt, tau_idt = [], []
+    # the same wrench measurements for iDynTree (body frames = link frames of the 49 bodies),
+    # prepared before timing
+    link_names = est2.body_links
+    inputs = []
     for f, fr in enumerate(frames2):
         Y, V = wrench_measurements(est2, fr)
-        if wvar is None:
-            wvar = V
-            berdy.set_wrench_covariance(link_names, V)
-        inputs = berdy.prepare(case2, f, link_names, Y)
-        t0 = time.perf_counter()
-        tau = berdy.solve(*inputs)
-        t_idt.append(time.perf_counter() - t0)
-        tau_idt.append(berdy.torques_in(tau))
-    t_idt, tau_idt = np.array(t_idt), np.array(tau_idt)
-    med_i = np.median(t_idt)
-    print(f"iDynTree Berdy Task 2: median {1e3 * med_i:.3f} ms/frame; torque RMSE vs truth {rmse(tau_idt, case2['tau_true']):.2e} N m")
-    print(f"ratio ours/iDynTree (Task 2, with variances)      : {np.median(t_ours) / med_i:.2f}")
-    print(f"ratio ours/iDynTree (Task 2, without variances)   : {np.median(t_ours_nv) / med_i:.2f}")
-    print(f"ratio ours (Task 1 + Task 2) / iDynTree (Task 2)  : {np.median(t_sot) / med_i:.2f}")
+        if berdy is not None:
+            if f == 0:
+                berdy.set_wrench_covariance(link_names, V)
+            inputs.append(berdy.prepare(case2, f, link_names, Y))
+    est1.estimate(frames1[0])
+    est2.estimate(frames2[0])
+    # interleaved per frame, so that both estimators see the same machine load
+    keys = ("t2_var", "t2", "sot_var", "sot", "idt")
+    T = {k: [] for k in keys}
+    tau = {k: [] for k in ("t2_var", "sot_var", "idt")}
+    for f in range(len(frames2)):
+        for key, est, fr, var in (("t2_var", est2, frames2[f], True), ("t2", est2, frames2[f], False),
+                                  ("sot_var", est1, frames1[f], True), ("sot", est1, frames1[f], False)):
+            t0 = time.perf_counter()
+            r = est.estimate(fr, want_var=var)
+            T[key].append(time.perf_counter() - t0)
+            if key in tau:
+                tau[key].append(r.tau)
+        if berdy is not None:
+            t0 = time.perf_counter()
+            ti = berdy.solve(*inputs[f])
+            T["idt"].append(time.perf_counter() - t0)
+            tau["idt"].append(berdy.torques_in(ti))
+    med = {k: float(np.median(v)) if v else float("nan") for k, v in T.items()}
+    tau = {k: np.array(v) for k, v in tau.items()}
+    rmse = lambda a, b: float(np.sqrt(np.mean((a - b) ** 2)))  # noqa: E731
+    print(f"frames: {len(frames2)} (interleaved: ours and iDynTree alternate frame by frame)")
+    print(f"ours Task 2          : median {1e3 * med['t2_var']:.3f} ms/frame with torque variances, "
+          f"{1e3 * med['t2']:.3f} ms without; torque RMSE vs truth {rmse(tau['t2_var'], case2['tau_true']):.2e} N m")
+    print(f"ours Task 1 + Task 2 : median {1e3 * med['sot_var']:.3f} ms/frame with variances, "
+          f"{1e3 * med['sot']:.3f} ms without; torque RMSE vs truth {rmse(tau['sot_var'], case1['tau_true']):.2e} N m")
+    if berdy is None:
+        return 1
+    mi = med["idt"]
+    print(f"iDynTree Berdy Task 2: median {1e3 * mi:.3f} ms/frame; torque RMSE vs truth {rmse(tau['idt'], case2['tau_true']):.2e} N m")
+    print(f"ratio ours/iDynTree (Task 2, with variances)      : {med['t2_var'] / mi:.2f}")
+    print(f"ratio ours/iDynTree (Task 2, without variances)   : {med['t2'] / mi:.2f}")
+    print(f"ratio ours (Task 1 + Task 2) / iDynTree (Task 2)  : {med['sot_var'] / mi:.2f} with variances, "
+          f"{med['sot'] / mi:.2f} without")
     print(f"max |tau_ours - tau_iDynTree| over {len(frames2)} frames x {hm.n_joints} joints: "
-          f"{np.abs(tau_ours - tau_idt).max():.3e} N m")
+          f"{np.abs(tau['t2_var'] - tau['idt']).max():.3e} N m")
     return 0
 
 
