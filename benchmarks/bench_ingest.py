@@ -28,6 +28,27 @@ import psutil
 DEFAULT_URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
 
 
+_LOCK = None
+
+
+def reserve_domain_id() -> int:
+    """A ROS domain id of our own (same lock files as the top conftest.py), so that no other
+    session's publishers are counted."""
+    import fcntl
+    import tempfile
+    global _LOCK
+    for domain in range(11, 101):
+        fh = open(os.path.join(tempfile.gettempdir(), f"exo-ros-domain-{domain}.lock"), "w")
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.close()
+            continue
+        _LOCK = fh
+        return domain
+    raise RuntimeError("no free ROS domain id between 11 and 100")
+
+
 def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -74,6 +95,7 @@ def main(argv=None) -> int:
     ap.add_argument("--urdf", default=DEFAULT_URDF)
     args = ap.parse_args(argv)
 
+    load0 = " ".join(f"{x:.2f}" for x in os.getloadavg())
     warm, cold, its = ik_timing(args.urdf, args.rate)
     print(f"in-process human state per frame (warm start, IK+rates+filter): {warm:.3f} ms, {its:.2f} IK iterations; "
           f"cold-start IK baseline {cold:.3f} ms (ratio {cold / warm:.1f}x)")
@@ -82,6 +104,8 @@ def main(argv=None) -> int:
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches, SegmentKinematics
 
+    os.environ["ROS_DOMAIN_ID"] = str(reserve_domain_id())
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     mvn_port, shoe_port = free_port(), free_port()
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     procs = {}
@@ -172,7 +196,8 @@ def main(argv=None) -> int:
     def rate(topic):
         return (counts[topic] - 1) / (last[topic] - first[topic]) if counts[topic] > 1 else 0.0
 
-    print(f"\nduration {args.duration:g} s (sending took {t_send:.1f} s); Xsens {args.rate:g} Hz, shoes {args.shoe_rate:g} Hz, "
+    print(f"\nROS domain {os.environ['ROS_DOMAIN_ID']}; load average before the run {load0}")
+    print(f"duration {args.duration:g} s (sending took {t_send:.1f} s); Xsens {args.rate:g} Hz, shoes {args.shoe_rate:g} Hz, "
           f"insole decimation {args.decimation}")
     print(f"MVN frames sent {sent}; xsens_ingest assembled {xi.group(1) if xi else '?'}, gaps {xi.group(4) if xi else '?'} "
           f"({xi.group(5) if xi else '?'} samples), parse errors {xi.group(3) if xi else '?'}")
@@ -180,8 +205,10 @@ def main(argv=None) -> int:
         print(f"  {topic:18s} {counts[topic]:7d} msgs  {rate(topic):8.1f} Hz")
     print(f"dropped MVN frames (sent - human_state): {sent - counts['human_state']}; "
           f"(sent - xsens/segments): {sent - counts['xsens/segments']}")
-    print(f"shoe samples sent {shoes_sent}; insole_ingest combined {ins.group(1) if ins else '?'}, gaps {ins.group(4) if ins else '?'}; "
-          f"dropped (sent - combined): {shoes_sent - int(ins.group(1)) if ins else '?'}")
+    print(f"shoe samples sent {shoes_sent}; insole_ingest combined {ins.group(1) if ins else '?'}, published "
+          f"{ins.group(2) if ins else '?'} (x4 topics), gaps {ins.group(4) if ins else '?'}; "
+          f"dropped (sent - published): {shoes_sent - int(ins.group(2)) if ins else '?'} "
+          f"(the count on shoes/wrenches above is this script's own subscriber, which may lag)")
     if hs:
         print(f"human_state time per frame (IK + rates + filter): mean {hs.group(1)} ms, max {hs.group(2)} ms")
     print("CPU (% of one core, mean over the run):")

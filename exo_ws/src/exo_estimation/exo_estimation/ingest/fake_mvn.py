@@ -228,8 +228,10 @@ class FakeMvnSender:
     def stream(self, frames: Iterable[MvnFrame | Sequence[bytes]], duration_s: float | None = None) -> int:
         """Send frames (MvnFrames, or the datagram lists of `periodic_stream`) on an absolute
         schedule (frame k at start + k / rate); returns frames sent."""
-        start = time.perf_counter()
+        start = None
         for k, frame in enumerate(frames):
+            if start is None:  # the schedule starts with the first frame (a generator may compute first)
+                start = time.perf_counter()
             due = start + k / self.rate
             if duration_s is not None and due - start >= duration_s:
                 break
