@@ -133,3 +133,25 @@ def test_other_subjects_load_and_move(source):
                                         AppliedLoads(np.zeros(3), geo.left_hand_link_point))
     assert np.abs(tr.base_residual).max() < 1e-8
     assert tr.foot_wrenches_world[:, 2].sum() == pytest.approx(subject.mass() * 9.81, rel=0.05)
+
+
+def test_game_trial_goes_to_the_start_point_then_to_the_target_on_reach():
+    from exo_sim_bridge.sim.session import SessionConfig
+    from exo_sim_bridge.sim.streamer import SimStreamer
+
+    sim = SimStreamer(SessionConfig(noise=None))
+    geo = sim.geometry
+    sim.on_game_target(7, geo.target, geo.start_points[2])
+    for _ in range(90):
+        s = sim.next_sample()
+    np.testing.assert_allclose(s.frame.tip_ref, geo.start_points[2], atol=1e-9)
+    sim.on_game_phase(6, 2)  # another trial's status: ignored
+    sim.on_game_phase(7, 1)  # still START
+    s = sim.next_sample()
+    np.testing.assert_allclose(s.frame.tip_ref, geo.start_points[2], atol=1e-9)
+    sim.on_game_phase(7, 2)  # REACH
+    for _ in range(60):
+        s = sim.next_sample()
+    np.testing.assert_allclose(s.frame.tip_ref, geo.target, atol=1e-9)
+    with pytest.raises(TargetOutOfReach):
+        sim.on_game_target(8, geo.target + np.array([0.0, 0.0, 1.0]), geo.start_points[0])

@@ -10,8 +10,10 @@ Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple)
 Always publishes the truth: ``sim/truth/joint_torques`` (exo_msgs/JointTorques, mode "truth")
 and ``sim/truth/wrenches`` (exo_msgs/LinkWrenches, source "ground_truth": feet, hands, exo;
 link frame, about the link origin), and ``/diagnostics`` every second.
-Follows ``game/target`` (exo_msgs/GameTarget, game "overhead") once one arrives, else runs the
-built-in sequence (``n_trials``, then holds the target).
+Follows the overhead game once a ``game/target`` (exo_msgs/GameTarget) arrives: to the trial's
+start point, then to the target when ``game/status`` enters REACH; else runs the built-in
+sequence (``n_trials``, then holds the target). NB: the game must know the screen centre of the
+simulated subject (game_targets ``screen_center`` = the target logged at start-up).
 The clock is the node's own: sample k is stamped ``t0 + k / rate``; slow
 consumers do not slow it (publishing never blocks); if the simulation itself falls behind the
 wall clock, the late samples are counted in the diagnostics.
@@ -27,7 +29,7 @@ import numpy as np
 import rclpy
 import rclpy.exceptions
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from exo_msgs.msg import GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
+from exo_msgs.msg import GameStatus, GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
@@ -68,6 +70,7 @@ class SimHuman(Node):
         d("segments_topic", "xsens/segments")
         d("shoes_topic", "shoes/wrenches")
         d("target_topic", "game/target")
+        d("status_topic", "game/status")
         d("truth_torques_topic", "sim/truth/joint_torques")
         d("truth_wrenches_topic", "sim/truth/wrenches")
         p = lambda name: self.get_parameter(name).value  # noqa: E731
@@ -112,11 +115,13 @@ class SimHuman(Node):
         qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(GameTarget, p("target_topic"), self.on_target, qos)
+        self.create_subscription(GameStatus, p("status_topic"), self.on_status, 10)
         self.sent, self.late, self.rejected, self.targets = 0, 0, 0, 0
         self.last_target_id = None
         self.t0_wall = time.monotonic()
         self.t0_ros = self.get_clock().now().nanoseconds * 1e-9
         self.done = False
+        self.failed = False
         self.create_timer(1.0 / self.rate, self.tick)
         self.create_timer(1.0, self.publish_diagnostics)
         self.get_logger().info(f"sim_human: {self.output} output at {self.rate:g} Hz (shoes {config.shoe_rate:g} Hz), "
@@ -129,9 +134,19 @@ class SimHuman(Node):
             return
         self.last_target_id = msg.target_id
         point = np.array([msg.position.x, msg.position.y, msg.position.z])
+        start = np.array([msg.start_point.x, msg.start_point.y, msg.start_point.z])
         try:
-            self.sim.follow_target(point)
+            self.sim.on_game_target(msg.target_id, point, start)
             self.targets += 1
+        except TargetOutOfReach as exc:
+            self.rejected += 1
+            self.get_logger().warning(f"target {msg.target_id} ignored: {exc}")
+
+    def on_status(self, msg: GameStatus) -> None:
+        if msg.game not in ("", "overhead"):
+            return
+        try:
+            self.sim.on_game_phase(msg.target_id, msg.phase)
         except TargetOutOfReach as exc:
             self.rejected += 1
             self.get_logger().warning(f"target {msg.target_id} ignored: {exc}")
@@ -152,7 +167,7 @@ class SimHuman(Node):
             sample = self.sim.next_sample()
         except SimError as exc:
             self.get_logger().error(f"simulation step failed: {exc}")
-            self.done = True
+            self.done = self.failed = True
             return
         stamp = self.t0_ros + sample.frame.t
         if self.output == "udp":
@@ -220,26 +235,37 @@ class SimHuman(Node):
 
 
 def main(args=None):
+    """Runs until stopped (Ctrl-C / SIGTERM) or, with ``duration`` > 0, until the duration is done."""
     rclpy.init(args=args)
     try:
         node = SimHuman()
     except (SimParameterError, rclpy.exceptions.InvalidParameterTypeException) as exc:
         print(f"sim_human: bad parameter: {exc}", file=sys.stderr)
-        rclpy.shutdown()
+        if rclpy.ok():
+            rclpy.shutdown()
         return 2
     except SimError as exc:
         print(f"sim_human: cannot start: {exc}", file=sys.stderr)
-        rclpy.shutdown()
+        if rclpy.ok():
+            rclpy.shutdown()
         return 2
+    except Exception:  # noqa: BLE001 - stopped (SIGINT/SIGTERM) while starting: not an error
+        if not rclpy.ok():
+            return 0
+        raise
     try:
-        rclpy.spin(node)
+        while rclpy.ok() and not node.done:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        if node.done:
+            node.publish_diagnostics()
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:
+        failed = node.failed
         node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -3,9 +3,11 @@
 ``SimStreamer.next_sample()`` advances the prescribed motion by one suit period (1 / ``rate``)
 and returns a ``SimSample``: the state, the MuJoCo truth, the noisy IMU readings, the world
 segment kinematics of the 23 MVN segments, and the ``shoe_rate / rate`` noisy shoe samples of
-the period. ``follow_target(point)`` switches from the built-in sequence to external targets
-(``game/target``), each reached by a minimum-jerk motion from the current tool-tip reference;
-an unreachable target raises ``TargetOutOfReach`` and is not taken.
+the period. ``follow_target(point)`` switches from the built-in sequence to external targets, each reached
+by a minimum-jerk motion from the current tool-tip reference; an unreachable target raises
+``TargetOutOfReach`` and is not taken. The overhead game (``game/target`` + ``game/status``) is
+followed with ``on_game_target`` (go to the trial's start point) and ``on_game_phase`` (reach the
+target when the game enters REACH, i.e. after the start dwell).
 ``mvn_frame(sample)`` packs a sample as an ``exo_estimation.ingest.mvn_frame.MvnFrame`` whose
 numbers all come from MuJoCo (not from the Pinocchio fake of ``fake_mvn``), for the UDP path.
 """
@@ -24,6 +26,7 @@ from exo_sim_bridge.sim.shoe_layout import combine
 from exo_sim_bridge.sim.truth import FEET, AppliedLoads, TruthFrame
 
 GRAVITY = np.array([0.0, 0.0, -9.81])
+PHASE_REACH = 2  # exo_msgs/GameStatus.PHASE_REACH
 
 
 @dataclass
@@ -73,6 +76,22 @@ class SimStreamer:
             self.motion.planner = follower
         else:
             self._follower.set_target(point, self.t)
+
+    # ----------------------------------------------------------------- the game (seed 003 §III)
+    def on_game_target(self, target_id: int, position, start_point) -> None:
+        """A new trial of the overhead game: go to its start point (START phase), and remember
+        the target for the REACH phase (``on_game_phase``). Raises TargetOutOfReach."""
+        self.geometry.check_reachable(position, "target")
+        self.follow_target(start_point)
+        self._game_trial = (int(target_id), np.asarray(position, dtype=float), False)
+
+    def on_game_phase(self, target_id: int, phase: int) -> None:
+        """Game phase update (exo_msgs/GameStatus numbering: 2 = REACH): reach the target once."""
+        trial = getattr(self, "_game_trial", None)
+        if trial is None or trial[0] != int(target_id) or trial[2] or int(phase) != PHASE_REACH:
+            return
+        self.follow_target(trial[1])
+        self._game_trial = (trial[0], trial[1], True)
 
     def _truth(self, frame: MotionFrame) -> TruthFrame:
         exo_f = exo_p = None
