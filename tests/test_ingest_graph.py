@@ -207,3 +207,49 @@ def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noq
     assert len(col.state) == len(motion) and len(col.imu) == len(motion)
     errs = [human_state_from_msg(m)["position"] - q[7:] for m, (_, q, _, _) in zip(col.state, motion)]
     assert np.degrees(np.sqrt(np.mean(np.square(errs)))) < 1e-3
+
+
+def test_xsens_ingest_counts_bad_datagrams_in_diagnostics(graph):  # noqa: F811
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    from exo_estimation.ingest import mvn_stream as mx
+
+    port = _free_udp_port()
+    p = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", f"port:={port}",
+                     "-p", "expected_types:=02", "-p", "diagnostic_period_s:=0.3"], name="xsens_ingest")
+    p.wait_for_line("listening on UDP", timeout=20)
+    ids = np.arange(1, 24)
+    pos = np.zeros((23, 3))
+    quat = np.tile([0.0, 0.0, 0.0, 1.0], (23, 1))
+    good = [mx.encode_pose_quaternion(s, s, ids, pos, quat)[0] for s in (10, 11, 14)]  # 12, 13 lost: one gap
+    bad = [mx.encode_datagrams("20", 12, 0, [bytes(20)] * 22)[0],       # unknown type
+           good[0][:100],                                               # truncated
+           mx.encode_pose_quaternion(12, 0, ids, pos, quat, character_id=2)[0],
+           mx.encode_pose_quaternion(12, 0, ids, pos, 1.5 * quat)[0]]   # non-unit quaternions
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        for d in good[:2] + bad + good[2:]:
+            s.sendto(d, ("127.0.0.1", port))
+            time.sleep(0.01)
+    rclpy.init()
+    node = rclpy.create_node("test_xsens_diag")
+    values = {}
+
+    def on_diag(msg):
+        for st in msg.status:
+            if st.name == "xsens_ingest":
+                values.update({kv.key: kv.value for kv in st.values})
+
+    node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 10)
+    try:
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and values.get("frames") != "3":
+            rclpy.spin_once(node, timeout_sec=0.1)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    assert values.get("frames") == "3", values
+    assert values["unknown_types"] == "1" and values["unknown_type_ids"] == "20:1"
+    assert values["truncated"] == "1" and values["other_character"] == "1" and values["bad_quaternion"] == "1"
+    assert values["gaps"] == "1" and values["gap_samples"] == "2"
+    assert p.stop() == 0

@@ -30,6 +30,7 @@ import time
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import ImuFrame, SegmentKinematics
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -56,7 +57,11 @@ class XsensIngest(Node):
         self.mvnx_file = str(P("mvnx_file", ""))
         self.replay_speed = float(P("replay_speed", 1.0))
         self.replay_wait = float(P("replay_wait_s", 5.0))
-        types = [t.strip() for t in str(P("expected_types", "")).split(",") if t.strip()]
+        # dynamic typing: a single type on the command line ("02") arrives as the integer 2
+        raw_types = self.declare_parameter("expected_types", "", ParameterDescriptor(dynamic_typing=True)).value
+        if isinstance(raw_types, int):
+            raw_types = f"{raw_types:02d}"
+        types = [t.strip().zfill(2) for t in str(raw_types or "").split(",") if t.strip()]
         self.assembler = FrameAssembler(types, int(P("character_id", 0)), float(P("quat_tolerance", 1e-3)))
         self.stamps = StampMapper(float(P("mvn_rate_hz", 240.0)), str(P("stamp_mode", "sample_counter")))
         self.gyro_source = str(P("gyro_source", "auto"))
