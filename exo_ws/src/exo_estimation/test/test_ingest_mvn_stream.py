@@ -206,3 +206,14 @@ def test_periodic_stream_equals_the_model_frames_with_running_counters():
         assert np.allclose(g.orientation_xyzw, d.orientation_xyzw, atol=1e-6)
         assert np.allclose(g.tracker_acceleration, d.tracker_acceleration, atol=1e-5)
         assert g.time_code == mx.format_time_code(d.time_code_ms / 1000.0)
+
+
+def test_props_and_fingers_are_left_out_of_the_body_segments():
+    p, q = _pose(4)
+    ids = np.r_[IDS, 24, 25, np.arange(26, 66)]  # 23 body + 2 props + 40 finger segments
+    pp = np.vstack([p, np.ones((42, 3))])
+    qq = np.vstack([q, np.tile([0, 0, 0, 1.0], (42, 1))])
+    fa = FrameAssembler(expected_types=("02",))
+    (f,) = sum((fa.push(d) for d in mx.encode_pose_quaternion(0, 0, ids, pp, qq, prop_count=2,
+                                                                finger_segment_count=40, max_items=32)), [])
+    assert np.array_equal(f.segment_ids, IDS) and np.allclose(f.position, p, atol=1e-6)

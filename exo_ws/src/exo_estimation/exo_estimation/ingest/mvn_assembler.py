@@ -97,14 +97,17 @@ class Reassembler:
         return mx.Datagram(header, payload)
 
 
-def _order(ids: np.ndarray, what: str, expected: Iterable[int] | None = None) -> np.ndarray:
-    """Permutation sorting items by segment ID; ParseError on duplicates / unexpected IDs."""
-    order = np.argsort(ids, kind="stable")
+def _order(ids: np.ndarray, what: str, body: bool = False) -> np.ndarray:
+    """Indices of the items sorted by segment ID; BadItems on duplicate IDs. With `body`, only the
+    body segments (IDs 1..23; props 24.. and fingers are left out, note §1.6), which must be
+    exactly 1..23 (else WrongSegmentCount)."""
+    rows = np.flatnonzero(ids <= N_SEGMENTS) if body else np.arange(len(ids))
+    order = rows[np.argsort(ids[rows], kind="stable")]
     sorted_ids = ids[order]
     if len(sorted_ids) > 1 and np.any(np.diff(sorted_ids) == 0):
         raise mx.BadItems(f"{what}: duplicate segment ids")
-    if expected is not None and not np.array_equal(sorted_ids, np.asarray(list(expected))):
-        raise WrongSegmentCount(f"{what}: segment ids {sorted_ids.tolist()} are not 1..{N_SEGMENTS}")
+    if body and not np.array_equal(sorted_ids, np.arange(1, N_SEGMENTS + 1)):
+        raise WrongSegmentCount(f"{what}: body segment ids {sorted_ids.tolist()} are not 1..{N_SEGMENTS}")
     return order
 
 
@@ -233,19 +236,19 @@ def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: in
                  message_types=tuple(sorted(messages)))
     pose = messages.get("02") or messages.get("01")
     if pose is not None:
-        o = _order(pose.segment_ids, f"type {'02' if '02' in messages else '01'}", ids)
+        o = _order(pose.segment_ids, f"type {'02' if '02' in messages else '01'}", body=True)
         f.position = pose.position[o]
         if pose.orientation_xyzw is not None:
             f.orientation_xyzw = pose.orientation_xyzw[o]
     lin = messages.get("21")
     if lin is not None:
-        o = _order(lin.segment_ids, "type 21", ids)
+        o = _order(lin.segment_ids, "type 21", body=True)
         f.velocity, f.acceleration = lin.velocity[o], lin.acceleration[o]
         if f.position is None:
             f.position = lin.position[o]
     ang = messages.get("22")
     if ang is not None:
-        o = _order(ang.segment_ids, "type 22", ids)
+        o = _order(ang.segment_ids, "type 22", body=True)
         f.angular_velocity, f.angular_acceleration = ang.angular_velocity[o], ang.angular_acceleration[o]
         if f.orientation_xyzw is None:
             f.orientation_xyzw = ang.orientation_xyzw[o]
