@@ -16,17 +16,23 @@ Prints the medians, the ratio ours/iDynTree and the max |torque difference| betw
 """
 from __future__ import annotations
 
-import argparse
-import sys
-import time
+import os
 
-import numpy as np
+# single-threaded BLAS for both (iDynTree/Eigen is single-threaded; OpenBLAS threads only add
+# contention on this 2-core machine). Must be set before numpy is imported.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from exo_estimation.estimation.case_generator import generate_case
-from exo_estimation.estimation.case_io import case_frames, case_payloads
-from exo_estimation.estimation.estimator import Estimator
-from exo_estimation.estimation.params import EstimatorParams
-from exo_estimation.model.human_model import HumanModel
+import argparse  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from exo_estimation.estimation.case_generator import generate_case  # noqa: E402
+from exo_estimation.estimation.case_io import case_frames, case_payloads  # noqa: E402
+from exo_estimation.estimation.estimator import Estimator  # noqa: E402
+from exo_estimation.estimation.params import EstimatorParams  # noqa: E402
+from exo_estimation.model.human_model import HumanModel  # noqa: E402
 
 URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
 

@@ -94,9 +94,13 @@ class TreeTask2Solver(Task2Solver):
         self.imu_HtH = np.einsum("kji,kjl->kil", self.imu_H, self.imu_H) if self.K else np.zeros((0, 6, 6))
         self.w_imu = 1.0 / P.accelerometer_cov
         self.w_sdd = 1.0 / P.joint_acc_cov
-        Sm = np.zeros((n, 6))
-        Sm[:] = self.S
-        self._Sm = Sm
+        # incidence matrices: parent of each child body, body of each IMU (scatter-add as a matmul)
+        self._Pinc = np.zeros((nb, n))
+        self._Pinc[par, np.arange(n)] = 1.0
+        self._Iinc = np.zeros((nb, self.K))
+        self._Iinc[self.imu_bodies, np.arange(self.K)] = 1.0
+        self._imu_HtH_flat = self.imu_HtH.reshape(self.K, 36)
+        self._imu_HT = np.ascontiguousarray(self.imu_H.transpose(0, 2, 1))
 
     def solve(self, kin: FrameKinematics, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
               want_var: bool = True) -> Task2Result:
@@ -111,27 +115,25 @@ class TreeTask2Solver(Task2Solver):
         JdT = Jd.transpose(0, 2, 1)
         L += wm * (JdT @ Jd)
         eta += wm * (JdT @ h[:, :, None])[:, :, 0]
-        # f_b slot of the parent gets w h_b
-        np.add.at(eta, (par[:, None], self.child_cols), wm * h[1:])
+        # f_b slot of the parent gets w h_b ((parent, slot) pairs are unique)
+        eta[par[:, None], self.child_cols] += wm * h[1:]
         # --- acceleration equation of body c: alpha_p part and the cross blocks
         XtX = X.transpose(0, 2, 1) @ X
-        np.add.at(L, (par[:, None, None], np.arange(6)[None, :, None], np.arange(6)[None, None, :]), wm * XtX)
+        L[:, A0:A0 + 6, A0:A0 + 6] += (self._Pinc @ (wm * XtX).reshape(n, 36)).reshape(nb, 6, 6)
         eta[1:, A0:A0 + 6] += wm * c_acc
-        eta[1:, S0] += -wm * np.einsum("ki,ki->k", self.S, c_acc) + self.w_sdd * dds
-        np.add.at(eta, (par[:, None], np.arange(6)[None, :]), -wm * np.einsum("kri,kr->ki", X, c_acc))
+        eta[1:, S0] += -wm * np.sum(self.S * c_acc, axis=1) + self.w_sdd * dds
+        eta[:, A0:A0 + 6] -= self._Pinc @ (wm * (X.transpose(0, 2, 1) @ c_acc[:, :, None])[:, :, 0])
         # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 12)
         Lbp = np.zeros((n, m, 13))
         Lbp[:, A0:A0 + 6, 0:6] = -wm * X
-        Lbp[:, S0, 0:6] = wm * np.einsum("ki,kij->kj", self.S, X)
+        Lbp[:, S0, 0:6] = wm * (self.S[:, None, :] @ X)[:, 0, :]
         Lbp[:, :, 6:12] += wm * JdT[1:]
         # --- measurements local to a group
         if self.K:
             wi = self.w_imu * imu_weight
             yb = imu_acc - self.imu_prediction_bias(kin)
-            np.add.at(L, (self.imu_bodies[:, None, None], np.arange(6)[None, :, None], np.arange(6)[None, None, :]),
-                      wi[:, None, None] * self.imu_HtH)
-            np.add.at(eta, (self.imu_bodies[:, None], np.arange(6)[None, :]),
-                      wi[:, None] * np.einsum("kji,kj->ki", self.imu_H, yb))
+            L[:, A0:A0 + 6, A0:A0 + 6] += (self._Iinc @ (wi[:, None] * self._imu_HtH_flat)).reshape(nb, 6, 6)
+            eta[:, A0:A0 + 6] += self._Iinc @ (wi[:, None] * (self._imu_HT @ yb[:, :, None])[:, :, 0])
         with np.errstate(divide="ignore"):
             wf = np.where(np.isfinite(wrench_var), 1.0 / wrench_var, 0.0)
         fi = np.arange(F0, F0 + 6)
@@ -158,6 +160,8 @@ class TreeTask2Solver(Task2Solver):
                 np.subtract.at(L, (P[:, None, None], r_, c_), upd[:, :, :12])
             if to_root:  # the parent is the base: its eta lives outside the coupling blocks
                 np.subtract.at(eta_root, pidx, upd[:, :, 12])
+            elif unique:
+                Lbp[Pk[:, None], pidx, 12] -= upd[:, :, 12]
             else:
                 np.subtract.at(Lbp, (Pk[:, None], pidx, 12), upd[:, :, 12])
             saved.append((Li, sol))
