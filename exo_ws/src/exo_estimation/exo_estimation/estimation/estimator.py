@@ -115,6 +115,8 @@ class Estimator:
         for c in self.contact_links:
             self.body_of(c, "contact_links")
         self.kin = FrameKinematics(model)
+        self._joint_idx_cache: dict = {}
+        self._imu_cache: dict = {}
         if solver not in ("tree", "sparse"):
             raise MeasurementError("solver", f"must be 'tree' or 'sparse', got {solver!r}")
         cls = TreeTask2Solver if solver == "tree" else Task2Solver
@@ -172,16 +174,60 @@ class Estimator:
     def _from_body(self, link: str, w_body: np.ndarray) -> np.ndarray:
         return np.linalg.solve(self._link_dual[link], w_body)
 
+    def _joint_index(self, names) -> np.ndarray | None:
+        """Model indices of the frame's joint columns (cached per name list)."""
+        if names is None:
+            return None
+        key = tuple(str(n) for n in names)
+        idx = self._joint_idx_cache.get(key)
+        if idx is None:
+            try:
+                idx = self.hm.joint_indices(key)
+            except ModelError as exc:
+                raise MeasurementError("joint_names", str(exc)) from None
+            if len(set(idx.tolist())) != len(idx):
+                raise MeasurementError("joint_names", "duplicate joint names")
+            self._joint_idx_cache[key] = idx
+        return idx
+
     def _state(self, x: dict, frame: EstimatorFrame):
-        hm = self.hm
-        names = frame.joint_names
-        try:
-            q = hm.configuration(x["base_pos"], x["base_quat_xyzw"], x["s"], names)
-            nu = hm.velocity(x["base_twist"], x["ds"], names)
-            a = None if x["base_acc"] is None else hm.velocity(x["base_acc"], x["dds"], names)
-        except ModelError as exc:
-            raise MeasurementError("joint_names", str(exc)) from None
-        return q, nu, a
+        """Pinocchio q, nu and (if the base acceleration is known) nu_dot; joints not listed are 0."""
+        idx = self._joint_index(frame.joint_names)
+        n = self.hm.n_joints
+
+        def scatter(values):
+            if idx is None:
+                return values
+            out = np.zeros(n)
+            out[idx] = values
+            return out
+
+        q = np.empty(self.hm.nq)
+        q[:3] = x["base_pos"]
+        q[3:7] = x["base_quat_xyzw"] / np.sqrt(np.sum(x["base_quat_xyzw"] ** 2))
+        q[7:] = scatter(x["s"])
+        nu = np.concatenate([x["base_twist"], scatter(x["ds"])])
+        a = None if x["base_acc"] is None else np.concatenate([x["base_acc"], scatter(x["dds"])])
+        return q, nu, a, scatter(x["dds"])
+
+    def _imu_slots(self, links) -> tuple[np.ndarray, np.ndarray]:
+        key = tuple(str(l) for l in links)
+        hit = self._imu_cache.get(key)
+        if hit is None:
+            pos = {l: i for i, l in enumerate(self.imu_links)}
+            pos.update({nm: i for i, nm in enumerate(self.imu_names)})
+            slots = []
+            for l in key:
+                if l not in pos:
+                    raise MeasurementError("imu_links", f"unknown IMU or IMU link '{l}'")
+                slots.append(pos[l])
+            if len(set(slots)) != len(slots):
+                raise MeasurementError("imu_links", "two readings for the same IMU")
+            w = np.zeros(len(self.imu_links))
+            w[slots] = 1.0
+            hit = (np.asarray(slots, dtype=int), w)
+            self._imu_cache[key] = hit
+        return hit
 
     # ------------------------------------------------------------------ estimation
     def estimate(self, frame: EstimatorFrame, mode: str | None = None, session: str | None = None,
@@ -191,7 +237,7 @@ class Estimator:
         session = self.session if session is None else self._check_session(session)
         P = self.params
         x = validate(frame, self.hm.n_joints)
-        q, nu, a = self._state(x, frame)
+        q, nu, a, dds = self._state(x, frame)
         needs_acc = mode == "sot" or bool(P.payloads)
         if needs_acc and a is None:
             raise MeasurementError("base_acc", "the base acceleration is required for Task 1 and the payload")
@@ -269,22 +315,14 @@ class Estimator:
 
         # -- IMUs present in this frame
         K = len(self.imu_links)
+        slots, wimu = self._imu_slots(frame.imu_links)
         acc = np.zeros((K, 3))
-        wimu = np.zeros(K)
-        pos = {l: i for i, l in enumerate(self.imu_links)}
-        pos.update({nm: i for i, nm in enumerate(self.imu_names)})
-        for k, l in enumerate(frame.imu_links):
-            if l not in pos:
-                raise MeasurementError("imu_links", f"unknown IMU or IMU link '{l}'")
-            acc[pos[l]] = x["imu_acc"][k]
-            wimu[pos[l]] = 1.0
-        if wimu.sum() < K:
+        acc[slots] = x["imu_acc"]
+        if len(slots) < K:
             degraded.append("accelerometers")
 
         # -- Task 2
-        nu_s = nu[6:]
-        dds = (a[6:] if a is not None else self.hm.velocity(np.zeros(6), x["dds"], frame.joint_names)[6:])
-        r2 = self.task2.solve(kin, nu_s, dds, acc, wimu, Y, V, want_var=want_var)
+        r2 = self.task2.solve(kin, nu[6:], dds, acc, wimu, Y, V, want_var=want_var)
 
         ext = np.array([r2.f_ext[b] for b in range(nb)])
         rel = {
