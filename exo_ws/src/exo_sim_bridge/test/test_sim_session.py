@@ -155,3 +155,15 @@ def test_game_trial_goes_to_the_start_point_then_to_the_target_on_reach():
     np.testing.assert_allclose(s.frame.tip_ref, geo.target, atol=1e-9)
     with pytest.raises(TargetOutOfReach):
         sim.on_game_target(8, geo.target + np.array([0.0, 0.0, 1.0]), geo.start_points[0])
+
+
+def test_simulate_command_writes_a_case_and_names_bad_parameters(tmp_path, capsys):
+    from exo_sim_bridge.sim.session import main
+
+    out = tmp_path / "c.npz"
+    assert main(["--out", str(out), "--duration", "0.2", "--no-noise"]) == 0
+    case = np.load(out)
+    assert case["s"].shape == (13, 48)
+    np.testing.assert_array_equal(case["contact_wrenches"], case["contact_wrenches_true"])
+    assert main(["--out", str(out), "--rate", "0"]) == 2
+    assert "rate" in capsys.readouterr().err

@@ -221,3 +221,45 @@ def export_case(recording: Recording, path: str | os.PathLike, *, measured: bool
     path.parent.mkdir(parents=True, exist_ok=True)
     np.savez(path, **case)
     return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``exo simulate --out CASE.npz [--duration S | --trials N] [--seed K] [--no-noise] [--paexo]
+    [--urdf F] [--rate HZ]``: run a simulated session and write its estimator case file.
+    Exit codes: 0 ok, 2 bad parameter (the message names it)."""
+    import argparse
+    import sys
+
+    from exo_sim_bridge.errors import SimError
+
+    ap = argparse.ArgumentParser(prog="exo simulate", description="simulated overhead session -> estimator case")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--duration", type=float, default=None)
+    ap.add_argument("--trials", type=int, default=4)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--rate", type=float, default=60.0)
+    ap.add_argument("--urdf", default=None)
+    ap.add_argument("--no-noise", action="store_true")
+    ap.add_argument("--paexo", action="store_true")
+    args = ap.parse_args(argv)
+    try:
+        exo = None
+        if args.paexo:
+            from exo_estimation.model import HumanModel
+            from exo_sim_bridge.sim.exo_loads import paexo_source
+            from exo_sim_bridge.sim.subject import DEFAULT_URDF
+            exo = paexo_source(HumanModel.from_urdf(args.urdf or DEFAULT_URDF))
+        cfg = SessionConfig(urdf=args.urdf, n_trials=args.trials, duration=args.duration, rate=args.rate,
+                            shoe_rate=args.rate, seed=args.seed, exo=exo,
+                            noise=None if args.no_noise else NoiseParams())
+        rec = run_session(cfg)
+        path = export_case(rec, args.out, measured=not args.no_noise)
+    except SimError as exc:
+        print(f"exo simulate: {exc}", file=sys.stderr)
+        return 2
+    print(f"exo simulate: {rec.n_frames} frames ({rec['t'][-1]:.2f} s) -> {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
