@@ -54,8 +54,13 @@ class TreeTask2Solver(Task2Solver):
             to_root = bool(np.all(P == 0))
             if not to_root and np.any(P == 0):
                 raise AssertionError("a level mixes children of the base with others")
-            self._plan.append((B, B - 1, P, int(gsize[B].max()), self.pidx[B - 1],
-                               len(np.unique(P)) == len(B), P - 1, to_root))
+            pidx = self.pidx[B - 1]
+            # flat positions of the parent updates: L[P, pidx, pidx] and the eta column (13th of
+            # the parent's coupling block, or the base's eta)
+            flatL = (P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :]).ravel()
+            flatE = (pidx if to_root else (P - 1)[:, None] * (m * 13) + pidx * 13 + 12).ravel()
+            unique = len(np.unique(flatL)) == len(flatL) and len(np.unique(flatE)) == len(flatE)
+            self._plan.append((B, B - 1, P, int(gsize[B].max()), pidx, unique, flatL, flatE, to_root))
         P = params
         wm = 1.0 / P.model_cov
         self.wm = wm
@@ -144,7 +149,9 @@ class TreeTask2Solver(Task2Solver):
         Lbp[:, :, 12] = eta[1:]
         eta_root = eta[0].copy()
         saved = []
-        for B, k, P, ml, pidx, unique, Pk, to_root in self._plan:
+        Lf = L.reshape(-1)
+        Ef = Lbp.reshape(-1)
+        for B, k, P, ml, pidx, unique, flatL, flatE, to_root in self._plan:
             rhs = Lbp[k, :ml]
             if want_var:
                 Li = np.linalg.inv(L[B, :ml, :ml])
@@ -153,17 +160,13 @@ class TreeTask2Solver(Task2Solver):
                 Li = None
                 sol = np.linalg.solve(L[B, :ml, :ml], rhs)
             upd = rhs[:, :, :12].transpose(0, 2, 1) @ sol  # (k, 12, 13)
-            r_, c_ = pidx[:, :, None], pidx[:, None, :]
+            target = eta_root if to_root else Ef
             if unique:
-                L[P[:, None, None], r_, c_] -= upd[:, :, :12]
+                Lf[flatL] -= upd[:, :, :12].ravel()
+                target[flatE] -= upd[:, :, 12].ravel()
             else:
-                np.subtract.at(L, (P[:, None, None], r_, c_), upd[:, :, :12])
-            if to_root:  # the parent is the base: its eta lives outside the coupling blocks
-                np.subtract.at(eta_root, pidx, upd[:, :, 12])
-            elif unique:
-                Lbp[Pk[:, None], pidx, 12] -= upd[:, :, 12]
-            else:
-                np.subtract.at(Lbp, (Pk[:, None], pidx, 12), upd[:, :, 12])
+                np.subtract.at(Lf, flatL, upd[:, :, :12].ravel())
+                np.subtract.at(target, flatE, upd[:, :, 12].ravel())
             saved.append((Li, sol))
         x = np.zeros((nb, m))
         Sig = None
@@ -173,7 +176,7 @@ class TreeTask2Solver(Task2Solver):
             x[0] = Sig[0] @ eta_root
         else:
             x[0] = np.linalg.solve(L[0], eta_root)
-        for (B, k, P, ml, pidx, _, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+        for (B, k, P, ml, pidx, _, _, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
             G = sol[:, :, :12]
             xp = x[P[:, None], pidx]
             x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
