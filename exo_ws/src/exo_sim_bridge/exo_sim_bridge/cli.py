@@ -15,6 +15,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "echo": ("exo_sim_bridge.graph_tools.echo", "print the messages of a topic"),
     "estimate": ("exo_estimation.estimation.batch", "batch joint-torque estimation of a case .npz"),
     "make-case": ("exo_estimation.estimation.case_generator", "generate a synthetic estimator case .npz"),
+    "simulate": ("exo_sim_bridge.sim.session", "simulated overhead session -> estimator case .npz"),
     "reestimate": ("exo_sim_bridge.bag.reestimate", "re-run human_state + estimator over a bag"),
     "analyze": ("exo_sim_bridge.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
