@@ -123,6 +123,7 @@ class Estimator:
         self.task2 = cls(model, bodies, Rs, ps, self.params)
         areas = model.body_areas
         self._area_idx = np.array([areas.index(model.body_area[j]) for j in model.joint_names])
+        self._body_area = tuple(model.body_area[j] for j in model.joint_names)
         self._g = np.asarray(self.params.gravity, dtype=float)
         self._mass = model.total_mass
         self._payload_bodies = {}
@@ -324,7 +325,7 @@ class Estimator:
         # -- Task 2
         r2 = self.task2.solve(kin, nu[6:], dds, acc, wimu, Y, V, want_var=want_var)
 
-        ext = np.array([r2.f_ext[b] for b in range(nb)])
+        ext = r2.f_ext.copy()
         rel = {
             "accelerometers": relative_error(acc[wimu > 0], self.task2.predicted_imu(kin, r2.alpha)[wimu > 0]),
             "shoes": relative_error(Y[shoe_bodies], r2.f_ext[shoe_bodies]) if shoe_bodies else float("nan"),
@@ -334,7 +335,7 @@ class Estimator:
         wb_eff, area_eff = effort(r2.tau, self._area_idx, self.hm.body_areas)
         return TorqueEstimate(
             t=float(frame.t), joint_names=self.hm.joint_names, tau=r2.tau, tau_var=r2.tau_var,
-            body_area=tuple(self.hm.body_area[j] for j in self.hm.joint_names),
+            body_area=self._body_area,
             ext_wrench_links=self.body_links, ext_wrenches=ext, task1_wrenches=task1_wrenches,
             effort_whole_body=wb_eff, effort_area=area_eff, relative_error=rel, mode=mode,
             session=session, degraded=tuple(degraded), solve_time_s=time.perf_counter() - t0,

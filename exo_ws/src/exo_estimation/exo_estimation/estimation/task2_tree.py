@@ -55,12 +55,20 @@ class TreeTask2Solver(Task2Solver):
             if not to_root and np.any(P == 0):
                 raise AssertionError("a level mixes children of the base with others")
             pidx = self.pidx[B - 1]
-            # flat positions of the parent updates: L[P, pidx, pidx] and the eta column (13th of
-            # the parent's coupling block, or the base's eta)
-            flatL = (P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :]).ravel()
-            flatE = (pidx if to_root else (P - 1)[:, None] * (m * 13) + pidx * 13 + 12).ravel()
-            unique = len(np.unique(flatL)) == len(flatL) and len(np.unique(flatE)) == len(flatE)
-            self._plan.append((B, B - 1, P, int(gsize[B].max()), pidx, unique, flatL, flatE, to_root))
+            # flat positions (in the work buffer [L | Lbp | eta_base]) of the parent updates
+            # upd (k, 12, 13): columns 0-11 -> L[P, pidx, pidx], column 12 -> eta_P[pidx] (the
+            # 13th column of the parent's coupling block, or eta of the base)
+            oL, oB, oE = 0, nb * m * m, nb * m * m + n * m * 13
+            flat = np.zeros((len(B), 12, 13), dtype=np.int64)
+            flat[:, :, :12] = oL + P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :]
+            if to_root:
+                flat[:, :, 12] = oE + pidx
+            else:
+                flat[:, :, 12] = oB + (P - 1)[:, None] * (m * 13) + pidx * 13 + 12
+            flat = flat.ravel()
+            unique = len(np.unique(flat)) == len(flat)
+            self._plan.append((B, B - 1, P, int(gsize[B].max()), pidx, unique, flat))
+        self._zsize = nb * m * m + n * m * 13 + m
         P = params
         wm = 1.0 / P.model_cov
         self.wm = wm
@@ -112,7 +120,9 @@ class TreeTask2Solver(Task2Solver):
         nb, n, m, wm = self.nb, self.n, self.m, self.wm
         par = self.parent
         X, Xs, c_acc, h = self.model_terms(kin, sd)
-        L = self.L0.copy()
+        Z = np.empty(self._zsize)  # work buffer: [L | Lbp | eta of the base]
+        L = Z[:nb * m * m].reshape(nb, m, m)
+        L[:] = self.L0
         eta = self.eta0.copy()
         # --- wrench balance of every body (H_b part): w Jd^T Jd, w Jd^T h
         Jd = self.Jd0.copy()
@@ -129,7 +139,8 @@ class TreeTask2Solver(Task2Solver):
         eta[1:, S0] += -wm * np.sum(self.S * c_acc, axis=1) + self.w_sdd * dds
         eta[:, A0:A0 + 6] -= self._Pinc @ (wm * (X.transpose(0, 2, 1) @ c_acc[:, :, None])[:, :, 0])
         # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 12)
-        Lbp = np.zeros((n, m, 13))
+        Lbp = Z[nb * m * m:nb * m * m + n * m * 13].reshape(n, m, 13)
+        Lbp[:] = 0.0
         Lbp[:, A0:A0 + 6, 0:6] = -wm * X
         Lbp[:, S0, 0:6] = wm * (self.S[:, None, :] @ X)[:, 0, :]
         Lbp[:, :, 6:12] += wm * JdT[1:]
@@ -147,11 +158,10 @@ class TreeTask2Solver(Task2Solver):
         # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns).
         # The 13th column of the coupling block carries eta_b (kept current by the children's updates).
         Lbp[:, :, 12] = eta[1:]
-        eta_root = eta[0].copy()
+        eta_root = Z[nb * m * m + n * m * 13:]
+        eta_root[:] = eta[0]
         saved = []
-        Lf = L.reshape(-1)
-        Ef = Lbp.reshape(-1)
-        for B, k, P, ml, pidx, unique, flatL, flatE, to_root in self._plan:
+        for B, k, P, ml, pidx, unique, flat in self._plan:
             rhs = Lbp[k, :ml]
             if want_var:
                 Li = np.linalg.inv(L[B, :ml, :ml])
@@ -159,14 +169,11 @@ class TreeTask2Solver(Task2Solver):
             else:
                 Li = None
                 sol = np.linalg.solve(L[B, :ml, :ml], rhs)
-            upd = rhs[:, :, :12].transpose(0, 2, 1) @ sol  # (k, 12, 13)
-            target = eta_root if to_root else Ef
+            upd = (rhs[:, :, :12].transpose(0, 2, 1) @ sol).ravel()  # (k, 12, 13)
             if unique:
-                Lf[flatL] -= upd[:, :, :12].ravel()
-                target[flatE] -= upd[:, :, 12].ravel()
+                Z[flat] -= upd
             else:
-                np.subtract.at(Lf, flatL, upd[:, :, :12].ravel())
-                np.subtract.at(target, flatE, upd[:, :, 12].ravel())
+                np.subtract.at(Z, flat, upd)
             saved.append((Li, sol))
         x = np.zeros((nb, m))
         Sig = None
@@ -176,7 +183,7 @@ class TreeTask2Solver(Task2Solver):
             x[0] = Sig[0] @ eta_root
         else:
             x[0] = np.linalg.solve(L[0], eta_root)
-        for (B, k, P, ml, pidx, _, _, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+        for (B, k, P, ml, pidx, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
             G = sol[:, :, :12]
             xp = x[P[:, None], pidx]
             x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
