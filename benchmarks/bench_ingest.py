@@ -191,6 +191,7 @@ def main(argv=None) -> int:
     xi = re.search(r"xsens_ingest: (\d+) frames, (\d+) published, (\d+) parse errors, (\d+) gaps \((\d+) samples\)",
                    text["xsens_ingest"])
     hs = re.search(r"state time mean ([\d.]+) ms max ([\d.]+) ms", text["human_state"])
+    hsn = re.search(r"human_state: (\d+) frames, (\d+) errors, (\d+) with gyros", text["human_state"])
     ins = re.search(r"insole_ingest: (\d+) samples, (\d+) published, (\d+) bad lines, (\d+) gaps", text["insole_ingest"])
 
     def rate(topic):
@@ -203,8 +204,11 @@ def main(argv=None) -> int:
           f"({xi.group(5) if xi else '?'} samples), parse errors {xi.group(3) if xi else '?'}")
     for topic in counts:
         print(f"  {topic:18s} {counts[topic]:7d} msgs  {rate(topic):8.1f} Hz")
-    print(f"dropped MVN frames (sent - human_state): {sent - counts['human_state']}; "
-          f"(sent - xsens/segments): {sent - counts['xsens/segments']}")
+    if hsn:
+        print(f"human_state published {hsn.group(1)} states ({hsn.group(2)} errors, {hsn.group(3)} with gyros); "
+              f"dropped MVN frames (sent - human_state published): {sent - int(hsn.group(1))}")
+    print(f"(this script's own subscribers, which may lag: sent - human_state received {sent - counts['human_state']}, "
+          f"sent - xsens/segments received {sent - counts['xsens/segments']})")
     print(f"shoe samples sent {shoes_sent}; insole_ingest combined {ins.group(1) if ins else '?'}, published "
           f"{ins.group(2) if ins else '?'} (x4 topics), gaps {ins.group(4) if ins else '?'}; "
           f"dropped (sent - published): {shoes_sent - int(ins.group(2)) if ins else '?'} "

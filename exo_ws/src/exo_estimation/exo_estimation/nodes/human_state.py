@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import sys
 import time
-from collections import OrderedDict
+from collections import OrderedDict, deque
 
 import numpy as np
 import pinocchio as pin
@@ -76,7 +76,7 @@ class HumanStateNode(Node):
         self._waiting: dict[int, dict] = {}
         self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
-        self.ik_time = []
+        self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
         self.last_error = ""
         self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), filter delay "
                                f"{self.tracker.diff.delay * 1e3:.2f} ms")
@@ -142,7 +142,7 @@ class HumanStateNode(Node):
         self.frames += 1
 
     def timing(self) -> tuple[float, float]:
-        t = np.asarray(self.ik_time[-2000:]) * 1e3
+        t = np.asarray(self.ik_time) * 1e3
         return (float(t.mean()), float(t.max())) if len(t) else (0.0, 0.0)
 
     def publish_diagnostics(self) -> None:
