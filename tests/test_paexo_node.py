@@ -1,4 +1,5 @@
 """Cross-process test of the paexo_injection node (seed 003 §IV-B): forces equal the core's."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 import subprocess
 import time
@@ -6,7 +7,7 @@ import time
 import numpy as np
 import pytest
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf"
+URDF = str(reference_urdf(2))
 
 pytestmark = pytest.mark.graph
 

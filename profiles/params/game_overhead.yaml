@@ -2,7 +2,7 @@
 # Run: game_targets --ros-args --params-file profiles/params/game_overhead.yaml
 game_targets:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject02_48dof.urdf
+    urdf_path: humanSubject02_48dof.urdf
     session: NE                  # NE or WE
     seed: 0                      # trial order (numpy default_rng)
     subject_height: 1.793        # m (start-point circle radius = height / 6); seed 003 mean

@@ -2,7 +2,7 @@
 # Run: paexo_injection --ros-args --params-file profiles/params/paexo_default.yaml
 paexo_injection:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject02_48dof.urdf
+    urdf_path: humanSubject02_48dof.urdf
     table_right_csv: ""            # per-subject CSV (beta_deg,F_RSRF_N,F_RHF_N); "" = default model
     table_left_csv: ""             # (beta_deg,F_RSLF_N,F_RHF_N)
     support_level: 1.0             # lever-arm setting, 1 = nominal

@@ -2,7 +2,7 @@
 # MuJoCo ground truth (issue 5). Run: sim_human --ros-args --params-file profiles/params/sim_human.yaml
 sim_human:
   ros__parameters:
-    urdf: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf: humanSubject01_48dof.urdf
     output: direct               # direct (xsens/imu_frame, xsens/segments, shoes/wrenches) or udp
     rate: 60.0                   # Hz, Xsens suit (seed 003 §III-A)
     shoe_rate: 60.0              # Hz, integer multiple of rate (the real shoes: 1000)

@@ -1,4 +1,5 @@
 """ZXY re-parametrization of the URDF shoulder rotation (seed 003 eq. 13-16)."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import glob
 
 import numpy as np
@@ -9,7 +10,7 @@ from scipy.spatial.transform import Rotation
 from exo_control.errors import StateError
 from exo_control.paexo import angles as A
 
-URDFS = sorted(glob.glob("/work/shared/reference/human-gazebo/*.urdf"))
+URDFS = sorted(glob.glob(str(reference_dir() / "*.urdf")))
 
 
 def _random_rotations(n, seed=0):

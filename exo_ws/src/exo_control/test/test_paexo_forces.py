@@ -1,4 +1,5 @@
 """PAEXO forces on RightUpperArm, LeftUpperArm, Pelvis (seed 003 §IV-B) and the link poses."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -10,7 +11,7 @@ from exo_control.paexo.forces import PaexoConfig, paexo_forces
 from exo_control.paexo.support_model import DefaultSupportModel
 from exo_control.paexo.support_table import parse_force_table
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf"
+URDF = str(reference_urdf(2))
 
 
 @pytest.fixture(scope="module")

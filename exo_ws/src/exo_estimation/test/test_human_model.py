@@ -8,9 +8,9 @@ import pytest
 
 from exo_estimation.errors import ModelError, UnknownNameError
 from exo_estimation.model import HumanModel, body_area_of_joint
+from exo_estimation.model.reference import reference_dir, resolve_urdf
 
-REF = os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "..", "shared", "reference", "human-gazebo")
-REF = os.path.abspath(REF) if os.path.isdir(os.path.abspath(REF)) else "/work/shared/reference/human-gazebo"
+REF = str(reference_dir())
 URDFS = sorted(glob.glob(os.path.join(REF, "humanSubject0*_48dof.urdf")))
 # masses (kg) from the reference models' README (human-gazebo)
 README_MASS = {1: 62.2, 2: 79.4, 3: 75.4, 4: 72.7, 5: 55.0, 6: 71.2, 7: 78.9, 8: 55.2}
@@ -63,3 +63,12 @@ def test_unreadable_urdf_is_a_model_error(tmp_path):
     bad.write_text("<robot name='x'><link name='a'></robot>")
     with pytest.raises(ModelError, match="bad.urdf"):
         HumanModel.from_urdf(bad)
+
+
+def test_urdf_setting_resolves_reference_names():
+    full = resolve_urdf(URDFS[1])
+    assert resolve_urdf("humanSubject02") == full
+    assert resolve_urdf("humanSubject02_48dof.urdf") == full
+    assert HumanModel.from_urdf("humanSubject02").total_mass == pytest.approx(README_MASS[2], abs=0.01)
+    with pytest.raises(ModelError, match="humanSubject09"):
+        resolve_urdf("humanSubject09")

@@ -1,6 +1,7 @@
 """`to_mujoco_spec`: generated and reference URDFs in MuJoCo match their Pinocchio models
 (48 hinges with the same names, axes, anchors and limits; total mass within 1e-6 relative;
 IMU sites at the URDF sensor poses) and the free pelvis falls freely (no self-contacts)."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 
 import mujoco
@@ -15,7 +16,7 @@ from exo_estimation.model.mujoco_compat import FREE_JOINT, to_mujoco_model, to_m
 
 _here = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "..", "shared",
                                      "reference", "human-gazebo"))
-REF_DIR = _here if os.path.isdir(_here) else "/work/shared/reference/human-gazebo"
+REF_DIR = _here if os.path.isdir(_here) else str(reference_dir())
 CASES = {
     "generated_1.70_70": lambda: generate_urdf(1.70, 70.0),
     "generated_1.95_110": lambda: generate_urdf(1.95, 110.0),

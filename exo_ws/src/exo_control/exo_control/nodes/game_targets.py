@@ -24,6 +24,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
+from exo_estimation.model.reference import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
 from exo_control.game import overhead_geometry as G
 from exo_control.game.overhead import EventKind, OverheadGame, OverheadProtocol
@@ -79,7 +80,7 @@ class GameTargets(Node):
             raise ExoControlError("parameter urdf_path is empty: a 48-DoF human URDF is required")
         import pinocchio as pin
         try:
-            self._model = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
+            self._model = pin.buildModelFromUrdf(str(resolve_urdf(urdf)), pin.JointModelFreeFlyer())
         except (ValueError, RuntimeError, OSError) as exc:
             raise ExoControlError(f"urdf_path {urdf!r}: {exc}") from None
         self._data = self._model.createData()

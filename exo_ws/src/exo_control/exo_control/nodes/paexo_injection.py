@@ -26,6 +26,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 
+from exo_estimation.model.reference import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
 from exo_control.paexo import kinematics as K
 from exo_control.paexo.forces import (DEFAULT_BELT_POINT, DEFAULT_BRACELET, PaexoConfig,
@@ -49,7 +50,7 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
     if not urdf_path:
         raise ControlModelError("parameter urdf_path is empty: a 48-DoF human URDF is required")
     try:
-        model = pin.buildModelFromUrdf(urdf_path, pin.JointModelFreeFlyer())
+        model = pin.buildModelFromUrdf(str(resolve_urdf(urdf_path)), pin.JointModelFreeFlyer())
     except (ValueError, RuntimeError, OSError) as exc:
         raise ControlModelError(f"urdf_path {urdf_path!r}: {exc}") from None
     sources = {}

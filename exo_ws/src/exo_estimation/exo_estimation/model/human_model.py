@@ -23,6 +23,7 @@ import pinocchio as pin
 
 from exo_estimation.errors import ModelError, UnknownNameError
 from exo_estimation.model.body_areas import BODY_AREAS, body_area_of_joint
+from exo_estimation.model.reference import resolve_urdf
 
 BASE_LINK = "Pelvis"
 FOOT_LINKS = ("LeftFoot", "RightFoot")
@@ -86,8 +87,11 @@ class HumanModel:
     # ----------------------------------------------------------------- construction
     @classmethod
     def from_urdf(cls, path: str | os.PathLike) -> "HumanModel":
-        """Load a URDF file (the eight IIT reference models, or one written by the generator)."""
-        path = os.fspath(path)
+        """Load a URDF file (the eight IIT reference models, or one written by the generator).
+
+        `path` may also be a reference model's file or subject name (see `model.reference`).
+        """
+        path = os.fspath(resolve_urdf(path))
         try:
             with open(path, encoding="utf-8") as fh:
                 text = fh.read()

@@ -28,12 +28,17 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
+from exo_estimation.errors import ModelError
+from exo_estimation.model.reference import reference_dir
 from exo_estimation.model import HumanModel
 from exo_sim_bridge.errors import SimModelError, SimParameterError
 from exo_sim_bridge.sim.mujoco_prep import spec_from_urdf
 from exo_sim_bridge.sim.shoe_layout import ShoeSensor, default_shoe_sensors
 
-REFERENCE_DIR = Path(os.environ.get("EXO_SHARED", "/work/shared")) / "reference" / "human-gazebo"
+try:  # the shared reference models beside the clone (exo_estimation.model.reference)
+    REFERENCE_DIR = reference_dir()
+except ModelError:  # pragma: no cover - only without the shared folder; from_urdf then says so
+    REFERENCE_DIR = Path("humanSubject-reference-models-not-found")
 DEFAULT_URDF = REFERENCE_DIR / "humanSubject01_48dof.urdf"
 TOOL_MASS = 0.66  # kg, seed 003 §III (power drill)
 TOOL_LENGTH = 0.20  # m, grip to tip (not given in the seed: a parameter)
