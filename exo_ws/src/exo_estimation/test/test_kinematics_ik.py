@@ -100,3 +100,15 @@ def test_zero_phase_derivative_has_no_delay():
     dx = zero_phase_derivative(t, x, cutoff_hz=10.0)
     inner = slice(100, -100)
     assert np.max(np.abs(dx[inner] - 2 * np.pi * np.cos(2 * np.pi * t[inner]))) < 0.01
+
+
+def test_offline_states_have_zero_phase_accelerations(model):
+    from exo_estimation.kinematics.offline import offline_states
+    motion = list(fake_mvn.builtin_motion(model, 120.0, 4.0))
+    frames = [fake_mvn.frame_from_model(model, q, v, a) for _, q, v, a in motion]
+    states = offline_states(model, [m[0] for m in motion], frames, cutoff_hz=20.0)
+    inner = range(60, len(motion) - 60)
+    err = np.array([states[i].acceleration - motion[i][3][6:] for i in inner])
+    scale = np.max(np.abs([m[3][6:] for m in motion]))
+    assert states[0].filter_delay == 0.0
+    assert np.max(np.abs(err)) < 0.01 * scale  # no delay: compared at the same instant
