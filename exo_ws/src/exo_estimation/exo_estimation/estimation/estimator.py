@@ -242,7 +242,7 @@ class Estimator:
         needs_acc = mode == "sot" or bool(P.payloads)
         if needs_acc and a is None:
             raise MeasurementError("base_acc", "the base acceleration is required for Task 1 and the payload")
-        kin = self.kin.update(q, nu, a if needs_acc else None)
+        kin = self.kin.update(q, nu, a if needs_acc else None, centroidal=mode == "sot")
         nb = self.nb
         degraded: list[str] = []
 

@@ -62,14 +62,18 @@ class FrameKinematics:
         self.q = None
         self.nu = None
 
-    def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None) -> "FrameKinematics":
-        """Kinematics at (q, nu); with the acceleration `a` also `data.a`, `data.com[0]` and the
-        centroidal momentum rate `data.dhg` (COM, world axes; pin.computeCentroidalMomentumTimeVariation)."""
+    def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None,
+               centroidal: bool = True) -> "FrameKinematics":
+        """Kinematics at (q, nu); with the acceleration `a` also `data.a` and, if `centroidal`,
+        `data.com[0]` and the centroidal momentum rate `data.dhg` (COM, world axes;
+        pin.computeCentroidalMomentumTimeVariation)."""
         d = self.data
         if a is None:
             pin.forwardKinematics(self.model, d, q, nu)
-        else:
+        elif centroidal:
             pin.computeCentroidalMomentumTimeVariation(self.model, d, q, nu, a)
+        else:
+            pin.forwardKinematics(self.model, d, q, nu, a)
         self.q, self.nu = q, nu
         H = np.array([M.homogeneous for M in d.oMi])
         self.oR[:] = H[1:, :3, :3]
