@@ -1,0 +1,385 @@
+"""The human_state and torque_estimator node logic without DDS, for `exo reestimate` (issue 7.3).
+
+The two nodes keep their per-message logic (IMU/segment pairing, stamp synchronization) in
+their ``rclpy`` classes; these two classes are the same logic, message for message, driven by
+raw CDR payloads from a bag instead of subscriptions:
+
+- :class:`HumanStatePipeline` = ``exo_estimation.nodes.human_state.HumanStateNode``
+  (``on_imu`` / ``on_segments`` / ``_process``): core ``kinematics.state_tracker.HumanStateTracker``
+  built with the node's parameters and defaults; the output is the node's serialized
+  ``human_state`` / ``joint_states`` (``convert.human_state_to_cdr`` / ``joint_state_to_cdr``).
+- :class:`EstimatorPipeline` = ``exo_estimation.nodes.torque_estimator.TorqueEstimatorNode``
+  (``on_state`` / ``on_group`` / ``process`` / ``estimate``): core ``estimation.estimator.Estimator``
+  with ``torque_estimator.params_from_node``; the frame is assembled by
+  ``convert.estimator_frame_from_msgs`` from the rclpy messages the node would receive (payloads
+  are deserialized only when chosen for a frame), and the outputs are the node's messages.
+
+Synchronization (seed 003 §II-D; torque_estimator docstring): a human state at stamp t takes, per
+sensor group, the message whose stamp is nearest t within ``sync_tolerance_s``; a group that has
+none once its newer messages passed t is missing from that frame (degraded). Offline, two
+differences from the live node, both because a bag has no wall clock:
+1. ``stale_timeout_s`` (wall time) never fires while messages come; at the end of the bag the
+   frames still waiting are estimated with the groups that never came marked missing (what the
+   stale timeout does live);
+2. with ``complete=True`` (default for `exo reestimate`) a group without an exact-stamp message is
+   decided only once a message past ``t + tol`` is seen, so the nearest message is the nearest of
+   all of them; the live node decides on the first message within the tolerance that has
+   *arrived* (arrival order depends on DDS timing, not reproducible). Both give the same choice
+   when the groups share the state's stamps (the simulated suit, xsens_ingest + insole_ingest at
+   the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
+
+The node should call these classes too (one implementation of the rule); until then
+tests/test_reestimate_graph.py checks both against each other on a live recording.
+"""
+from __future__ import annotations
+
+import struct
+from bisect import bisect_left
+from typing import Mapping
+
+import numpy as np
+
+from ..errors import BagError
+
+#: the topics the two nodes read / write by default (parameter name -> topic)
+HUMAN_STATE_TOPICS = {"segments_topic": "xsens/segments", "imu_topic": "xsens/imu_frame",
+                      "state_topic": "human_state", "joint_states_topic": "joint_states"}
+ESTIMATOR_TOPICS = {"state_topic": "human_state", "imu_topic": "xsens/imu_frame",
+                    "shoes_topic": "shoes/wrenches", "paexo_topic": "paexo/forces",
+                    "torques_topic": "joint_torques", "torque_states_topic": "joint_torques/joint_states",
+                    "wrenches_topic": "estimator/wrenches", "effort_topic": "effort"}
+
+
+class ReestimateError(BagError):
+    """A bag cannot be re-estimated (missing topic, bad parameter file...)."""
+
+
+def node_parameters(path: str | None, node_name: str) -> dict:
+    """The ``ros__parameters`` of ``node_name`` in a standard ROS 2 parameter YAML file.
+
+    ``/**`` (wildcard) entries first, then ``node_name`` / ``/node_name`` override them; a flat
+    mapping without ``ros__parameters`` is not accepted (the file is the nodes' file).
+    """
+    if not path:
+        return {}
+    import yaml
+    try:
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh) or {}
+    except (OSError, yaml.YAMLError) as exc:
+        raise ReestimateError(f"--params {path}: cannot read ROS 2 parameter file: {exc}", path) from None
+    if not isinstance(data, Mapping):
+        raise ReestimateError(f"--params {path}: not a mapping of node names", path)
+    out: dict = {}
+    for key in ("/**", node_name, "/" + node_name):
+        entry = data.get(key)
+        if entry is None:
+            continue
+        if not isinstance(entry, Mapping) or not isinstance(entry.get("ros__parameters", {}), Mapping):
+            raise ReestimateError(f"--params {path}: '{key}' must hold 'ros__parameters:' (a mapping)", path)
+        out.update(entry.get("ros__parameters") or {})
+    return out
+
+
+def _getter(params: Mapping):
+    """`P(name, default)` as the nodes' ``declare_parameter(name, default).value``."""
+    return lambda name, default: params.get(name, default)
+
+
+def cdr_stamp(raw: bytes) -> float:
+    """Header stamp (s) of a serialized message whose first field is a std_msgs/Header."""
+    if len(raw) >= 12 and raw[0] == 0 and raw[1] == 1:
+        sec, nsec = struct.unpack_from("<iI", raw, 4)
+        return sec + nsec * 1e-9
+    from std_msgs.msg import Header
+    from rclpy.serialization import deserialize_message
+    # big-endian or other encapsulation: the Header is the message's first member
+    st = deserialize_message(raw, Header).stamp  # pragma: no cover (our writers are little endian)
+    return st.sec + st.nanosec * 1e-9
+
+
+# ============================================================================ human_state
+class HumanStatePipeline:
+    """``HumanStateNode`` without rclpy: feed raw CDR with :meth:`on_imu` / :meth:`on_segments`;
+    each returns the frames completed by that message as ``(t, human_state_cdr, joint_states_cdr)``."""
+
+    def __init__(self, params: Mapping | None = None):
+        import pinocchio as pin
+
+        from exo_estimation.errors import ExoEstimationError
+        from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
+        from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+        from exo_estimation.kinematics.state_tracker import HumanStateTracker
+        from exo_estimation.model.human_model import HumanModel
+
+        P = _getter(params or {})
+        self.urdf = str(P("urdf_path", DEFAULT_URDF))
+        self.use_gyros = bool(P("use_gyros", True))
+        rate = float(P("rate_hz", 240.0))
+        window = int(P("accel_window", 5))
+        calib = list(P("segment_calibration_rpy", [0.0]))
+        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
+            raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
+        seg_R_link = None
+        if len(calib) > 1:
+            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
+            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
+        self.segment_names = SEGMENT_NAMES
+        self.model = HumanModel.from_urdf(self.urdf)
+        self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
+                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
+        self.topics = {k: str(P(k, v)) for k, v in HUMAN_STATE_TOPICS.items()}
+        self._Error = ExoEstimationError
+        self._imu: dict[int, dict] = {}
+        self._waiting: dict[int, dict] = {}
+        self._imu_seen = False
+        self.frames = self.errors = self.with_gyros = 0
+        self.last_error = ""
+
+    def on_imu(self, raw: bytes) -> list:
+        from exo_estimation.ingest.imu_from_mvn import rotation_matrices
+        from exo_estimation.nodes import convert
+
+        out: list = []
+        if not self.use_gyros:
+            return out
+        try:
+            _, data = convert.imu_frame_from_cdr(raw)
+        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            self.errors += 1
+            self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
+            return out
+        R = rotation_matrices(data.orientation_xyzw)
+        self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        self._imu_seen = True
+        while len(self._imu) > 50:
+            del self._imu[next(iter(self._imu))]
+        waiting = self._waiting.pop(data.sample_counter, None)
+        if waiting is not None:
+            self._process(waiting, out)
+        return out
+
+    def on_segments(self, raw: bytes) -> list:
+        from exo_estimation.nodes import convert
+
+        out: list = []
+        try:
+            seg = convert.segment_kinematics_from_cdr(raw)
+        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            self.errors += 1
+            self.last_error = f"xsens/segments: undecodable message: {exc}"
+            return out
+        for counter in list(self._waiting):
+            self._process(self._waiting.pop(counter), out)
+        if self.use_gyros and self._imu_seen and seg["sample_counter"] not in self._imu:
+            self._waiting[seg["sample_counter"]] = seg
+            return out
+        self._process(seg, out)
+        return out
+
+    def _process(self, seg: dict, out: list) -> None:
+        from exo_estimation.nodes import convert
+
+        SEG = self.segment_names
+        try:
+            index = {n: k for k, n in enumerate(seg["names"])}
+            missing = [s for s in SEG if s not in index]
+            if missing:
+                raise self._Error(f"segment_names: missing {missing[:3]}")
+            rows = [index[s] for s in SEG]
+            omegas = {}
+            if seg["angular_velocity"] is not None:
+                omegas = {s: seg["angular_velocity"][index[s]] for s in SEG}
+            gyros = self._imu.pop(seg["sample_counter"], None)
+            if gyros:
+                omegas.update(gyros)
+                self.with_gyros += 1
+            vbase = seg["velocity"][index[self.model.base_link]] if seg["velocity"] is not None else None
+            st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
+                                     omegas if omegas and self.model.base_link in omegas else None)
+        except self._Error as exc:
+            self.errors += 1
+            self.last_error = str(exc)
+            return
+        out.append((seg["t"], convert.human_state_to_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]),
+                    convert.joint_state_to_cdr(self.model.joint_names, st.position, st.velocity, seg["t"])))
+        self.frames += 1
+
+    @property
+    def pending(self) -> int:
+        """Segment frames still waiting for their ImuFrame (the node would keep them waiting too)."""
+        return len(self._waiting)
+
+
+# ============================================================================ torque_estimator
+class _Buffer:
+    """Messages of one sensor group by stamp, kept in stamp order (raw CDR, decoded when chosen).
+
+    ``nearest`` returns what the node's linear scan returns: the message with the smallest
+    |stamp - t| within tol, the earliest one on a tie."""
+
+    def __init__(self, msgtype, maxlen: int = 400):
+        self.msgtype = msgtype
+        self.maxlen = maxlen
+        self.t: list[float] = []
+        self.raw: list = []
+        self.received = 0
+
+    def push(self, t: float, raw) -> None:
+        if self.t and t < self.t[-1]:
+            k = bisect_left(self.t, t)  # out of order: insert in place
+            while k < len(self.t) and self.t[k] == t:
+                k += 1
+            self.t.insert(k, t)
+            self.raw.insert(k, raw)
+        else:
+            self.t.append(t)
+            self.raw.append(raw)
+        self.received += 1
+        if len(self.t) > self.maxlen:  # the node's deque(maxlen=400)
+            del self.t[0], self.raw[0]
+
+    def nearest_index(self, t: float, tol: float) -> int | None:
+        k = bisect_left(self.t, t - tol)
+        best = None
+        for i in range(k, len(self.t)):
+            d = abs(self.t[i] - t)
+            if self.t[i] - t > tol:
+                break
+            if d <= tol and (best is None or d < abs(self.t[best] - t)):
+                best = i
+        return best
+
+    def message(self, i: int):
+        from rclpy.serialization import deserialize_message
+
+        m = self.raw[i]
+        if isinstance(m, (bytes, bytearray, memoryview)):
+            m = self.raw[i] = deserialize_message(bytes(m), self.msgtype)
+        return m
+
+    def latest(self) -> float | None:
+        return self.t[-1] if self.t else None
+
+    def drop_before(self, t: float) -> None:
+        k = bisect_left(self.t, t)
+        if k:
+            del self.t[:k], self.raw[:k]
+
+
+class EstimatorPipeline:
+    """``TorqueEstimatorNode`` without rclpy. Feed :meth:`on_state` (human_state CDR or message)
+    and :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` raw CDR); each returns the estimated
+    frames as ``{output topic: message}`` dicts (the node's four messages, header stamps = the
+    state's). :meth:`finish` estimates what still waits at the end of the bag."""
+
+    def __init__(self, params: Mapping | None = None, *, mode: str | None = None, session: str | None = None,
+                 urdf: str | None = None, complete: bool = True):
+        from exo_msgs.msg import ImuFrame, LinkWrenches, PaexoForces
+
+        from exo_estimation.estimation.estimator import Estimator
+        from exo_estimation.model.human_model import HumanModel
+        from exo_estimation.nodes.torque_estimator import DEFAULT_URDF, params_from_node
+
+        params = dict(params or {})
+        P = _getter(params)
+        self.urdf = str(urdf or P("urdf_path", DEFAULT_URDF))
+        self.mode = str(mode or P("mode", "sot"))
+        self.session = str(session or P("session", "WE"))
+        self.tol = float(P("sync_tolerance_s", 0.005))
+        self.stale = float(P("stale_timeout_s", 0.5))
+        self.want_var = bool(P("compute_variance", True))
+        self.complete = complete
+        est_params = params_from_node(P)
+        self.model = HumanModel.from_urdf(self.urdf)
+        self.est = Estimator(self.model, est_params, mode=self.mode, session=self.session)
+        self.topics = {k: str(P(k, v)) for k, v in ESTIMATOR_TOPICS.items()}
+        self.groups = {"imu": _Buffer(ImuFrame), "shoes": _Buffer(LinkWrenches)}
+        if self.session == "WE":
+            self.groups["exo"] = _Buffer(PaexoForces)
+        self.pending: list = []  # (t, HumanState message)
+        self.frames = self.dropped = self.degraded = 0
+        self.last_error = ""
+        self.missing_counts: dict[str, int] = {}
+
+    def on_state(self, state) -> list:
+        from exo_msgs.msg import HumanState
+        from rclpy.serialization import deserialize_message
+
+        from exo_estimation.nodes import convert
+
+        if isinstance(state, (bytes, bytearray, memoryview)):
+            state = deserialize_message(bytes(state), HumanState)
+        self.pending.append((convert.stamp_from_msg(state.header.stamp), state))
+        return self.process()
+
+    def on_group(self, name: str, raw: bytes) -> list:
+        if name not in self.groups:
+            return []
+        self.groups[name].push(cdr_stamp(raw), raw)
+        return self.process()
+
+    def finish(self) -> list:
+        """End of the bag: the waiting frames go with what they have (the live stale timeout)."""
+        return self.process(final=True)
+
+    def process(self, final: bool = False) -> list:
+        out: list = []
+        while self.pending:
+            t, state = self.pending[0]
+            chosen, missing = {}, []
+            for name, buf in self.groups.items():
+                i = buf.nearest_index(t, self.tol)
+                latest = buf.latest()
+                passed = latest is not None and latest > t + self.tol
+                if i is not None and (not self.complete or passed or final or buf.t[i] == t):
+                    chosen[name] = buf.message(i)
+                    continue
+                if i is None and (passed or final):
+                    missing.append(name)  # passed (or the bag ended): removed from this frame
+                    continue
+                return out  # wait for it
+            self.pending.pop(0)
+            r = self.estimate(t, state, chosen, missing)
+            if r is not None:
+                out.append(r)
+            for buf in self.groups.values():
+                buf.drop_before(t - 2 * self.tol - self.stale)
+        return out
+
+    def estimate(self, t: float, state, chosen: dict, missing: list) -> dict | None:
+        """The node's ``estimate``: frame, Estimator, the four output messages (or None: dropped)."""
+        from exo_estimation.errors import ExoEstimationError
+        from exo_estimation.nodes import convert
+
+        try:
+            exo = chosen["exo"].wrenches if "exo" in chosen else None
+            frame = convert.estimator_frame_from_msgs(state, chosen.get("imu"), chosen.get("shoes"), exo)
+            r = self.est.estimate(frame, want_var=self.want_var)
+        except ExoEstimationError as exc:
+            self.dropped += 1
+            self.last_error = f"frame t={t:.6f}: {exc}"
+            return None
+        self.frames += 1
+        flags = sorted(set(missing) | set(r.degraded))
+        if flags:
+            self.degraded += 1
+            for f in flags:
+                self.missing_counts[f] = self.missing_counts.get(f, 0) + 1
+        stamp = state.header.stamp
+        tau_msg = convert.joint_torques_to_msg(r, t)
+        tau_msg.header.stamp = stamp
+        s = convert.human_state_from_msg(state)
+        idx = self.model.joint_indices(s["joint_names"]) if s["joint_names"] else np.arange(self.model.n_joints)
+        pos = np.zeros(self.model.n_joints)
+        vel = np.zeros(self.model.n_joints)
+        pos[idx], vel[idx] = s["position"], s["velocity"]
+        js = convert.joint_torque_state_to_msg(r, pos, vel, t)
+        js.header.stamp = stamp
+        w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
+        w.header.stamp = stamp
+        e = convert.effort_to_msg(r, t)
+        e.header.stamp = stamp
+        T = self.topics
+        return {T["torques_topic"]: tau_msg, T["torque_states_topic"]: js, T["wrenches_topic"]: w,
+                T["effort_topic"]: e}
