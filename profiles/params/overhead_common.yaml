@@ -1,0 +1,35 @@
+# The simulated overhead session (issues 5-7): parameters shared by profiles/overhead_ne.yaml and
+# profiles/overhead_we.yaml (overhead_we.yaml adds the WE settings). One subject for everything:
+# humanSubject01 (sim_human, human_state, torque_estimator, paexo_injection).
+sim_human:
+  ros__parameters:
+    urdf: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    output: direct               # direct: the sim's stamps = the truth's stamps (see profiles/README.md)
+    rate: 60.0
+    shoe_rate: 60.0
+    seed: 0                      # same seed in NE and WE: the same trials in the same order
+    n_trials: 120                # built-in sequence (no game in the demo)
+    duration: 0.0                # s, 0 = until stopped (exo demo sets it)
+    tool_mass: 0.66
+    tool_length: 0.166
+    noise: true
+    paexo: false
+human_state:
+  ros__parameters:
+    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    rate_hz: 60.0
+torque_estimator:
+  ros__parameters:
+    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    session: NE
+    # covariances, the tool payload (0.66 kg at [0, -0.08358834, 0] in RightHand) and the unmeasured
+    # left-hand contact; relative to the working directory (the repository root; exo demo passes it absolute)
+    params_file: profiles/params/overhead_estimator.yaml
+bag_recorder:
+  ros__parameters:
+    topics: [/joint_torques, /sim/truth/joint_torques, /human_state, /xsens/imu_frame,
+             /shoes/wrenches, /effort, /paexo/forces, /sim/truth/wrenches, /diagnostics]
+    discovery_period: 0.2
+    subject: humanSubject01
+    session: NE
+    profile: overhead
