@@ -33,8 +33,9 @@ from exo_estimation.estimation.case_io import case_frames, case_payloads  # noqa
 from exo_estimation.estimation.estimator import Estimator  # noqa: E402
 from exo_estimation.estimation.params import EstimatorParams  # noqa: E402
 from exo_estimation.model.human_model import HumanModel  # noqa: E402
+from exo_estimation.model.reference import resolve_urdf  # noqa: E402
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+URDF = "humanSubject01"
 
 
 class IDynTreeBerdy:
@@ -147,6 +148,7 @@ def main(argv=None) -> int:
     ap.add_argument("--frames", type=int, default=500)
     ap.add_argument("--noise", action="store_true")
     args = ap.parse_args(argv)
+    args.urdf = str(resolve_urdf(args.urdf))
     hm = HumanModel.from_urdf(args.urdf)
     P = EstimatorParams()
     print(f"model {args.urdf}: {hm.n_joints} joints, {hm.model.njoints - 1} bodies; generating {args.frames} frames ...",

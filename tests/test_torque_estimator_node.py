@@ -12,7 +12,7 @@ import time
 import numpy as np
 import pytest
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject02_48dof.urdf"
+URDF = "humanSubject02"  # resolved by model.reference (node parameter and core alike)
 PAYLOAD_POINT = (0.0, 0.0, -0.05)
 
 pytestmark = pytest.mark.graph
@@ -38,7 +38,9 @@ def test_torque_estimator_node_matches_core():
     from exo_estimation.model.human_model import HumanModel
     from exo_estimation.nodes.convert import case_frame_to_msgs
 
-    hm = HumanModel.from_urdf(URDF)
+    from exo_estimation.model.reference import resolve_urdf
+
+    hm = HumanModel.from_urdf(resolve_urdf(URDF))
     case = generate_case(hm, 3, payload_point=PAYLOAD_POINT)
     f = 2
     core = Estimator(hm, EstimatorParams(payloads=(Payload("RightHand", 0.66, PAYLOAD_POINT),)))

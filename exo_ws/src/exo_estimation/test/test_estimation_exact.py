@@ -21,10 +21,9 @@ from exo_estimation.estimation.kinematics_terms import FrameKinematics
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.task2 import Task2Solver
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import reference_dir
 
-REF = "/work/shared/reference/human-gazebo"
-if not os.path.isdir(REF):
-    REF = os.path.join(os.path.dirname(__file__), "../../../../../shared/reference/human-gazebo")
+REF = str(reference_dir())
 
 
 @functools.lru_cache(maxsize=None)

@@ -21,6 +21,7 @@ from exo_estimation.estimation.case_io import case_frames, case_payloads, read_c
 from exo_estimation.estimation.estimator import Estimator
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import resolve_urdf
 
 
 class Progress:
@@ -43,7 +44,7 @@ class Progress:
 
 
 def estimator_for_case(case: dict, params: EstimatorParams, mode: str, session: str | None) -> Estimator:
-    hm = HumanModel.from_urdf(case["urdf"])
+    hm = HumanModel.from_urdf(resolve_urdf(case["urdf"]))
     if case["base_link"] != hm.base_link:
         raise CaseFormatError("base_link", f"case says '{case['base_link']}' but the model's base is '{hm.base_link}'")
     params = params.replace(payloads=case_payloads(case), gravity=tuple(float(g) for g in case["gravity"]))

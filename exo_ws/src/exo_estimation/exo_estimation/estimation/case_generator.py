@@ -35,6 +35,7 @@ import pinocchio as pin
 from exo_estimation.estimation.case_io import write_case
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import resolve_urdf
 
 LEG_FREE = ("Hip_rotx", "Hip_roty", "Hip_rotz", "Knee_roty", "Ankle_rotx", "Ankle_roty")
 EXO_LINKS = ("RightUpperArm", "LeftUpperArm", "Pelvis")
@@ -324,7 +325,7 @@ def add_noise(case: dict, P: EstimatorParams, rng: np.random.Generator) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="exo make-case", description=__doc__.split("\n")[0])
-    ap.add_argument("--urdf", required=True)
+    ap.add_argument("--urdf", required=True, help="path, reference file name or subject name (humanSubject01)")
     ap.add_argument("--frames", type=int, default=120)
     ap.add_argument("--rate", type=float, default=60.0)
     ap.add_argument("--out", required=True)
@@ -335,7 +336,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--payload", type=float, default=TOOL_MASS, help="tool mass in RightHand, kg (0: none)")
     args = ap.parse_args(argv)
     try:
-        hm = HumanModel.from_urdf(args.urdf)
+        hm = HumanModel.from_urdf(resolve_urdf(args.urdf))
     except Exception as exc:  # ModelError
         print(f"exo make-case: {exc}", file=sys.stderr)
         return 1

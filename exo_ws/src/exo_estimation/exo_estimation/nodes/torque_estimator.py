@@ -40,10 +40,11 @@ from exo_estimation.errors import ExoEstimationError, MeasurementError
 from exo_estimation.estimation.estimator import Estimator
 from exo_estimation.estimation.params import EstimatorParams, Payload
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import resolve_urdf
 from exo_estimation.nodes import convert
 
 NODE_NAME = "torque_estimator"
-DEFAULT_URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+DEFAULT_URDF = "humanSubject01"  # a path, a reference file name or a subject name (model.reference)
 
 
 def params_from_node(P) -> EstimatorParams:
@@ -100,7 +101,7 @@ class TorqueEstimatorNode(Node):
         self.stale = float(P("stale_timeout_s", 0.5))
         self.want_var = bool(P("compute_variance", True))
         params = params_from_node(P)
-        self.model = HumanModel.from_urdf(urdf)
+        self.model = HumanModel.from_urdf(resolve_urdf(urdf))
         self.est = Estimator(self.model, params, mode=self.mode, session=self.session)
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.pub_tau = self.create_publisher(JointTorques, str(P("torques_topic", "joint_torques")), qos)
