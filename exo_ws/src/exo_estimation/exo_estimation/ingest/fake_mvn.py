@@ -36,7 +36,17 @@ from exo_estimation.ingest.mvn_segments import N_SEGMENTS, SEGMENT_NAMES, segmen
 
 ALL_TYPES = ("02", "21", "22", "23", "24", "25")
 MAGNETIC_FIELD = np.array([0.4, 0.0, -0.9])
-DEFAULT_URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+def _default_urdf() -> str:
+    """Reference subject 01 (model/reference.py: EXO_SHARED or the shared folder)."""
+    from exo_estimation.errors import ModelError
+    try:
+        from exo_estimation.model.reference import reference_urdf
+        return str(reference_urdf(1))
+    except (ImportError, ModelError):
+        return "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+
+
+DEFAULT_URDF = _default_urdf()
 
 
 def _xyzw(R: np.ndarray) -> np.ndarray:
@@ -254,15 +264,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--port", type=int, default=9763)
     ap.add_argument("--rate", type=float, default=240.0, help="frames per second")
     ap.add_argument("--duration", type=float, default=10.0, help="seconds")
-    ap.add_argument("--urdf", default=DEFAULT_URDF)
+    ap.add_argument("--urdf", default=DEFAULT_URDF, help="URDF path or reference model name")
     ap.add_argument("--types", default=",".join(ALL_TYPES), help="comma-separated MXTP types")
     ap.add_argument("--max-items", type=int, default=0, help="split messages into datagrams of at most N items (0: no split)")
     ap.add_argument("--first-sample", type=int, default=0, help="first sample counter (test wrap-around)")
     args = ap.parse_args(argv)
     from exo_estimation.errors import ModelError
     from exo_estimation.model.human_model import HumanModel
+    from exo_estimation.model.reference import resolve_urdf
     try:
-        model = HumanModel.from_urdf(args.urdf)
+        model = HumanModel.from_urdf(resolve_urdf(args.urdf))
     except ModelError as exc:
         print(f"fake_mvn_sender: {exc}", file=sys.stderr)
         return 2

@@ -38,6 +38,7 @@ from exo_estimation.ingest.imu_from_mvn import rotation_matrices
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_estimation.kinematics.state_tracker import HumanStateTracker
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import resolve_urdf
 from exo_estimation.nodes import convert
 
 NODE_NAME = "human_state"
@@ -58,7 +59,7 @@ class HumanStateNode(Node):
         if len(calib) > 1:
             rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
             seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
-        self.model = HumanModel.from_urdf(urdf)
+        self.model = HumanModel.from_urdf(resolve_urdf(urdf))  # a path or a reference model name
         self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
                                          float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
         qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
