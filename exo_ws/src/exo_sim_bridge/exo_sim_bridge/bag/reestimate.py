@@ -11,7 +11,8 @@ message conversions) message by message:
   -> ``joint_torques``, ``joint_torques/joint_states``, ``estimator/wrenches``, ``effort``.
 
 Writes a new MCAP bag (``bag.writer``; refused if it exists) with those topics, a copy of
-``game/status``, ``game/target`` and the ``sim/truth/*`` topics when present, and the session
+``game/status``, ``game/target`` and the ``sim/truth/*`` topics when present (``--copy-inputs``:
+the sensor topics too, so BAG2 re-estimates by itself), and the session
 metadata of BAG (custom_data, plus ``reestimated_from``, ``reestimate_mode``, ``session``), so
 ``exo analyze BAG2`` works. Every output message is logged at the bag time of the input
 message that completed it. Progress (frames, %, frames/s) on stderr.
@@ -118,14 +119,15 @@ class _Progress:
 
 def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = None, session: str | None = None,
                urdf: str | None = None, state_from_bag: bool = False, complete: bool = True,
-               progress_stream=sys.stderr) -> dict:
+               copy_inputs: bool = False, progress_stream=sys.stderr) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates)."""
     from .reader import BagReader
     from .writer import BagWriter
 
     out = Path(out)
     if out.exists():
-        raise ReestimateError(f"output bag {out} exists already, not overwriting", out)
+        from ..errors import BagExistsError
+        raise BagExistsError(f"output bag {out} exists already, not overwriting", out)
     reader = BagReader(bag)
     hs_params = node_parameters(params_file, "human_state")
     te_params = node_parameters(params_file, "torque_estimator")
@@ -166,6 +168,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     custom = dict(reader.custom_data)
     custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
     copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have]
+    inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
+              if copy_inputs and t in have and (t != state_t)]
     wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
     from rclpy.serialization import serialize_message
 
@@ -182,7 +186,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             out_topics[hs.topics["joint_states_topic"]] = OUT_TYPES["joint_states"]
         for topic, typ in out_topics.items():
             writer.add_topic(topic, typ)
-        for topic in copied:
+        for topic in copied + [t for t in dict.fromkeys(inputs) if t not in out_topics]:
             writer.add_topic(topic, reader.topics[topic])
 
         def emit(results, ts):
@@ -197,6 +201,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             if topic in copied:
                 writer.write(topic, ts, raw)
                 continue
+            if topic in inputs:
+                writer.write(topic, ts, raw)
             if hs is not None and topic == imu_hs_t:
                 for t, state_cdr, js_cdr in hs.on_imu(raw):
                     n_states += 1
@@ -297,13 +303,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--session", choices=("NE", "WE"), default=None)
     ap.add_argument("--urdf", default=None, help="human model URDF (both nodes' urdf_path)")
     ap.add_argument("--state-from-bag", action="store_true", help="use the recorded human_state (no IK)")
+    ap.add_argument("--copy-inputs", action="store_true", help="also copy the sensor topics into the output")
     ap.add_argument("--greedy-sync", action="store_true", help="the live node's first-arrived sync rule")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
     from exo_estimation.errors import ExoEstimationError
     try:
         s = reestimate(args.bag, args.out, params_file=args.params, mode=args.mode, session=args.session,
-                       urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync,
+                       urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync, copy_inputs=args.copy_inputs,
                        progress_stream=None if args.quiet else sys.stderr)
     except (BagError, ExoEstimationError) as exc:
         print(f"exo reestimate: error: {exc}", file=sys.stderr)
