@@ -309,6 +309,45 @@ def sleep_jitter_p90(n: int = 100, period: float = 0.01) -> float:
     return sorted(late)[int(0.9 * n)]
 
 
+@pytest.mark.graph
+def test_replay_rate_offset_filter_and_clock(tmp_path):
+    """An MCAP bag from BagWriter: rate 2, start offset 0.2 s, one topic of two, /clock."""
+    from exo_sim_bridge.bag.writer import BagWriter
+    from exo_sim_bridge.nodes.bag_convert import from_cdr, to_cdr
+    bag = tmp_path / "mcap_bag"
+    t0 = 3 * 10**9
+    with BagWriter(bag) as w:
+        w.add_topic("a", "sensor_msgs/msg/Imu")
+        w.add_topic("b", "geometry_msgs/msg/WrenchStamped")
+        for i in range(40):  # a every 20 ms, b in between
+            w.write("a", t0 + i * 20 * 10**6, to_cdr(sample("sensor_msgs/msg/Imu", i)))
+            w.write("b", t0 + i * 20 * 10**6 + 10**7, to_cdr(sample("geometry_msgs/msg/WrenchStamped", i)))
+    out = tmp_path / "got.json"
+    expected = 30  # a: i >= 10 (0.2 s offset)
+    sub = spawn([str(THIS), "subscribe", "/a=sensor_msgs/msg/Imu,/b=geometry_msgs/msg/WrenchStamped,"
+                 "/clock=rosgraph_msgs/msg/Clock", str(out), str(2 * expected), "30"], tmp_path / "sub.log")
+    rep = None
+    try:
+        wait_for(lambda: "READY" in (tmp_path / "sub.log").read_text(), 20, "subscriber")
+        rep = spawn(["-m", "exo_sim_bridge.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
+                     "-p", "topics:=[a]", "-p", "rate:=2.0", "-p", "start_offset:=0.2",
+                     "-p", "publish_clock:=true", "-p", "wait_for_subscribers:=1", "-p", "start_delay:=1.0"],
+                    tmp_path / "rep.log")
+        assert rep.wait(60) == 0, (tmp_path / "rep.log").read_text()
+        assert sub.wait(60) == 0, (tmp_path / "sub.log").read_text()
+    finally:
+        finish([p for p in (sub, rep) if p])
+    got = sorted(json.loads(out.read_text()), key=lambda g: g[1])
+    imus = [g for g in got if g[0] == "/a"]
+    clocks = [from_cdr(bytes.fromhex(g[2]), "rosgraph_msgs/msg/Clock") for g in got if g[0] == "/clock"]
+    assert not [g for g in got if g[0] == "/b"]
+    assert [from_cdr(bytes.fromhex(g[2]), "sensor_msgs/msg/Imu") for g in imus] == \
+        [sample("sensor_msgs/msg/Imu", i) for i in range(10, 40)]
+    assert [c.clock.sec * 10**9 + c.clock.nanosec for c in clocks] == [t0 + i * 20 * 10**6 for i in range(10, 40)]
+    span_ms = (imus[-1][1] - imus[0][1]) / 1e6
+    assert abs(span_ms - 29 * 20 / 2.0) < 2.0 + sleep_jitter_p90(), span_ms  # 580 ms of bag at rate 2
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "publish":
         run_publisher(sys.argv[2].split(","), int(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]))
