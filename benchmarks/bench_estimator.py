@@ -9,8 +9,9 @@ covariance; exo links: exo covariance; RightHand: the tool's wrench, payload cov
 others: zero with 1e-6), prior mean 1e-4 / covariance 1e4, model constraints 1e-4.
 Timed for iDynTree: `updateEstimateInformationFloatingBase` + `doEstimate` + torque extraction
 (the C++ calls only; its inputs are prepared outside the timer). Timed for ours: the whole
-`Estimator.estimate(frame)` (validation, kinematics, matrices, solve, outputs), with and without
-the posterior torque variances. "Task 1 + Task 2" runs the SoT on the case with the unmeasured
+`Estimator.estimate(frame)` (validation, name mapping, kinematics, matrices, solve, wrenches,
+effort, eq. 17 errors), with and without the posterior torque variances; and the like-for-like
+"core" (forward kinematics + Task 2 assembly and solve + torques, inputs prepared outside). "Task 1 + Task 2" runs the SoT on the case with the unmeasured
 left-hand support (iDynTree has no Task 1: compared against its Task 2 time).
 Prints the medians, the ratio ours/iDynTree and the max |torque difference| between the two.
 """
@@ -170,8 +171,13 @@ def main(argv=None) -> int:
     # prepared before timing
     link_names = est2.body_links
     inputs = []
+    core_inputs = []  # the same frame as Task 2 core arguments (for the solver-only timing)
     for f, fr in enumerate(frames2):
         Y, V = wrench_measurements(est2, fr)
+        q = hm.configuration(case2["base_pos"][f], case2["base_quat_xyzw"][f], case2["s"][f])
+        nu = hm.velocity(case2["base_twist"][f], case2["ds"][f])
+        K = len(est2.imu_links)
+        core_inputs.append((q, nu, case2["dds"][f], case2["imu_acc"][f], np.ones(K), Y, V))
         if berdy is not None:
             if f == 0:
                 berdy.set_wrench_covariance(link_names, V)
@@ -179,7 +185,7 @@ def main(argv=None) -> int:
     est1.estimate(frames1[0])
     est2.estimate(frames2[0])
     # interleaved per frame, so that both estimators see the same machine load
-    keys = ("t2_var", "t2", "sot_var", "sot", "idt")
+    keys = ("t2_var", "t2", "sot_var", "sot", "core", "idt")
     T = {k: [] for k in keys}
     tau = {k: [] for k in ("t2_var", "sot_var", "idt")}
     for f in range(len(frames2)):
@@ -190,6 +196,11 @@ def main(argv=None) -> int:
             T[key].append(time.perf_counter() - t0)
             if key in tau:
                 tau[key].append(r.tau)
+        q, nu, dds, acc, wimu, Y, V = core_inputs[f]
+        t0 = time.perf_counter()
+        kin = est2.kin.update(q, nu)
+        est2.task2.solve(kin, nu[6:], dds, acc, wimu, Y, V, want_var=False)
+        T["core"].append(time.perf_counter() - t0)
         if berdy is not None:
             t0 = time.perf_counter()
             ti = berdy.solve(*inputs[f])
@@ -203,12 +214,15 @@ def main(argv=None) -> int:
           f"{1e3 * med['t2']:.3f} ms without; torque RMSE vs truth {rmse(tau['t2_var'], case2['tau_true']):.2e} N m")
     print(f"ours Task 1 + Task 2 : median {1e3 * med['sot_var']:.3f} ms/frame with variances, "
           f"{1e3 * med['sot']:.3f} ms without; torque RMSE vs truth {rmse(tau['sot_var'], case1['tau_true']):.2e} N m")
+    print(f"ours Task 2 core     : median {1e3 * med['core']:.3f} ms/frame (kinematics + MAP solve + torques, "
+          "the part iDynTree's timed calls do)")
     if berdy is None:
         return 1
     mi = med["idt"]
     print(f"iDynTree Berdy Task 2: median {1e3 * mi:.3f} ms/frame; torque RMSE vs truth {rmse(tau['idt'], case2['tau_true']):.2e} N m")
     print(f"ratio ours/iDynTree (Task 2, with variances)      : {med['t2_var'] / mi:.2f}")
     print(f"ratio ours/iDynTree (Task 2, without variances)   : {med['t2'] / mi:.2f}")
+    print(f"ratio ours/iDynTree (Task 2 core, like for like)  : {med['core'] / mi:.2f}")
     print(f"ratio ours (Task 1 + Task 2) / iDynTree (Task 2)  : {med['sot_var'] / mi:.2f} with variances, "
           f"{med['sot'] / mi:.2f} without")
     print(f"max |tau_ours - tau_iDynTree| over {len(frames2)} frames x {hm.n_joints} joints: "
