@@ -1,5 +1,5 @@
 # Simulated overhead session without exoskeleton (NE; issues 5-7):
-# sim_human (direct topics + MuJoCo truth) -> human_state -> torque_estimator, all recorded by bag_recorder.
+# game_targets -> sim_human (direct topics + MuJoCo truth) -> human_state -> torque_estimator, all recorded by bag_recorder.
 # Run: exo launch profiles/overhead_ne.yaml --duration 30    (or: exo demo)
 env:
   RCUTILS_LOGGING_USE_STDOUT: "1"
@@ -9,4 +9,5 @@ nodes:
   - {package: exo_sim_bridge, executable: sim_human, name: sim_human, parameters: [params/overhead_common.yaml]}
   - {package: exo_estimation, executable: human_state, name: human_state, parameters: [params/overhead_common.yaml]}
   - {package: exo_estimation, executable: torque_estimator, name: torque_estimator, parameters: [params/overhead_common.yaml]}
+  - {package: exo_control, executable: game_targets, name: game_targets, parameters: [params/overhead_common.yaml]}
   - {package: exo_sim_bridge, executable: bag_recorder, name: bag_recorder, parameters: [params/overhead_common.yaml]}

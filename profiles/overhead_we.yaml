@@ -10,4 +10,5 @@ nodes:
   - {package: exo_estimation, executable: human_state, name: human_state, parameters: [params/overhead_common.yaml]}
   - {package: exo_control, executable: paexo_injection, name: paexo_injection, parameters: [params/overhead_we.yaml]}
   - {package: exo_estimation, executable: torque_estimator, name: torque_estimator, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}
+  - {package: exo_control, executable: game_targets, name: game_targets, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}
   - {package: exo_sim_bridge, executable: bag_recorder, name: bag_recorder, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}

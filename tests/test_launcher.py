@@ -120,7 +120,7 @@ def test_dry_run_prints_the_command_lines(graph, tmp_path):  # noqa: F811
 
 @pytest.mark.graph
 def test_exo_demo_reports_the_rate_and_exits_zero(graph):  # noqa: F811
-    demo = graph.start(exo_command("demo", "--duration", "4"), name="exo demo")
+    demo = graph.start(exo_command("demo", "--dataflow", "--duration", "4"), name="exo demo")
     assert demo.wait(timeout=30) == 0, demo.tail()
     m = demo.wait_for_line(r"^  /demo/imu/frame \(seen by rate_listener\): median (?P<hz>[0-9.]+) Hz", timeout=1)
     assert abs(float(m["hz"]) - 50.0) < 10.0, demo.tail()  # demo_dataflow's params file: 50 Hz

@@ -28,8 +28,18 @@ torque_estimator:
 bag_recorder:
   ros__parameters:
     topics: [/joint_torques, /sim/truth/joint_torques, /human_state, /xsens/imu_frame,
-             /shoes/wrenches, /effort, /paexo/forces, /sim/truth/wrenches, /diagnostics]
+             /shoes/wrenches, /effort, /paexo/forces, /sim/truth/wrenches, /diagnostics,
+             /game/status, /game/target]
     discovery_period: 0.2
     subject: humanSubject01
     session: NE
     profile: overhead
+game_targets:
+  ros__parameters:
+    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    session: NE
+    seed: 0
+    tool_length: 0.25            # m from the wrist along -y of RightHand: sim_human's tip (0.084 + 0.166)
+    tool_axis: [0.0, -1.0, 0.0]
+    screen_center: [0.2701, -0.1568, 1.8479]   # m, world: the target sim_human logs at start-up (humanSubject01)
+    time_scale: 0.1              # breaks between blocks 3 s instead of 30 s

@@ -11,6 +11,10 @@ paexo_injection:
   ros__parameters:
     urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
     support_level: 1.0
+    force_variance: 0.01         # N^2: the simulated subject wears exactly this model
+game_targets:
+  ros__parameters:
+    session: WE
 bag_recorder:
   ros__parameters:
     session: WE
