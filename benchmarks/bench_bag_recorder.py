@@ -114,6 +114,7 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=600.0, help="seconds of publishing (default 600)")
     ap.add_argument("--bag", default="", help="bag directory (default: a temporary one, removed)")
     ap.add_argument("--keep", action="store_true", help="keep the bag")
+    ap.add_argument("--queue-depth", type=int, default=1000, help="recorder queue_depth parameter")
     ap.add_argument("--pub-depth", type=int, default=100,
                     help="publishers' history depth (reliable KEEP_LAST): a recorder stall longer than "
                          "depth/rate loses messages at the publisher")
@@ -128,7 +129,8 @@ def main(argv=None) -> int:
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     rec = subprocess.Popen([sys.executable, "-m", "exo_sim_bridge.nodes.bag_recorder", "--ros-args",
                             "-p", f"bag_path:={bag}", "-p", "topics:=[" + ",".join(RATES) + "]",
-                            "-p", "discovery_period:=0.2", "-p", "subject:=bench"],
+                            "-p", "discovery_period:=0.2", "-p", "subject:=bench",
+                            "-p", f"queue_depth:={args.queue_depth}"],
                            env=env, stdout=open(Path(tmp) / "recorder.log", "w"), stderr=subprocess.STDOUT)
     pub = None
     try:
@@ -147,7 +149,8 @@ def main(argv=None) -> int:
         result = json.loads(out.strip().splitlines()[-1])
         reader = BagReader(bag)
         size = sum(f.stat().st_size for f in bag.glob("*.mcap"))
-        print(f"duration {result['elapsed']:.1f} s (publisher, reliable, depth {args.pub_depth}), "
+        print(f"duration {result['elapsed']:.1f} s (publisher, reliable, depth {args.pub_depth}; "
+              f"recorder queue_depth {args.queue_depth}), "
               f"recorder exit code {rec.returncode}")
         print(f"{'topic':<20}{'rate Hz':>9}{'sent':>10}{'in bag':>10}{'lost':>8}")
         lost_total = 0

@@ -2,7 +2,6 @@
 import os
 from pathlib import Path
 
-import numpy as np
 import pytest
 from mcap.reader import make_reader
 from rosbags.rosbag2 import Reader as RosbagsReader, StoragePlugin, Writer as RosbagsWriter
