@@ -69,24 +69,6 @@ class TreeTask2Solver(Task2Solver):
             unique = len(np.unique(flat)) == len(flat)
             self._plan.append((B, B - 1, P, int(gsize[B].max()), pidx, unique, flat))
         self._zsize = nb * m * m + n * m * 13 + m
-        # posterior covariance is needed only on the variables a child couples to: alpha (6) and
-        # the children's f slots ("sub" coordinates: alpha -> 0..5, slot 13 + 6 j -> 6 + 6 j)
-        nc = np.array([len(c) for c in children])
-        self.sub_max = 6 + 6 * int(nc.max())
-        self._sub0 = np.concatenate([np.arange(6), C0 + np.arange(6 * nc[0])])
-        self._var_plan = []
-        for B, k, P, ml, pidx, _, _ in self._plan:
-            sl = 6 + 6 * int(nc[B].max())
-            sub = np.zeros((len(B), sl), dtype=int)
-            for r, b in enumerate(B):
-                idx = np.concatenate([np.arange(6), C0 + np.arange(6 * nc[b])])
-                sub[r] = np.concatenate([idx, np.tile(np.arange(6), (sl - len(idx)) // 6)])
-            E = np.zeros((len(B), ml, sl))
-            E[np.arange(len(B))[:, None], sub, np.arange(sl)[None, :]] = 1.0
-            pidx_sub = np.where(pidx < 6, pidx, pidx - (C0 - 6))
-            self._var_plan.append((sl, sub, E, pidx_sub))
-        # the f_c slot of each joint in its parent's sub coordinates
-        self._tau_sub = slot[1:, None] + np.arange(6)[None, :] - (C0 - 6)
         P = params
         wm = 1.0 / P.model_cov
         self.wm = wm
@@ -179,45 +161,40 @@ class TreeTask2Solver(Task2Solver):
         eta_root = Z[nb * m * m + n * m * 13:]
         eta_root[:] = eta[0]
         saved = []
-        for (B, k, P, ml, pidx, unique, flat), vp in zip(self._plan, self._var_plan):
+        for B, k, P, ml, pidx, unique, flat in self._plan:
             rhs = Lbp[k, :ml]
-            if want_var:  # also solve against the unit columns of the covariance subset
-                sol = np.linalg.solve(L[B, :ml, :ml], np.concatenate([rhs, vp[2]], axis=2))
+            if want_var:
+                Li = np.linalg.inv(L[B, :ml, :ml])
+                sol = Li @ rhs
             else:
+                Li = None
                 sol = np.linalg.solve(L[B, :ml, :ml], rhs)
-            upd = (rhs[:, :, :12].transpose(0, 2, 1) @ sol[:, :, :13]).ravel()  # (k, 12, 13)
+            upd = (rhs[:, :, :12].transpose(0, 2, 1) @ sol).ravel()  # (k, 12, 13)
             if unique:
                 Z[flat] -= upd
             else:
                 np.subtract.at(Z, flat, upd)
-            saved.append(sol)
+            saved.append((Li, sol))
         x = np.zeros((nb, m))
-        SigS = None
+        Sig = None
         if want_var:
-            Sig0 = np.linalg.inv(L[0])
-            x[0] = Sig0 @ eta_root
-            SigS = np.zeros((nb, self.sub_max, self.sub_max))
-            s0 = self._sub0
-            SigS[0, :len(s0), :len(s0)] = Sig0[s0[:, None], s0[None, :]]
+            Sig = np.zeros((nb, m, m))
+            Sig[0] = np.linalg.inv(L[0])
+            x[0] = Sig[0] @ eta_root
         else:
             x[0] = np.linalg.solve(L[0], eta_root)
-        for (B, k, P, ml, pidx, _, _), vp, sol in zip(self._plan[::-1], self._var_plan[::-1], saved[::-1]):
+        for (B, k, P, ml, pidx, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
             G = sol[:, :, :12]
             xp = x[P[:, None], pidx]
             x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
             if want_var:
-                sl, sub, _, pidx_sub = vp
-                rows = np.arange(len(B))[:, None]
-                Gs = G[rows, sub]  # (k, sl, 12)
-                LiS = sol[rows, sub, 13:]  # (k, sl, sl): rows `sub` of Lambda_bb^-1 E_sub
-                Sp = SigS[P[:, None, None], pidx_sub[:, :, None], pidx_sub[:, None, :]]
-                SigS[B, :sl, :sl] = LiS + Gs @ Sp @ Gs.transpose(0, 2, 1)
+                Sp = Sig[P[:, None, None], pidx[:, :, None], pidx[:, None, :]]
+                Sig[B, :ml, :ml] = Li + G @ Sp @ G.transpose(0, 2, 1)
         f = x[par[:, None], self.child_cols]  # (n,6) joint wrenches from the parents' groups
         tau = np.einsum("ki,ki->k", f, self.S)
         tau_var = None
         if want_var:
-            ts = self._tau_sub
-            blocks = SigS[par[:, None, None], ts[:, :, None], ts[:, None, :]]
+            blocks = Sig[par[:, None, None], self.child_cols[:, :, None], self.child_cols[:, None, :]]
             tau_var = np.einsum("ki,kij,kj->k", self.S, blocks, self.S)
         alpha = x[:, A0:A0 + 6]
         fext = x[:, F0:F0 + 6]
