@@ -9,7 +9,7 @@ family. Variances are per scalar component: accelerometer (m/s^2)^2, joint accel
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
