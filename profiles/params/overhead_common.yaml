@@ -43,3 +43,6 @@ game_targets:
     tool_axis: [0.0, -1.0, 0.0]
     screen_center: [0.2701, -0.1568, 1.8479]   # m, world: the target sim_human logs at start-up (humanSubject01)
     time_scale: 0.1              # breaks between blocks 3 s instead of 30 s
+    subject_height: 1.2          # m: start-point circle radius H/6 = 0.2 m. With 1.793 (0.3 m) the forward
+                                 # start point is 0.74 m from the right shoulder, beyond sim_human's reach (0.72 m)
+    trial_timeout: 8.0           # s

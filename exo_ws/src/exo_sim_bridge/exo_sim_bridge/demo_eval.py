@@ -8,6 +8,8 @@ reads the session bags with ``bag.reader.BagReader``.
   its readings and its truth alike, ``t0 + k / rate``).
 - **RMSE** per body area a: sqrt(mean over matched frames and the joints of a of
   (tau_est - tau_true)^2), N m; "all" over every joint.
+  ``rmse_complete``: over the frames whose ``paexo/forces`` of the same stamp was recorded (WE; a
+  frame without it is estimated without the exo wrench, degraded).
 - **Rates**: (n - 1) / (last - first reception time) per topic, Hz.
 - **Dropped frames**: human states with no estimate of the same stamp (plus the counters of the
   nodes' last diagnostics: torque_estimator ``dropped``, sim_human ``late_samples``).
@@ -18,16 +20,19 @@ reads the session bags with ``bag.reader.BagReader``.
   (1.0 s), trimmed by ``trim`` s (0.25 s) at both ends. NE and WE use the same sim seed, so
   their k-th holds are the same trial; pairs whose mean right-arm postures differ by more than
   0.05 rad are not compared.
-- **Injected support torque** about a joint j (WE, per frame): tau_sup,j = J_j(q)^T w with J the
-  LOCAL frame Jacobian of ``RightUpperArm`` (Pinocchio, [linear; angular] rows) and w the PAEXO
-  bracelet wrench of ``paexo/forces`` in RightUpperArm axes about its origin ([f; tau]): the
-  joint torque an external wrench on the arm takes over (tau = M a + h - J^T w). The expected
-  NE -> WE drop of the shoulder flexion torque during the holds is its hold mean.
-- **Shoulder flexion joint**: ``jRightShoulder_roty``. In the IIT models the right arm points
-  along -y of the torso at q = 0; rotz swings it forward (rotz = pi/2: arm forward, see
-  exo_control/test/test_paexo_forces.py) and rotx lowers it; with the arm forward, rotation about
-  the lateral axis (roty, the middle joint, its axis = torso y when rotx = 0) raises and lowers
-  it: the flexion axis. ``flexion_axis_world`` reports that axis during the holds (|y| ~ 1).
+- **Shoulder flexion moment**: the three right-shoulder joints (rotx, roty, rotz) intersect, so
+  their torques tau_sh (3) are the projections of one moment M (world): tau_sh = A^T M with A the
+  (3, 3) world axes of the joints (angular part of the joint Jacobian), M = A^-T tau_sh; the
+  flexion moment is M . e_lat, e_lat = the Pelvis y axis (lateral). No single joint is the
+  flexion axis in the overhead posture: at q = 0 the IIT right arm points along -y, rotz swings it
+  forward (exo_control/test/test_paexo_forces.py: rotz = pi/2 = arm forward), rotx lowers it, and
+  roty (the flexion axis only with rotx = 0) sits at about 45 deg between the lateral and the
+  vertical during the holds of the simulated task (``roty_axis_world`` in the output).
+- **Injected support** (WE, per frame): tau_sup = J_sh(q)^T w with J_sh the shoulder columns of
+  the LOCAL frame Jacobian of ``RightUpperArm`` (Pinocchio, [linear; angular] rows) and w the
+  PAEXO bracelet wrench of ``paexo/forces`` in RightUpperArm axes about its origin ([f; tau]):
+  the joint torque an external wrench on the arm takes over (tau = M a + h - J^T w); its flexion
+  moment, averaged over the holds, is the expected NE -> WE drop of the shoulder flexion moment.
 """
 from __future__ import annotations
 
@@ -37,7 +42,6 @@ from pathlib import Path
 import numpy as np
 
 AREAS = ("torso", "left_arm", "right_arm", "left_leg", "right_leg")
-SHOULDER_FLEXION = "jRightShoulder_roty"
 TOPICS = {"est": "/joint_torques", "truth": "/sim/truth/joint_torques", "state": "/human_state",
           "imu": "/xsens/imu_frame", "shoes": "/shoes/wrenches", "paexo": "/paexo/forces",
           "diag": "/diagnostics"}
@@ -220,10 +224,13 @@ def session_holds(s: Session) -> list[tuple[int, int]]:
     return hold_segments(s.state_t, right_arm_speed(s))
 
 
-class SupportTorque:
-    """tau_sup = J_j(q)^T w for the PAEXO right bracelet wrench (module docstring)."""
+SHOULDER_JOINTS = ("jRightShoulder_rotx", "jRightShoulder_roty", "jRightShoulder_rotz")
 
-    def __init__(self, urdf: str, joint: str = SHOULDER_FLEXION, link: str = "RightUpperArm"):
+
+class ShoulderModel:
+    """Right-shoulder moments of a configuration (module docstring: flexion, support torque)."""
+
+    def __init__(self, urdf: str, link: str = "RightUpperArm"):
         import pinocchio as pin
         from exo_estimation.model import HumanModel
         self.pin = pin
@@ -231,35 +238,45 @@ class SupportTorque:
         self.model = self.human.model
         self.data = self.model.createData()
         self.frame = self.human.link_frame_id(link)
-        jid = self.model.getJointId(joint)
-        self.v_idx = self.model.joints[jid].idx_v
-        self.jid = jid
+        self.v_idx = [self.model.joints[self.model.getJointId(j)].idx_v for j in SHOULDER_JOINTS]
 
     def q(self, base: np.ndarray, positions: np.ndarray, names: list[str]) -> np.ndarray:
         return self.human.configuration(base[:3], base[3:], positions, names)
 
-    def __call__(self, q: np.ndarray, wrench_link: np.ndarray) -> float:
-        pin = self.pin
-        J = pin.computeFrameJacobian(self.model, self.data, q, self.frame, pin.LOCAL)
-        return float(J[:, self.v_idx] @ wrench_link)
-
-    def axis_world(self, q: np.ndarray) -> np.ndarray:
-        pin = self.pin
-        pin.forwardKinematics(self.model, self.data, q)
-        J = pin.computeJointJacobians(self.model, self.data, q)
+    def axes(self, q: np.ndarray) -> np.ndarray:
+        """(3, 3): columns = world axes of rotx, roty, rotz (angular part of the joint Jacobian)."""
+        J = self.pin.computeJointJacobians(self.model, self.data, q)
         return np.asarray(J[3:, self.v_idx]).copy()
+
+    def support(self, q: np.ndarray, wrench_link: np.ndarray) -> np.ndarray:
+        """tau_sup (3,) = J_shoulder(q)^T w, w = [f; tau] in the link's axes about its origin."""
+        J = self.pin.computeFrameJacobian(self.model, self.data, q, self.frame, self.pin.LOCAL)
+        return np.asarray(J[:, self.v_idx]).T @ wrench_link
+
+    @staticmethod
+    def flexion(tau3: np.ndarray, axes: np.ndarray, lateral: np.ndarray) -> float:
+        """Moment about the lateral axis: M = A^-T tau (the moment the 3 intersecting joints
+        transmit, world), flexion = lateral . M."""
+        return float(lateral @ np.linalg.solve(axes.T, tau3))
+
+
+def _lateral(base: np.ndarray) -> np.ndarray:
+    """Pelvis y axis in the world (the subject's left; base quaternion xyzw)."""
+    x, y, z, w = base[3:] / np.linalg.norm(base[3:])
+    return np.array([2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w)])
 
 
 @dataclass
 class ShoulderCheck:
     joint: str
     holds: int
-    est_ne: float      # N m, mean over the compared hold frames
+    est_ne: float      # N m, flexion moment, mean over the compared hold frames
     est_we: float
     truth_ne: float
     truth_we: float
-    support: float     # N m, mean injected support torque about the joint (WE holds)
-    axis_world: list   # the joint axis in the world during the WE holds (mean)
+    support: float     # N m, mean injected support flexion moment (WE holds)
+    roty_axis_world: list   # jRightShoulder_roty's axis in the world during the WE holds (mean)
+    frames: int = 0
 
     @property
     def est_drop(self) -> float:
@@ -274,17 +291,32 @@ class ShoulderCheck:
         return 100.0 * abs(self.est_drop - self.support) / abs(self.support) if self.support else float("nan")
 
 
-def _hold_values(s: Session, seg: tuple[int, int], col: int, which: str) -> float:
+def _hold_flexion(s: Session, seg: tuple[int, int], sm: ShoulderModel, cols: np.ndarray, paexo: bool):
+    """Per-frame flexion moments (est, truth, support) over a hold; and the roty axes."""
     ts = s.state_t[seg[0]:seg[1]]
-    t_arr, arr = (s.est_t, s.est) if which == "est" else (s.truth_t, s.truth)
-    ia, ib = match_stamps(ts, t_arr)
-    return float(np.mean(arr[ib, col])) if len(ib) else float("nan")
+    ie, je = match_stamps(ts, s.est_t)
+    it, jt = match_stamps(ts, s.truth_t)
+    ip, jp = match_stamps(ts, s.paexo_t) if paexo else (np.zeros(0, int), np.zeros(0, int))
+    est_of, tru_of, pax_of = dict(zip(ie, je)), dict(zip(it, jt)), dict(zip(ip, jp))
+    out = {"est": [], "truth": [], "support": [], "axis": []}
+    for i in range(len(ts)):
+        if i not in est_of or i not in tru_of or (paexo and i not in pax_of):
+            continue
+        k = seg[0] + i
+        q = sm.q(s.state_base[k], s.state_q[k], s.joint_names)
+        A = sm.axes(q)
+        lat = _lateral(s.state_base[k])
+        out["est"].append(sm.flexion(s.est[est_of[i], cols], A, lat))
+        out["truth"].append(sm.flexion(s.truth[tru_of[i], cols], A, lat))
+        if paexo:
+            out["support"].append(sm.flexion(sm.support(q, s.paexo_w[pax_of[i]]), A, lat))
+        out["axis"].append(A[:, 1])
+    return out
 
 
-def shoulder_check(ne: Session, we: Session, support: SupportTorque, joint: str = SHOULDER_FLEXION,
-                   posture_tol: float = 0.05) -> ShoulderCheck:
-    """NE vs WE right-shoulder flexion torque during the paired holds (module docstring)."""
-    col = ne.joint_names.index(joint)
+def shoulder_check(ne: Session, we: Session, sm: ShoulderModel, posture_tol: float = 0.05) -> ShoulderCheck:
+    """NE vs WE right-shoulder flexion moment during the paired holds (module docstring)."""
+    cols = np.array([ne.joint_names.index(j) for j in SHOULDER_JOINTS])
     arm = np.asarray(ne.body_area) == "right_arm"
     h_ne, h_we = session_holds(ne), session_holds(we)
     vals = {k: [] for k in ("est_ne", "est_we", "truth_ne", "truth_we", "support")}
@@ -294,29 +326,21 @@ def shoulder_check(ne: Session, we: Session, support: SupportTorque, joint: str 
         qb = we.state_q[b[0]:b[1]][:, arm].mean(axis=0)
         if np.max(np.abs(qa - qb)) > posture_tol:
             continue
-        ts = we.state_t[b[0]:b[1]]
-        ia, ib = match_stamps(ts, we.paexo_t)
-        sup = []
-        for i, j in zip(ia, ib):
-            k = b[0] + i
-            q = support.q(we.state_base[k], we.state_q[k], we.joint_names)
-            sup.append(support(q, we.paexo_w[j]))
-            if len(axes) < 50:
-                axes.append(support.axis_world(q))
-        if not sup:
+        fn, fw = _hold_flexion(ne, a, sm, cols, False), _hold_flexion(we, b, sm, cols, True)
+        if not fn["est"] or not fw["est"]:
             continue
-        n = min(a[1] - a[0], b[1] - b[0])
-        weights.append(n)
-        vals["support"].append(float(np.mean(sup)))
-        vals["est_ne"].append(_hold_values(ne, a, col, "est"))
-        vals["truth_ne"].append(_hold_values(ne, a, col, "truth"))
-        vals["est_we"].append(_hold_values(we, b, col, "est"))
-        vals["truth_we"].append(_hold_values(we, b, col, "truth"))
+        weights.append(min(len(fn["est"]), len(fw["est"])))
+        vals["est_ne"].append(np.mean(fn["est"]))
+        vals["truth_ne"].append(np.mean(fn["truth"]))
+        vals["est_we"].append(np.mean(fw["est"]))
+        vals["truth_we"].append(np.mean(fw["truth"]))
+        vals["support"].append(np.mean(fw["support"]))
+        axes.extend(fw["axis"])
     w = np.asarray(weights, float)
     mean = {k: float(np.average(v, weights=w)) if len(w) else float("nan") for k, v in vals.items()}
     axis = np.mean(axes, axis=0).round(3).tolist() if axes else []
-    return ShoulderCheck(joint, len(w), mean["est_ne"], mean["est_we"], mean["truth_ne"], mean["truth_we"],
-                         mean["support"], axis)
+    return ShoulderCheck("right shoulder flexion", len(w), mean["est_ne"], mean["est_we"], mean["truth_ne"],
+                         mean["truth_we"], mean["support"], axis, int(w.sum()) if len(w) else 0)
 
 
 # ----------------------------------------------------------------------------- session summary
@@ -324,6 +348,10 @@ def evaluate_session(s: Session) -> dict:
     """RMSE per area, rates, dropped frames, effort (estimate and truth) of one session."""
     ia, ib = match_stamps(s.est_t, s.truth_t)
     est, truth = s.est[ia], s.truth[ib]
+    complete = np.ones(len(ia), dtype=bool)
+    if len(s.paexo_t):  # WE: frames whose paexo/forces message exists (else the estimator ran without it)
+        complete[:] = False
+        complete[match_stamps(s.est_t[ia], s.paexo_t)[0]] = True
     _, matched_states = match_stamps(s.est_t, s.state_t)
     est_diag = s.diagnostics.get("torque_estimator", {})
     sim_diag = s.diagnostics.get("sim_human", {})
@@ -332,6 +360,8 @@ def evaluate_session(s: Session) -> dict:
         "frames": {"human_state": int(len(s.state_t)), "estimates": int(len(s.est_t)),
                    "truth": int(len(s.truth_t)), "matched": int(len(ia))},
         "rmse": rmse_by_area(est, truth, s.body_area) if len(ia) else {},
+        "rmse_complete": rmse_by_area(est[complete], truth[complete], s.body_area) if complete.any() else {},
+        "frames_without_paexo": int((~complete).sum()),
         "rates_hz": rates(s.reception),
         "dropped": {"states_without_estimate": int(len(s.state_t) - len(set(matched_states.tolist()))),
                     "estimator_dropped": int(est_diag.get("dropped", 0) or 0),
@@ -358,11 +388,11 @@ def compare_sessions(ne: Session, we: Session, urdf: str) -> dict:
     out["hold_effort_ne"], out["hold_effort_we"] = hold_eff["ne"], hold_eff["we"]
     out["hold_difference_nm"] = {k: hold_eff["ne"][k] - hold_eff["we"][k] for k in hold_eff["ne"] if k in hold_eff["we"]}
     out["hold_reduction_percent"] = reduction_percent(hold_eff["ne"], hold_eff["we"]) if hold_eff["ne"] and hold_eff["we"] else {}
-    sc = shoulder_check(ne, we, SupportTorque(urdf))
-    out["shoulder"] = {"joint": sc.joint, "holds_compared": sc.holds, "est_ne": sc.est_ne, "est_we": sc.est_we,
+    sc = shoulder_check(ne, we, ShoulderModel(urdf))
+    out["shoulder"] = {"joint": sc.joint, "holds_compared": sc.holds, "frames": sc.frames, "est_ne": sc.est_ne, "est_we": sc.est_we,
                        "est_drop": sc.est_drop, "truth_ne": sc.truth_ne, "truth_we": sc.truth_we,
                        "truth_drop": sc.truth_drop, "support": sc.support,
-                       "drop_error_percent": sc.drop_error_percent, "axis_world": sc.axis_world}
+                       "drop_error_percent": sc.drop_error_percent, "roty_axis_world": sc.roty_axis_world}
     return out
 
 
@@ -372,6 +402,10 @@ def format_session(ev: dict) -> list[str]:
              f"({ev['frames']['human_state']} human states, {ev['frames']['estimates']} estimates, "
              f"{ev['frames']['truth']} truth frames), {ev['holds']} holds"]
     lines.append("  torque RMSE vs MuJoCo truth (N m): " + "  ".join(f"{k} {v:.3f}" for k, v in ev["rmse"].items()))
+    if ev["frames_without_paexo"]:
+        lines.append(f"  ... over the {ev['frames']['matched'] - ev['frames_without_paexo']} frames with paexo/forces "
+                     f"({ev['frames_without_paexo']} without: estimated without the exo wrench): "
+                     + "  ".join(f"{k} {v:.3f}" for k, v in ev["rmse_complete"].items()))
     lines.append("  rates (Hz): " + "  ".join(f"{k.lstrip('/')} {v:.1f}" for k, v in ev["rates_hz"].items()))
     lines.append("  dropped: " + "  ".join(f"{k} {v}" for k, v in ev["dropped"].items()))
     return lines
@@ -386,8 +420,8 @@ def format_comparison(cmp: dict) -> list[str]:
                      f"{cmp['reduction_percent'][k]:>9.1f}{cmp['reduction_percent_truth'].get(k, float('nan')):>9.1f}"
                      f"{cmp['hold_difference_nm'].get(k, float('nan')):>12.2f}")
     s = cmp["shoulder"]
-    lines.append(f"right-shoulder flexion ({s['joint']}, axis in world {s['axis_world']}) during {s['holds_compared']} "
-                 f"holds: NE {s['est_ne']:.2f} N m, WE {s['est_we']:.2f} N m, drop {s['est_drop']:.2f} N m "
+    lines.append(f"right-shoulder flexion moment (about the lateral axis; jRightShoulder_roty's axis in the world "
+                 f"{s['roty_axis_world']}) during {s['holds_compared']} holds ({s['frames']} frames): NE {s['est_ne']:.2f} N m, WE {s['est_we']:.2f} N m, drop {s['est_drop']:.2f} N m "
                  f"(truth drop {s['truth_drop']:.2f}); injected support {s['support']:.2f} N m: "
                  f"error {s['drop_error_percent']:.1f} %")
     return lines
