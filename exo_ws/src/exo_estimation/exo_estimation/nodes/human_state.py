@@ -6,13 +6,14 @@ delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 
 Per SegmentKinematics message: angular velocities are taken from the ImuFrame with the same
 sample counter (`use_gyros`, sensor gyro rotated to world with the sensor orientation; once
-IMU frames flow, a segments message waits for its ImuFrame until the next segments message) and from the segments' twists for the other segments; the base linear velocity
+IMU frames flow, segments messages wait in arrival order for their ImuFrame, at most
+`max_wait_frames` (10) of them; beyond, the oldest goes without gyros) and from the segments' twists for the other segments; the base linear velocity
 from the Pelvis twist. Without twists or gyros the rates are finite differences of the IK.
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
-use_gyros (true), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
+use_gyros (true), max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
 ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
 diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
@@ -50,6 +51,7 @@ class HumanStateNode(Node):
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
         urdf = str(P("urdf_path", DEFAULT_URDF))
         self.use_gyros = bool(P("use_gyros", True))
+        self.max_wait = int(P("max_wait_frames", 10))
         rate = float(P("rate_hz", 240.0))
         window = int(P("accel_window", 5))
         calib = list(P("segment_calibration_rpy", [0.0]))
@@ -67,14 +69,14 @@ class HumanStateNode(Node):
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # raw subscriptions decoded by convert.*_from_cdr (rclpy's message conversion costs ~2 ms a frame)
+        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
         self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos,
                                  raw=True)
-        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
         period = float(P("diagnostic_period_s", 1.0))
         if period > 0:
             self.create_timer(period, self.publish_diagnostics)
         self._imu: OrderedDict[int, dict] = OrderedDict()
-        self._waiting: dict[int, dict] = {}
+        self._waiting: OrderedDict[int, dict] = OrderedDict()
         self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
         self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
@@ -96,9 +98,7 @@ class HumanStateNode(Node):
         self._imu_seen = True
         while len(self._imu) > 50:
             self._imu.popitem(last=False)
-        waiting = self._waiting.pop(data.sample_counter, None)
-        if waiting is not None:
-            self._process(waiting)
+        self._drain()
 
     def on_segments(self, raw: bytes) -> None:
         try:
@@ -107,13 +107,19 @@ class HumanStateNode(Node):
             self.errors += 1
             self.last_error = f"xsens/segments: undecodable message: {exc}"
             return
-        # frames older than this one that still wait for their IMU frame go without gyros
-        for counter in list(self._waiting):
-            self._process(self._waiting.pop(counter))
-        if self.use_gyros and self._imu_seen and seg["sample_counter"] not in self._imu:
-            self._waiting[seg["sample_counter"]] = seg  # its ImuFrame is on its way (other topic)
-            return
-        self._process(seg)
+        self._waiting[seg["sample_counter"]] = seg
+        self._drain()
+
+    def _drain(self) -> None:
+        """Process the waiting segment frames in arrival order; the oldest waits for its ImuFrame
+        (other topic, may be behind) unless more than `max_wait_frames` are queued."""
+        while self._waiting:
+            counter, seg = next(iter(self._waiting.items()))
+            if (self.use_gyros and self._imu_seen and counter not in self._imu
+                    and len(self._waiting) <= self.max_wait):
+                return
+            del self._waiting[counter]
+            self._process(seg)
 
     def _process(self, seg: dict) -> None:
         try:
