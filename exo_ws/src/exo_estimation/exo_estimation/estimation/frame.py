@@ -58,6 +58,58 @@ def checked(field_name: str, value, shape: tuple) -> np.ndarray:
 
 def validate(frame: EstimatorFrame, n_joints: int) -> dict:
     """Checked arrays of `frame` (a dict of numpy arrays); raises MeasurementError naming the field."""
+    fast = _fast_validate(frame, n_joints)
+    if fast is not None:
+        return fast
+    return _validate(frame, n_joints)
+
+
+_FIELDS = ("base_pos", "base_quat_xyzw", "base_twist", "s", "ds", "dds", "imu_acc", "contact_wrenches")
+
+
+def _fast_validate(frame: EstimatorFrame, n_joints: int) -> dict | None:
+    """The common case (float arrays of the right shapes, all finite) with one finiteness test;
+    None when anything is off, so that `_validate` finds and names the field."""
+    n = n_joints if frame.joint_names is None else len(frame.joint_names)
+    shapes = ((3,), (4,), (6,), (n,), (n,), (n,), (len(frame.imu_links), 3), (len(frame.contact_links), 6))
+    out = {}
+    for name, shape in zip(_FIELDS, shapes):
+        v = getattr(frame, name)
+        if not isinstance(v, np.ndarray) or v.dtype != np.float64 or v.shape != shape:
+            return None
+        out[name] = v
+    extra = []
+    if frame.base_acc is not None:
+        v = frame.base_acc
+        if not isinstance(v, np.ndarray) or v.dtype != np.float64 or v.shape != (6,):
+            return None
+        extra.append(v)
+    out["base_acc"] = frame.base_acc
+    e = len(frame.exo_links)
+    if frame.exo_wrenches is not None:
+        pairs = (("exo_wrenches", (e, 6)),)
+        out["exo_forces"] = None
+    else:
+        pairs = (("exo_forces", (e, 3)), ("exo_points", (e, 3)))
+    for name, shape in pairs:
+        v = getattr(frame, name)
+        if not isinstance(v, np.ndarray) or v.dtype != np.float64 or v.shape != shape:
+            return None
+        out[name] = v
+    if len(set(frame.exo_links)) != e:
+        return None
+    if frame.contact_wrench_frame not in ("link", "mixed") or frame.exo_force_frame not in ("link", "world"):
+        return None
+    if not np.isfinite(np.concatenate([a.ravel() for a in out.values() if a is not None] + extra)).all():
+        return None
+    if abs(np.sqrt(np.sum(out["base_quat_xyzw"] ** 2)) - 1.0) > 1e-3:
+        return None
+    if len(set(frame.imu_links)) != len(frame.imu_links) or len(set(frame.contact_links)) != len(frame.contact_links):
+        return None
+    return out
+
+
+def _validate(frame: EstimatorFrame, n_joints: int) -> dict:
     n = n_joints if frame.joint_names is None else len(frame.joint_names)
     out = {
         "base_pos": checked("base_pos", frame.base_pos, (3,)),

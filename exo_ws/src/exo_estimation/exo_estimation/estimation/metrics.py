@@ -15,9 +15,10 @@ def _norm(x: np.ndarray) -> float:
 
 
 def effort(tau: np.ndarray, area_of_joint: np.ndarray, areas: tuple[str, ...]) -> tuple[float, dict[str, float]]:
+    """Whole-body and per-area torque norms; `area_of_joint[k]` is the index in `areas` of joint k."""
     sq = tau * tau
-    per_area = {a: float(np.sqrt(np.sum(sq[area_of_joint == i]))) for i, a in enumerate(areas)}
-    return float(np.sqrt(np.sum(sq))), per_area
+    per = np.sqrt(np.bincount(area_of_joint, weights=sq, minlength=len(areas)))
+    return float(np.sqrt(np.sum(sq))), dict(zip(areas, per.tolist()))
 
 
 def relative_error(meas: np.ndarray, estim: np.ndarray) -> float:

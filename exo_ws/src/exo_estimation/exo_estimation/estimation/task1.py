@@ -50,9 +50,12 @@ def solve_task1(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, cent
         raise NotIdentifiable(
             f"task 1: {len(names)} unmeasured 6-D wrenches ({', '.join(names)}) but only the 6 "
             "centroidal equations: a wrench can flow between them through the body; measure all but one")
+    nb = len(A)
     AP = A * P[:, None, :]  # A_b diag(P_b)
-    S = np.einsum("bij,bkj->ik", AP, A) + centroidal_cov * np.eye(6)
-    resid = b - np.einsum("bij,bj->i", A, y)
+    Aw = A.transpose(1, 0, 2).reshape(6, 6 * nb)  # [A_0 ... A_NB]
+    APw = AP.transpose(1, 0, 2).reshape(6, 6 * nb)
+    S = APw @ Aw.T + centroidal_cov * np.eye(6)
+    resid = b - Aw @ y.ravel()
     lam = np.linalg.solve(S, resid)
-    f = y + np.einsum("bij,i->bj", AP, lam)
+    f = y + (lam @ APw).reshape(nb, 6)
     return Task1Result(wrenches=f, unknown_bodies=tuple(unknown_bodies), residual=resid)
