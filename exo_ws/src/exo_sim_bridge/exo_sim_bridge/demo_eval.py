@@ -17,7 +17,8 @@ reads the session bags with ``bag.reader.BagReader``.
   reduction in % = 100 (E_NE - E_WE) / E_NE (positive = less effort with the exo).
 - **Holds**: frames where the right-arm joint speed ||qdot_right_arm|| (human_state, moving
   average over 5 frames) stays below ``speed_tol`` (0.15 rad/s) for at least ``min_hold`` s
-  (1.0 s), trimmed by ``trim`` s (0.25 s) at both ends. NE and WE use the same sim seed, so
+  (0.6 s of sim time: the game's 2 s holds are wall time, shorter in sim time when the
+  simulation runs slower than real time), trimmed by ``trim`` s (0.15 s) at both ends. NE and WE use the same sim seed, so
   their k-th holds are the same trial; pairs whose mean right-arm postures differ by more than
   0.05 rad are not compared.
 - **Shoulder flexion moment**: the three right-shoulder joints (rotx, roty, rotz) intersect, so
@@ -186,8 +187,8 @@ def rates(reception: dict[str, np.ndarray], topics=RATE_TOPICS) -> dict[str, flo
     return out
 
 
-def hold_segments(t_ns: np.ndarray, speed: np.ndarray, speed_tol: float = 0.15, min_hold: float = 1.0,
-                  trim: float = 0.25, smooth: int = 5) -> list[tuple[int, int]]:
+def hold_segments(t_ns: np.ndarray, speed: np.ndarray, speed_tol: float = 0.15, min_hold: float = 0.6,
+                  trim: float = 0.15, smooth: int = 5) -> list[tuple[int, int]]:
     """[start, stop) index ranges of the holds (see module docstring)."""
     t = np.asarray(t_ns, dtype=np.int64) * 1e-9
     s = np.asarray(speed, float)

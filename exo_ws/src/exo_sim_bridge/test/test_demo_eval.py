@@ -33,7 +33,7 @@ def test_holds_are_the_still_stretches_trimmed():
     speed = np.full(600, 1.0)
     speed[60:240] = 0.01   # 3 s still: a hold
     speed[300:330] = 0.01  # 0.5 s: too short
-    holds = de.hold_segments(t, speed, smooth=1)
+    holds = de.hold_segments(t, speed, min_hold=1.0, trim=0.25, smooth=1)
     assert len(holds) == 1
     a, b = holds[0]
     assert a == 60 + 15 and b == 240 - 15  # 0.25 s trimmed at both ends
