@@ -12,4 +12,7 @@ unset _d
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
 export RCUTILS_COLORIZED_OUTPUT=0
 export PYTHONUNBUFFERED=1
+# one BLAS thread per process: on 2 cores, OpenBLAS threads made the small sparse solves of the
+# estimator up to 10x slower (nodes run in parallel processes anyway)
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 unset _exo_top
