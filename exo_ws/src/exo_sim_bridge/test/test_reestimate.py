@@ -141,3 +141,31 @@ def _imu_fields(ts):
     return dict(header=Header(stamp=Time(sec=1, nanosec=0), frame_id="Pelvis"), orientation=Q(x=0.0, y=0.0, z=0.0, w=1.0),
                 orientation_covariance=z, angular_velocity=V(x=0.0, y=0.0, z=0.0), angular_velocity_covariance=z,
                 linear_acceleration=V(x=0.0, y=0.0, z=9.81), linear_acceleration_covariance=z)
+
+
+def test_fast_views_equal_rclpy_messages(sim_bag, tmp_path):
+    """The CDR views (inputs) and the direct estimator/wrenches serialization give the messages of
+    the node's rclpy path (fast=False) on every output topic, field-equal (floats bit-equal; the
+    raw bytes differ only in CDR padding, which rclpy's serializer leaves uninitialized)."""
+    d, n, out, _ = sim_bag
+    a, b = tmp_path / "fast", tmp_path / "slow"
+    reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None)
+    reestimate(d / "in", b, params_file=str(d / "p.yaml"), fast=False, progress_stream=None)
+    topics = ["joint_torques", "joint_torques/joint_states", "estimator/wrenches", "effort", "human_state"]
+    A = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(a).messages(topics))
+    B = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(b).messages(topics))
+    assert len(A) == 5 * n and A == B
+
+
+def _flat(msg):
+    """A rosbags message as a nested tuple; float arrays as their bytes (bit equality)."""
+    import dataclasses
+    if isinstance(msg, np.ndarray):
+        return msg.tobytes()
+    if isinstance(msg, float):
+        return np.float64(msg).tobytes()
+    if isinstance(msg, (list, tuple)):
+        return tuple(_flat(x) for x in msg)
+    if dataclasses.is_dataclass(msg):
+        return tuple((f.name, _flat(getattr(msg, f.name))) for f in dataclasses.fields(msg))
+    return msg

@@ -98,6 +98,97 @@ def cdr_stamp(raw: bytes) -> float:
     return st.sec + st.nanosec * 1e-9
 
 
+# ============================================================================ fast message views
+# rclpy's deserialization costs ~0.5-1 ms per ImuFrame / HumanState (a third of the estimator's
+# time). These views decode the XCDR1 little-endian payload (the layouts of convert.*_to_cdr) into
+# objects with the attributes `convert.estimator_frame_from_msgs` and the node's `estimate` read,
+# holding the same doubles; any other encapsulation goes through rclpy. Checked against rclpy's
+# messages in test_reestimate.py (frames equal bit for bit).
+class _NS:
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+
+def _xyz(v) -> _NS:
+    return _NS(x=v[0], y=v[1], z=v[2])
+
+
+def _time(sec: int, nsec: int):
+    from builtin_interfaces.msg import Time
+    return Time(sec=sec, nanosec=nsec)
+
+
+def _le(raw) -> bool:
+    return len(raw) >= 12 and raw[0] == 0 and raw[1] == 1
+
+
+def human_state_view(raw: bytes):
+    """Serialized exo_msgs/HumanState -> an object with the message's fields (see above)."""
+    from exo_msgs.msg import HumanState
+    from rclpy.serialization import deserialize_message
+
+    from exo_estimation.nodes.convert import _Cdr
+    if not _le(raw):
+        return deserialize_message(bytes(raw), HumanState)
+    c = _Cdr(raw)
+    sec, nsec = c.i32(), c.u32()
+    frame_id, base_link = c.string(), c.string()
+    b = c.doubles(19)
+    names = c.strings()
+    pos = c.doubles(c.u32())
+    vel = c.doubles(c.u32())
+    acc = c.doubles(c.u32())
+    delay = float(c.doubles(1)[0])
+    return _NS(header=_NS(stamp=_time(sec, nsec), frame_id=frame_id), base_link=base_link,
+               base_pose=_NS(position=_xyz(b[0:3]), orientation=_NS(x=b[3], y=b[4], z=b[5], w=b[6])),
+               base_twist=_NS(linear=_xyz(b[7:10]), angular=_xyz(b[10:13])),
+               base_acceleration=_NS(linear=_xyz(b[13:16]), angular=_xyz(b[16:19])),
+               joint_names=names, position=pos, velocity=vel, acceleration=acc, filter_delay=delay)
+
+
+def imu_frame_view(raw: bytes):
+    """Serialized exo_msgs/ImuFrame -> an object with link_names, sensor_names, imus[k].linear_acceleration."""
+    from exo_msgs.msg import ImuFrame
+    from rclpy.serialization import deserialize_message
+
+    from exo_estimation.nodes.convert import imu_frame_from_cdr
+    if not _le(raw):
+        return deserialize_message(bytes(raw), ImuFrame)
+    _, d = imu_frame_from_cdr(raw)
+    return _NS(sensor_names=list(d.sensor_names), link_names=list(d.link_names),
+               imus=[_NS(linear_acceleration=_xyz(a)) for a in d.proper_acceleration])
+
+
+def link_wrenches_view(raw: bytes):
+    """Serialized exo_msgs/LinkWrenches -> an object with header, source, wrenches[k] (link_name,
+    frame, wrench.force/torque)."""
+    from exo_msgs.msg import LinkWrenches
+    from rclpy.serialization import deserialize_message
+
+    from exo_estimation.nodes.convert import _Cdr
+    if not _le(raw):
+        return deserialize_message(bytes(raw), LinkWrenches)
+    c = _Cdr(raw)
+    sec, nsec = c.i32(), c.u32()
+    frame_id, source = c.string(), c.string()
+    ws = []
+    for _ in range(c.u32()):
+        link, frame = c.string(), c.string()
+        v = c.doubles(3 + 6 + 36)
+        ws.append(_NS(link_name=link, frame=frame, point=_xyz(v[0:3]),
+                      wrench=_NS(force=_xyz(v[3:6]), torque=_xyz(v[6:9]))))
+    return _NS(header=_NS(stamp=_time(sec, nsec), frame_id=frame_id), source=source, wrenches=ws)
+
+
+def link_wrenches_cdr(wrenches: dict, source: str, stamp) -> bytes:
+    """Serialized exo_msgs/LinkWrenches of the node's ``link_wrenches_to_msg(wrenches, source, t)``
+    with ``header.stamp = stamp`` (builtin_interfaces/Time), as rclpy serializes it."""
+    from exo_estimation.nodes.convert import link_wrenches_to_cdr
+    raw = bytearray(link_wrenches_to_cdr(wrenches, source, 0.0))
+    struct.pack_into("<iI", raw, 4, int(stamp.sec), int(stamp.nanosec))
+    return bytes(raw)
+
+
 # ============================================================================ human_state
 class HumanStatePipeline:
     """``HumanStateNode`` without rclpy: feed raw CDR with :meth:`on_imu` / :meth:`on_segments`;
@@ -218,8 +309,9 @@ class _Buffer:
     ``nearest`` returns what the node's linear scan returns: the message with the smallest
     |stamp - t| within tol, the earliest one on a tie."""
 
-    def __init__(self, msgtype, maxlen: int = 400):
+    def __init__(self, msgtype, maxlen: int = 400, view=None):
         self.msgtype = msgtype
+        self.view = view
         self.maxlen = maxlen
         self.t: list[float] = []
         self.raw: list = []
@@ -255,7 +347,7 @@ class _Buffer:
 
         m = self.raw[i]
         if isinstance(m, (bytes, bytearray, memoryview)):
-            m = self.raw[i] = deserialize_message(bytes(m), self.msgtype)
+            m = self.raw[i] = self.view(m) if self.view else deserialize_message(bytes(m), self.msgtype)
         return m
 
     def latest(self) -> float | None:
@@ -271,10 +363,11 @@ class EstimatorPipeline:
     """``TorqueEstimatorNode`` without rclpy. Feed :meth:`on_state` (human_state CDR or message)
     and :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` raw CDR); each returns the estimated
     frames as ``{output topic: message}`` dicts (the node's four messages, header stamps = the
-    state's). :meth:`finish` estimates what still waits at the end of the bag."""
+    state's; with ``fast`` the inputs are decoded by the views above and ``estimator/wrenches`` is
+    given serialized, bytes equal to rclpy's). :meth:`finish` estimates what still waits at the end of the bag."""
 
     def __init__(self, params: Mapping | None = None, *, mode: str | None = None, session: str | None = None,
-                 urdf: str | None = None, complete: bool = True):
+                 urdf: str | None = None, complete: bool = True, fast: bool = True):
         from exo_msgs.msg import ImuFrame, LinkWrenches, PaexoForces
 
         from exo_estimation.estimation.estimator import Estimator
@@ -294,7 +387,9 @@ class EstimatorPipeline:
         self.model = HumanModel.from_urdf(self.urdf)
         self.est = Estimator(self.model, est_params, mode=self.mode, session=self.session)
         self.topics = {k: str(P(k, v)) for k, v in ESTIMATOR_TOPICS.items()}
-        self.groups = {"imu": _Buffer(ImuFrame), "shoes": _Buffer(LinkWrenches)}
+        self.fast = fast
+        self.groups = {"imu": _Buffer(ImuFrame, view=imu_frame_view if fast else None),
+                       "shoes": _Buffer(LinkWrenches, view=link_wrenches_view if fast else None)}
         if self.session == "WE":
             self.groups["exo"] = _Buffer(PaexoForces)
         self.pending: list = []  # (t, HumanState message)
@@ -309,7 +404,7 @@ class EstimatorPipeline:
         from exo_estimation.nodes import convert
 
         if isinstance(state, (bytes, bytearray, memoryview)):
-            state = deserialize_message(bytes(state), HumanState)
+            state = human_state_view(state) if self.fast else deserialize_message(bytes(state), HumanState)
         self.pending.append((convert.stamp_from_msg(state.header.stamp), state))
         return self.process()
 
@@ -376,8 +471,11 @@ class EstimatorPipeline:
         pos[idx], vel[idx] = s["position"], s["velocity"]
         js = convert.joint_torque_state_to_msg(r, pos, vel, t)
         js.header.stamp = stamp
-        w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
-        w.header.stamp = stamp
+        if self.fast:  # serialized directly (51 LinkWrench messages cost ~2 ms to build)
+            w = link_wrenches_cdr(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", stamp)
+        else:
+            w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
+            w.header.stamp = stamp
         e = convert.effort_to_msg(r, t)
         e.header.stamp = stamp
         T = self.topics

@@ -119,8 +119,11 @@ class _Progress:
 
 def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = None, session: str | None = None,
                urdf: str | None = None, state_from_bag: bool = False, complete: bool = True,
-               copy_inputs: bool = False, progress_stream=sys.stderr) -> dict:
-    """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates)."""
+               copy_inputs: bool = False, fast: bool = True, progress_stream=sys.stderr) -> dict:
+    """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
+
+    ``fast=False``: inputs deserialized by rclpy and every output built as a message (the node's
+    exact path; the fast views give the same bytes, see test_reestimate.py)."""
     from .reader import BagReader
     from .writer import BagWriter
 
@@ -164,7 +167,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
 
     hs = None if state_from_bag else HumanStatePipeline(hs_params)
-    est = EstimatorPipeline(te_params, mode=mode, session=session, complete=complete)
+    est = EstimatorPipeline(te_params, mode=mode, session=session, complete=complete, fast=fast)
     custom = dict(reader.custom_data)
     custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
     copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have]
@@ -193,7 +196,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             nonlocal n_est
             for r in results:
                 for topic, msg in r.items():
-                    writer.write(topic, ts, serialize_message(msg))
+                    writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
                 n_est += 1
 
         for m in reader.messages(sorted(wanted)):
