@@ -149,6 +149,10 @@ def run_session(name: str, profile: Path, session_dir: Path, duration: float, en
         raise
     th.join(timeout=5)
     log.close()
+    if rc != 0 and state["failed"] and "did not stop" in state["failed"] and (session_dir / "bag" / "metadata.yaml").exists():
+        # a node slow to stop on SIGINT after the session's data are in (the bag is closed): warn only
+        progress(f"  {name}: warning: {state['failed']}")
+        rc = 0
     if rc != 0:
         detail = state["failed"] or f"exo launch exited with code {rc}"
         m = re.search(r"node '([^']+)'", detail)
