@@ -47,6 +47,7 @@ human_state:
     urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
     use_gyros: true
     max_wait_frames: 10            # segments frames queued while their ImuFrame is late
+    executor: single               # single | events (rclpy experimental EventsExecutor)
     rate_hz: 240.0                 # MVN rate: filter delay (accel_window - 1) / 2 / rate_hz
     accel_window: 5                # 5 -> 8.33 ms at 240 Hz
     ik_tolerance: 1.0e-7           # rad

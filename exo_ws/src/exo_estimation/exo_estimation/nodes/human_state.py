@@ -16,7 +16,7 @@ Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topi
 use_gyros (true), max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
 ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
-diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
+executor (single | events: rclpy experimental EventsExecutor), diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 """
 from __future__ import annotations
 
@@ -52,6 +52,7 @@ class HumanStateNode(Node):
         urdf = str(P("urdf_path", DEFAULT_URDF))
         self.use_gyros = bool(P("use_gyros", True))
         self.max_wait = int(P("max_wait_frames", 10))
+        P("executor", "single")
         rate = float(P("rate_hz", 240.0))
         window = int(P("accel_window", 5))
         calib = list(P("segment_calibration_rpy", [0.0]))
@@ -166,6 +167,19 @@ class HumanStateNode(Node):
         self.pub_diag.publish(arr)
 
 
+def _make_executor(kind: str):
+    """"single" (default): rclpy's SingleThreadedExecutor; "events": the experimental
+    EventsExecutor (less overhead per callback, but in a loaded 240 Hz run it paired fewer
+    segments frames with their ImuFrame: not the default)."""
+    if kind == "events":
+        try:
+            from rclpy.experimental import EventsExecutor
+            return EventsExecutor()
+        except ImportError:
+            pass
+    return rclpy.executors.SingleThreadedExecutor()
+
+
 def main(args=None) -> int:
     rclpy.init(args=args)
     try:
@@ -174,8 +188,11 @@ def main(args=None) -> int:
         print(f"human_state: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    executor = _make_executor(str(node.get_parameter("executor").value))
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        while rclpy.ok():  # (EventsExecutor.spin() does not return on SIGINT)
+            executor.spin_once(timeout_sec=0.2)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:
