@@ -241,3 +241,30 @@ class FakeShoeSender:
 
     def close(self) -> None:
         self.sock.close()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`fake_shoe_sender --port 9764 --rate 1000 --duration 10 [--mass 75]`: the built-in
+    quiet-standing wrenches in the line protocol over UDP (module docstring)."""
+    import argparse
+    import sys
+
+    ap = argparse.ArgumentParser(prog="fake_shoe_sender", description="Send fake ftShoes readings (UDP line protocol).")
+    ap.add_argument("--host", default="127.0.0.1")
+    ap.add_argument("--port", type=int, default=9764)
+    ap.add_argument("--rate", type=float, default=1000.0)
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--mass", type=float, default=75.0, help="kg")
+    args = ap.parse_args(argv)
+    sender = FakeShoeSender(args.host, args.port)
+    try:
+        n = sender.stream_standing(args.rate, args.duration, args.mass)
+    except KeyboardInterrupt:
+        n = sender.sent
+    except OSError as exc:
+        print(f"fake_shoe_sender: cannot send to {args.host}:{args.port}: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        sender.close()
+    print(f"fake_shoe_sender: sent {n} samples to {args.host}:{args.port}")
+    return 0
