@@ -197,9 +197,7 @@ class BagReader:
                 for conn, ts, data in rd.messages(connections=conns):
                     n += 1
                     yield BagMessage(conn.topic, conn.msgtype, ts, bytes(data), self)
-        except Exception as exc:
-            if isinstance(exc, (GeneratorExit,)):
-                raise
+        except Exception as exc:  # rosbags ReaderError, sqlite3 errors
             err = BagCorruptError(f"bag {self.path} ({[str(f) for f in self.files]}): {exc} "
                                   f"after {n} messages", self.path, n)
             if self.strict:
