@@ -23,6 +23,7 @@ setup(
             "human_state = exo_estimation.nodes.human_state:main",
             "torque_estimator = exo_estimation.nodes.torque_estimator:main",
             "fake_mvn_sender = exo_estimation.ingest.fake_mvn:main",
+            "fake_shoe_sender = exo_estimation.ingest.shoe_stream:main",
         ],
     },
 )
