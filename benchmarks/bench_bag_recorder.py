@@ -114,7 +114,7 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=600.0, help="seconds of publishing (default 600)")
     ap.add_argument("--bag", default="", help="bag directory (default: a temporary one, removed)")
     ap.add_argument("--keep", action="store_true", help="keep the bag")
-    ap.add_argument("--queue-depth", type=int, default=1000, help="recorder queue_depth parameter")
+    ap.add_argument("--queue-depth", type=int, default=10000, help="recorder queue_depth parameter")
     ap.add_argument("--pub-depth", type=int, default=100,
                     help="publishers' history depth (reliable KEEP_LAST): a recorder stall longer than "
                          "depth/rate loses messages at the publisher")

@@ -272,6 +272,7 @@ def test_replay_sqlite3_bag_timing(tmp_path):
     rep = None
     try:
         wait_for(lambda: "READY" in (tmp_path / "sub.log").read_text(), 20, "subscriber")
+        jitter_before = sleep_jitter_p90()
         rep = spawn(["-m", "exo_sim_bridge.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
                      "-p", "wait_for_subscribers:=1", "-p", "start_delay:=1.0", "-p", "publish_clock:=true"],
                     tmp_path / "rep.log")
@@ -288,7 +289,7 @@ def test_replay_sqlite3_bag_timing(tmp_path):
     errors = [abs((sent[k + 1] - sent[k]) - (stamps[k + 1] - stamps[k])) / 1e6 for k in range(N_REPLAY - 1)]
     errors.sort()
     med, p90 = errors[len(errors) // 2], errors[int(0.9 * len(errors))]
-    jitter = sleep_jitter_p90()
+    jitter = max(jitter_before, sleep_jitter_p90())  # machine load before and after the replay
     print(f"replay interval errors (ms): median {med:.3f}, p90 {p90:.3f}, max {errors[-1]:.3f}; "
           f"bare sleep-loop jitter p90 on this machine now {jitter:.3f}")
     # within 2 ms; on the shared 2-core machine single messages are pre-empted by other

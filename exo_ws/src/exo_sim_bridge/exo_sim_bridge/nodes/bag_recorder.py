@@ -8,7 +8,8 @@ topics (str[])            topics to record; empty = every topic whose type is ex
                           of ``STANDARD_TYPES``, discovered every ``discovery_period`` s.
 exclude_topics (str[])    topics never recorded (besides /rosout, /parameter_events).
 discovery_period (s)      how often the graph is scanned for (new) topics/publishers.
-queue_depth (int)         minimum subscription depth (bursts are queued, not dropped).
+queue_depth (int)         minimum subscription depth, default 10000 (10 s at 1 kHz: stalls of a loaded
+                          machine are queued, not dropped; 1000 lost 0.1 % in the 10-minute benchmark).
 subject, session, profile, git_revision (str)
                           session metadata in the bag's custom_data (git revision: ``git
                           rev-parse HEAD`` of the working directory when empty).
@@ -69,7 +70,7 @@ class BagRecorder(Node):
         self.bag_path = p("bag_path", f"bags/exo_{stamp}").value
         self.requested = [normalize_topic(t) for t in p("topics", [""]).value if t]
         self.excluded = {normalize_topic(t) for t in p("exclude_topics", [""]).value if t} | ALWAYS_EXCLUDED
-        self.queue_depth = int(p("queue_depth", 1000).value)
+        self.queue_depth = int(p("queue_depth", 10000).value)
         meta = {
             "subject": p("subject", "").value, "session": p("session", "").value,
             "profile": p("profile", "").value, "git_revision": p("git_revision", "").value or git_revision(),
