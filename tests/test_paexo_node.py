@@ -41,7 +41,7 @@ def test_paexo_injection_node_matches_core():
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from exo_msgs.msg import HumanState, PaexoForces
-    from rclpy.qos import qos_profile_sensor_data
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
 
     from exo_control.nodes.paexo_injection import build_config, compute_frame
     from exo_control.paexo.kinematics import PAEXO_LINKS, required_joints
@@ -64,7 +64,9 @@ def test_paexo_injection_node_matches_core():
     try:
         node.create_subscription(PaexoForces, "paexo/forces", got.append, 10)
         node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
-        pub = node.create_publisher(HumanState, "human_state", qos_profile_sensor_data)
+        # the node subscribes reliable (deep queue, as human_state publishes): a reliable publisher
+        pub = node.create_publisher(HumanState, "human_state",
+                                    QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
         good = _state(model, q, 7)
         bad = _state(model, q, 8)
         bad.position[bad.joint_names.index("jLeftShoulder_roty")] = float("nan")
@@ -92,6 +94,24 @@ def test_paexo_injection_node_matches_core():
                                         w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z], lf.wrench, atol=1e-12)
             np.testing.assert_allclose([w.application_point.x, w.application_point.y, w.application_point.z], lf.point)
             np.testing.assert_allclose(np.reshape(w.covariance, (6, 6)), lf.covariance(9.0), atol=1e-12)
+        # weightless device (device_mass 0): the three published wrenches have a zero net wrench
+        # (force and moment, about any point); the belt carries the couple (torque != p x f)
+        data = model.createData()
+        pin.framesForwardKinematics(model, data, q)
+        F, M = np.zeros(3), np.zeros(3)
+        c = np.array([0.3, -1.0, 2.0])
+        for w in m.wrenches:
+            X = data.oMf[model.getFrameId(w.link_name)]
+            f = X.rotation @ [w.wrench.force.x, w.wrench.force.y, w.wrench.force.z]
+            F += f
+            M += X.rotation @ [w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z] + np.cross(X.translation - c, f)
+        np.testing.assert_allclose(F, 0.0, atol=1e-9)
+        np.testing.assert_allclose(M, 0.0, atol=1e-9)
+        belt = m.wrenches[2]
+        p_b = np.array([belt.application_point.x, belt.application_point.y, belt.application_point.z])
+        f_b = np.array([belt.wrench.force.x, belt.wrench.force.y, belt.wrench.force.z])
+        t_b = np.array([belt.wrench.torque.x, belt.wrench.torque.y, belt.wrench.torque.z])
+        assert np.linalg.norm(t_b - np.cross(p_b, f_b)) > 0.1
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

@@ -41,7 +41,7 @@ def test_weightless_device_is_balanced_and_forces_are_perpendicular(model):
         r = paexo_forces(ur, ul, pl)
         total, moment = r.resultant({k: (v.rotation, v.translation) for k, v in pl.items()})
         np.testing.assert_allclose(total, 0.0, atol=1e-12)
-        assert np.linalg.norm(moment) > 0.0  # pure forces at 3 points: the neglected couple
+        np.testing.assert_allclose(moment, 0.0, atol=1e-12)  # the belt carries the couple
         right, left, hip = r.links
         assert abs(right.force[1]) < 1e-12 and abs(left.force[1]) < 1e-12  # no force along the arm
         assert np.linalg.norm(right.force) == pytest.approx(r.f_rsrf, abs=1e-12)
@@ -49,13 +49,62 @@ def test_weightless_device_is_balanced_and_forces_are_perpendicular(model):
         # the link force is the world force expressed in the link (independent path via Pinocchio)
         for lf in r.links:
             np.testing.assert_allclose(pl[lf.link].rotation @ lf.force, lf.force_world, atol=1e-12)
-            np.testing.assert_allclose(lf.wrench[3:], np.cross(lf.point, lf.force), atol=1e-15)
+            np.testing.assert_allclose(lf.wrench[3:], np.cross(lf.point, lf.force) + lf.moment, atol=1e-15)
+            np.testing.assert_allclose(pl[lf.link].rotation @ lf.moment, lf.moment_world, atol=1e-12)
+        assert not right.moment.any() and not left.moment.any()  # the arm forces stay pure (seed 003 §IV-B)
+
+
+def _net_wrench_about(r, pl, c):
+    """Net world wrench of the link wrenches (link origin, link axes) about the world point c,
+    recomputed from the published 6-D wrenches only (independent of resultant())."""
+    F, M = np.zeros(3), np.zeros(3)
+    for lf in r.links:
+        R, o = pl[lf.link].rotation, pl[lf.link].translation
+        w = lf.wrench
+        F += R @ w[:3]
+        M += R @ w[3:] + np.cross(o - c, R @ w[:3])
+    return F, M
+
+
+def test_weightless_device_net_wrench_is_zero_about_any_point(model):
+    rng = np.random.default_rng(7)
+    for seed in range(10):
+        q = _random_q(model, seed)
+        pl, ur, ul = _frame(model, q)
+        r = paexo_forces(ur, ul, pl)
+        assert r.f_rsrf > 0 or r.f_rslf > 0
+        for c in rng.normal(scale=2.0, size=(3, 3)):
+            F, M = _net_wrench_about(r, pl, c)
+            np.testing.assert_allclose(F, 0.0, atol=1e-12)
+            np.testing.assert_allclose(M, 0.0, atol=1e-11)
+
+
+def test_pure_force_option_keeps_the_seed_assumption(model):
+    """belt_couple=False: three pure forces, balanced in force but not in moment (seed 003 §IV-B)."""
+    for seed in range(5):
+        pl, ur, ul = _frame(model, _random_q(model, seed))
+        r = paexo_forces(ur, ul, pl, PaexoConfig(belt_couple=False))
+        total, moment = r.resultant({k: (v.rotation, v.translation) for k, v in pl.items()})
+        np.testing.assert_allclose(total, 0.0, atol=1e-12)
+        hip = r.links[2]
+        assert not hip.moment.any() and hip.moment_variance == 0.0
+        if r.f_rsrf + r.f_rslf > 1.0:
+            assert np.linalg.norm(moment) > 0.1  # the neglected couple
+        # same arm forces and belt force as the default (couple) model: only the belt moment differs
+        r2 = paexo_forces(ur, ul, pl)
+        for a, b in zip(r.links, r2.links):
+            np.testing.assert_allclose(a.force, b.force, atol=1e-12)
 
 
 def test_device_mass_goes_to_the_hips(model):
     pl, ur, ul = _frame(model, _random_q(model, 3))
     r = paexo_forces(ur, ul, pl, PaexoConfig(device_mass=1.8))
     np.testing.assert_allclose(r.resultant()[0], [0, 0, -1.8 * 9.81], atol=1e-12)
+    # the net wrench is the device weight acting at the belt point: zero moment about that point
+    belt = pl["Pelvis"].act(np.array(r.links[2].point))
+    F, M = _net_wrench_about(r, pl, belt)
+    np.testing.assert_allclose(F, [0, 0, -1.8 * 9.81], atol=1e-12)
+    np.testing.assert_allclose(M, 0.0, atol=1e-11)
 
 
 def test_horizontal_arms_get_peak_support_pushing_up(model):
@@ -88,14 +137,18 @@ def test_lowered_arms_get_no_support(model):
 
 def test_table_source_and_clamp_flag(model):
     table = "beta_deg,F_RSRF_N,F_RHF_N\n0,0,0\n60,40,30\n"
-    cfg = PaexoConfig(source_right=parse_force_table(table, "right"))
+    cfg = PaexoConfig(source_right=parse_force_table(table, "right"), belt_couple=False)
     q = pin.neutral(model)  # T-pose: right beta = 90 deg, beyond the table -> clamped
     pl, ur, ul = _frame(model, q)
     r = paexo_forces(ur, ul, pl, cfg)
     assert r.clamped and r.f_rsrf == 40.0
     right, left, hip = r.links
-    expected_hip = -(30.0 * right.force_world / 40.0 + left.force_world)
+    expected_hip = -(30.0 * right.force_world / 40.0 + left.force_world)  # the table's hip share
     np.testing.assert_allclose(hip.force_world, expected_hip, atol=1e-12)
+    # with the belt couple (default) the belt force is the equilibrium force, the hip column unused
+    r = paexo_forces(ur, ul, pl, PaexoConfig(source_right=parse_force_table(table, "right")))
+    right, left, hip = r.links
+    np.testing.assert_allclose(hip.force_world, -(right.force_world + left.force_world), atol=1e-12)
 
 
 def test_covariance_propagation():
@@ -110,6 +163,14 @@ def test_covariance_propagation():
     np.testing.assert_allclose(J @ lf.force, lf.wrench, atol=1e-14)
     np.testing.assert_allclose(C, 4.0 * J @ J.T)
     assert C.shape == (6, 6) and np.allclose(C, C.T)
+    # belt: the isotropic torque term (default force_variance * 0.5^2) on the torque block only
+    hip = paexo_forces(ur, ul, pl).links[2]
+    Jh = np.vstack([np.eye(3), np.array([[0, -hip.point[2], hip.point[1]], [hip.point[2], 0, -hip.point[0]],
+                                         [-hip.point[1], hip.point[0], 0]])])
+    Ch = hip.covariance(4.0)
+    np.testing.assert_allclose(Ch - 4.0 * Jh @ Jh.T, np.diag([0, 0, 0, 1.0, 1.0, 1.0]), atol=1e-14)
+    hip = paexo_forces(ur, ul, pl, PaexoConfig(belt_torque_variance=0.3)).links[2]
+    np.testing.assert_allclose(np.diag(hip.covariance(4.0) - 4.0 * Jh @ Jh.T), [0, 0, 0, .3, .3, .3], atol=1e-14)
 
 
 def test_state_conversion_errors_name_the_field(model):

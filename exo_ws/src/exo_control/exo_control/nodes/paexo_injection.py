@@ -2,9 +2,15 @@
 
 Subscribes ``human_state`` (exo_msgs/HumanState). For every frame publishes ``paexo/forces``
 (exo_msgs/PaexoForces: raw forces F_RSRF, F_RSLF, F_RHF in N, betas and ZXY angles in rad, and
-the pure forces on RightUpperArm, LeftUpperArm, Pelvis as LinkWrench, frame "link", about the
-link origin, with the application point and covariance). The core is
+the wrenches on RightUpperArm, LeftUpperArm (pure forces), Pelvis (belt force and, with
+``belt_couple``, the couple that keeps the weightless device in equilibrium) as LinkWrench, frame
+"link", about the link origin, with the application point and covariance). The core is
 ``exo_control.paexo.forces.paexo_forces``.
+
+QoS: ``human_state`` is subscribed reliable with a deep queue (``queue_depth``, 1000 by default,
+matching the reliable publisher of ``exo_estimation/nodes/human_state.py``): under load a frame
+is queued rather than dropped, so the estimator in session WE gets a PAEXO message for every
+human state. ``paexo/forces`` is published reliable with the same depth.
 
 A frame whose state lacks a shoulder/torso joint, has NaN/Inf or a bad base quaternion is not
 published; a diagnostic (``/diagnostics``, level ERROR) names the field. A beta outside a force
@@ -12,7 +18,9 @@ table gives level WARN (values clamped). A summary diagnostic is published every
 ``diagnostic_period_s``.
 
 Parameters: urdf_path (required), table_right_csv / table_left_csv ("" = default model),
-support_level (1.0), force_variance (4.0 N^2), device_mass (0.0 kg), bracelet_right
+support_level (1.0), force_variance (4.0 N^2), device_mass (0.0 kg), belt_couple (true: the belt
+carries the device's equilibrium couple; false: seed 003's pure forces), belt_torque_variance
+(-1 = force_variance * 0.25 m^2, (N m)^2), queue_depth (1000), bracelet_right
 ([0, -0.18, 0] m, RightUpperArm frame), bracelet_left ([0, 0.18, 0] m), belt_point
 ([-0.09, 0, 0.06] m, Pelvis frame), default_arm_mass (3.635 kg), default_arm_com_distance
 (0.27 m), diagnostic_period_s (1.0 s).
@@ -24,7 +32,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, LinkWrench, PaexoForces
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_estimation.model.reference import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
@@ -41,7 +49,8 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
                  force_variance: float = 4.0, device_mass: float = 0.0,
                  bracelet_right=DEFAULT_BRACELET["right"], bracelet_left=DEFAULT_BRACELET["left"],
                  belt_point=DEFAULT_BELT_POINT, arm_mass: float = DEFAULT_ARM_MASS,
-                 arm_com_distance: float = DEFAULT_ARM_COM_DISTANCE):
+                 arm_com_distance: float = DEFAULT_ARM_COM_DISTANCE, belt_couple: bool = True,
+                 belt_torque_variance: float | None = None):
     """(pin.Model, PaexoConfig) from the node's parameters (shared with the graph test)."""
     import pinocchio as pin
 
@@ -60,7 +69,8 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
                                              arm_com_distance=arm_com_distance))
     cfg = PaexoConfig(support_level=support_level, bracelet_right=tuple(bracelet_right),
                       bracelet_left=tuple(bracelet_left), belt_point=tuple(belt_point),
-                      device_mass=device_mass, force_variance=force_variance,
+                      device_mass=device_mass, force_variance=force_variance, belt_couple=bool(belt_couple),
+                      belt_torque_variance=belt_torque_variance,
                       source_right=sources["right"], source_left=sources["left"])
     return model, cfg
 
@@ -113,17 +123,27 @@ class PaexoInjection(Node):
             list(P("bracelet_left", list(DEFAULT_BRACELET["left"])).value),
             list(P("belt_point", list(DEFAULT_BELT_POINT)).value),
             float(P("default_arm_mass", DEFAULT_ARM_MASS).value),
-            float(P("default_arm_com_distance", DEFAULT_ARM_COM_DISTANCE).value))
+            float(P("default_arm_com_distance", DEFAULT_ARM_COM_DISTANCE).value),
+            bool(P("belt_couple", True).value),
+            self._torque_variance(float(P("belt_torque_variance", -1.0).value)))
+        depth = int(P("queue_depth", 1000).value)
         period = float(P("diagnostic_period_s", 1.0).value)
         self._data = self._model.createData()
         self._required = K.required_joints(self._model, K.PAEXO_LINKS)
         self._frames = self._errors = self._clamped = 0
         self._last_error = ""
-        self._pub = self.create_publisher(PaexoForces, "paexo/forces", 10)
+        qos = QoSProfile(depth=max(1, depth), reliability=ReliabilityPolicy.RELIABLE)
+        self._pub = self.create_publisher(PaexoForces, "paexo/forces", qos)
         self._diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self._sub = self.create_subscription(HumanState, "human_state", self._on_state, qos_profile_sensor_data)
+        self._sub = self.create_subscription(HumanState, "human_state", self._on_state, qos)
         self._timer = self.create_timer(period, self._summary) if period > 0 else None
-        self.get_logger().info(f"PAEXO injection on {urdf} (level {self._cfg.support_level})")
+        self.get_logger().info(f"PAEXO injection on {urdf} (level {self._cfg.support_level}, device mass "
+                               f"{self._cfg.device_mass} kg, belt couple {self._cfg.belt_couple})")
+
+    @staticmethod
+    def _torque_variance(v: float) -> float | None:
+        """Parameter ``belt_torque_variance``: < 0 = the default (None), else (N m)^2."""
+        return None if v < 0 else v
 
     def _on_state(self, msg: HumanState) -> None:
         try:

@@ -13,26 +13,36 @@ ZXY u'_s (eq. 16) and the elevation beta_s (see ``angles``):
   the humerus of the reference subjects).
 
 Hip belt (``F_RHF``), applied at a point of ``Pelvis`` (default ``(-0.09, 0, 0.06)`` m: the back
-face of the pelvis box of the reference models, at the pelvis CoM height):
+face of the pelvis box of the reference models, at the pelvis CoM height), ``p_h`` (world).
 
-    F_hip_world = -(k h_R e_R_world + k h_L e_L_world) + m_dev * g_world,   F_RHF = |F_hip_world|
+**Balance decision (belt couple, default ``PaexoConfig.belt_couple=True``).** A weightless rigid
+device in static equilibrium cannot push the arms with pure forces and the pelvis with a pure
+force only: the three pure forces balance in force but not in moment, and the unbalanced couple
+would be a spurious external moment on the human (the simulated truth carried it through the
+legs: whole-body effort *rose* with the exo, contrary to seed 003 Fig. 9-11). So by default the
+hip belt carries the force *and the couple* that keep the device in equilibrium (world, about
+the belt point):
 
-with h_s the hip share of side s (table column ``F_RHF_N``; equal to F_s in the default model)
-and ``m_dev`` the device mass carried by the belt (default 0; the real PAEXO weighs 1.8 kg,
-seed 003 §II-E).
+    F_h = -(F_R + F_L) + m_dev g,        M_h = -sum_s (p_s - p_h) x F_s,      F_RHF = |F_h|
 
-**Balance decision.** The device is modelled as *internally balanced in force*: with the
-default model and ``m_dev = 0`` the three forces on the human sum to zero (a massless device
-in static equilibrium pushes the arms up exactly as hard as it pushes the pelvis down); with
-``m_dev > 0`` they sum to ``m_dev * g`` (the device's weight goes to the hips). With a table the
-sum is ``k sum_s (F_s - h_s) e_s + m_dev g``, zero when the table's hip share equals the arm
-force. The three forces are *pure* (seed 003 §IV-B): they do not balance in moment, the device's
-internal couple is neglected as in the paper (``resultant`` reports it).
+with ``F_s = k F_s(beta_s) e_s`` the bracelet forces (world) at the bracelet points ``p_s``
+(world) and ``m_dev`` the device mass carried by the belt (default 0; the real PAEXO weighs
+1.8 kg, seed 003 §II-E), its weight acting at the belt point. The device's net wrench on the
+human is then zero about any point for ``m_dev = 0`` (plus its weight ``m_dev g`` at the belt
+otherwise). The arm forces stay pure as in seed 003 §IV-B. With ``belt_couple=True`` a table's
+hip column (``F_RHF_N``) is not used: the belt force is the equilibrium force.
+``belt_couple=False`` keeps the seed's pure-force assumption for comparison: the belt force is
+``-k sum_s h_s e_s + m_dev g`` (``h_s`` the table's hip share, equal to ``F_s`` in the default
+model), no belt moment, the internal couple neglected (``resultant`` reports it).
 
-Link wrenches are ``[f; p x f]``: force in link axes, torque about the link origin of the pure
-force at the application point ``p`` (link frame), as ``exo_msgs/LinkWrench`` frame "link".
+Link wrenches are ``[f; p x f + m]``: force in link axes, torque about the link origin of the
+force at the application point ``p`` (link frame) plus the link's moment ``m`` (link axes; the
+belt couple ``R_pelvis^T M_h``, zero on the arms), as ``exo_msgs/LinkWrench`` frame "link".
 Their covariance is propagated from an isotropic force variance: ``J Sigma_f J^T`` with
-``J = [I; [p]x]``.
+``J = [I; [p]x]``, plus, on the belt, an isotropic torque-block term ``belt_torque_variance``
+(``(N m)^2``; default ``force_variance * BELT_COUPLE_LEVER^2`` with ``BELT_COUPLE_LEVER = 0.5 m``,
+the order of the belt-to-bracelet distance: the couple is a bracelet force times that lever, so
+a force error of std sigma gives a couple error of about sigma * 0.5 m).
 """
 from __future__ import annotations
 
@@ -51,6 +61,7 @@ GRAVITY_WORLD = np.array([0.0, 0.0, -9.81])
 LINKS = {"right": "RightUpperArm", "left": "LeftUpperArm", "hip": "Pelvis"}
 DEFAULT_BRACELET = {"right": (0.0, -0.18, 0.0), "left": (0.0, 0.18, 0.0)}
 DEFAULT_BELT_POINT = (-0.09, 0.0, 0.06)
+BELT_COUPLE_LEVER = 0.5  # m, belt point to bracelets (order of magnitude): belt torque variance
 ARM_AXIS = {"right": np.array([0.0, -1.0, 0.0]), "left": np.array([0.0, 1.0, 0.0])}
 
 
@@ -80,6 +91,8 @@ class PaexoConfig:
     belt_point: tuple = DEFAULT_BELT_POINT
     device_mass: float = 0.0
     force_variance: float = 4.0
+    belt_couple: bool = True
+    belt_torque_variance: float | None = None  # (N m)^2; None = force_variance * BELT_COUPLE_LEVER^2
     source_right: SupportSource | None = None
     source_left: SupportSource | None = None
 
@@ -90,11 +103,24 @@ class PaexoConfig:
             raise ControlModelError(f"device_mass must be finite and >= 0, got {self.device_mass}")
         if not (math.isfinite(self.force_variance) and self.force_variance >= 0.0):
             raise ControlModelError(f"force_variance must be finite and >= 0, got {self.force_variance}")
+        if self.belt_torque_variance is not None and not (
+                math.isfinite(self.belt_torque_variance) and self.belt_torque_variance >= 0.0):
+            raise ControlModelError(f"belt_torque_variance must be finite and >= 0, got {self.belt_torque_variance}")
         _vec3(self.belt_point, "belt_point")
         for side in ("right", "left"):
             if bracelet_lever(getattr(self, f"bracelet_{side}"), side) <= 0.0:
                 raise ControlModelError(f"bracelet_{side} must lie along the upper arm "
                                         f"({'-y' if side == 'right' else '+y'} of {LINKS[side]})")
+
+    @property
+    def belt_moment_variance(self) -> float:
+        """Variance (N m)^2 of each belt torque component added to the belt wrench covariance
+        (0 without the belt couple)."""
+        if not self.belt_couple:
+            return 0.0
+        if self.belt_torque_variance is not None:
+            return float(self.belt_torque_variance)
+        return self.force_variance * BELT_COUPLE_LEVER**2
 
     def source(self, side: str) -> SupportSource:
         """The table of that side, or the default model with that side's bracelet lever."""
@@ -106,22 +132,29 @@ class PaexoConfig:
 
 @dataclass(frozen=True)
 class LinkForce:
-    """A pure force on a link: force (N) in link axes at ``point`` (m, link frame)."""
+    """A force (N, link axes) at ``point`` (m, link frame) plus a moment (N m, link axes; zero
+    for a pure force), and the same in world axes."""
 
     link: str
     point: np.ndarray
     force: np.ndarray
     force_world: np.ndarray
+    moment: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    moment_world: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    moment_variance: float = 0.0  # (N m)^2, isotropic, added to the torque block of ``covariance``
 
     @property
     def wrench(self) -> np.ndarray:
-        """[force; torque about the link origin] (N, N m), link axes."""
-        return np.concatenate([self.force, np.cross(self.point, self.force)])
+        """[force; torque about the link origin] = [f; p x f + m] (N, N m), link axes."""
+        return np.concatenate([self.force, np.cross(self.point, self.force) + self.moment])
 
     def covariance(self, force_variance: float) -> np.ndarray:
-        """6x6 covariance of ``wrench`` from an isotropic force variance (N^2)."""
+        """6x6 covariance of ``wrench``: ``force_variance J J^T`` (J = [I; [p]x]) from an
+        isotropic force variance (N^2), plus ``moment_variance`` on the torque diagonal."""
         J = np.vstack([np.eye(3), _skew(self.point)])
-        return force_variance * J @ J.T
+        C = force_variance * J @ J.T
+        C[3:, 3:] += self.moment_variance * np.eye(3)
+        return C
 
 
 @dataclass(frozen=True)
@@ -140,15 +173,16 @@ class PaexoForces:
     links: tuple = field(default_factory=tuple)  # (right arm, left arm, pelvis) LinkForce
 
     def resultant(self, positions: dict | None = None) -> tuple[np.ndarray, np.ndarray | None]:
-        """Sum of the three world forces (N) and, given world link origins, their moment about
-        the world origin (N m; nonzero: the neglected internal couple)."""
+        """Sum of the three world forces (N) and, given world link placements ``{link: (R, p)}``,
+        their moment about the world origin, link moments included (N m; zero with the belt
+        couple and no device mass, nonzero with ``belt_couple=False``: the neglected couple)."""
         total = sum(lf.force_world for lf in self.links)
         if positions is None:
             return total, None
         moment = np.zeros(3)
         for lf in self.links:
             R, p = positions[lf.link]
-            moment += np.cross(p + R @ lf.point, lf.force_world)
+            moment += np.cross(p + R @ lf.point, lf.force_world) + lf.moment_world
         return total, moment
 
 
@@ -169,6 +203,19 @@ def _rotation(X, name: str) -> np.ndarray:
     return R
 
 
+def _translation(X, name: str) -> np.ndarray:
+    """World position (m) of a placement's origin: pin.SE3, (R, p) pair, or 4x4 matrix."""
+    if hasattr(X, "translation"):
+        p = np.asarray(X.translation, dtype=float)
+    elif isinstance(X, tuple):
+        p = np.asarray(X[1], dtype=float)
+    else:
+        p = np.asarray(X, dtype=float)[:3, 3]
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise ControlModelError(f"placement of {name}: translation must be 3 finite numbers")
+    return p
+
+
 def paexo_forces(u_right, u_left, placements: dict, config: PaexoConfig = PaexoConfig()) -> PaexoForces:
     """PAEXO forces of one frame.
 
@@ -180,6 +227,7 @@ def paexo_forces(u_right, u_left, placements: dict, config: PaexoConfig = PaexoC
     out: dict[str, object] = {}
     links = []
     hip_world = config.device_mass * GRAVITY_WORLD
+    arm_world = []  # (bracelet point world, force world) per side
     clamped = False
     for side, u in (("right", u_right), ("left", u_left)):
         R_s = urdf_shoulder_rotation(u)
@@ -188,15 +236,28 @@ def paexo_forces(u_right, u_left, placements: dict, config: PaexoConfig = PaexoC
         look = config.source(side).lookup(beta)
         clamped |= look.clamped
         e_link = R_s.T @ elevation_direction(up)          # unit, upper-arm link axes
-        R_w = _rotation(placements[LINKS[side]], LINKS[side])
+        X = placements[LINKS[side]]
+        R_w = _rotation(X, LINKS[side])
         e_world = R_w @ e_link
         f = k * look.arm_force
-        links.append(LinkForce(LINKS[side], _vec3(getattr(config, f"bracelet_{side}"), "bracelet"),
-                               f * e_link, f * e_world))
-        hip_world = hip_world - k * look.hip_force * e_world
+        point = _vec3(getattr(config, f"bracelet_{side}"), "bracelet")
+        links.append(LinkForce(LINKS[side], point, f * e_link, f * e_world))
+        if config.belt_couple:
+            hip_world = hip_world - f * e_world
+            arm_world.append((_translation(X, LINKS[side]) + R_w @ point, f * e_world))
+        else:
+            hip_world = hip_world - k * look.hip_force * e_world
         out[f"beta_{side}"], out[f"u_prime_{side}"], out[side] = beta, up, f
-    R_p = _rotation(placements[LINKS["hip"]], LINKS["hip"])
-    links.append(LinkForce(LINKS["hip"], _vec3(config.belt_point, "belt_point"), R_p.T @ hip_world, hip_world))
+    Xp = placements[LINKS["hip"]]
+    R_p = _rotation(Xp, LINKS["hip"])
+    belt = _vec3(config.belt_point, "belt_point")
+    m_world = np.zeros(3)
+    if config.belt_couple:
+        p_h = _translation(Xp, LINKS["hip"]) + R_p @ belt
+        for p_s, F_s in arm_world:
+            m_world -= np.cross(p_s - p_h, F_s)
+    links.append(LinkForce(LINKS["hip"], belt, R_p.T @ hip_world, hip_world, R_p.T @ m_world, m_world,
+                           config.belt_moment_variance))
     return PaexoForces(
         f_rsrf=float(out["right"]), f_rslf=float(out["left"]), f_rhf=float(np.linalg.norm(hip_world)),
         beta_right=float(out["beta_right"]), beta_left=float(out["beta_left"]),
