@@ -12,6 +12,7 @@ per frame with the warm start against the cold-start baseline (ratio), and CPU u
 """
 from __future__ import annotations
 
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import argparse
 import os
 import re
@@ -25,7 +26,7 @@ import time
 import numpy as np
 import psutil
 
-DEFAULT_URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+DEFAULT_URDF = str(reference_urdf(1))
 
 
 _LOCK = None

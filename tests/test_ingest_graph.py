@@ -5,6 +5,7 @@ forward kinematics) must come back as joint angles within 0.5 deg RMS, and as IM
 accelerations within 1e-6 m/s^2 of the trajectory's; datagrams are split (reassembly across
 the socket) and the sample counter wraps during the run. Start-up errors exit non-zero.
 """
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import socket
 import threading
 import time
@@ -16,7 +17,7 @@ from graph_helpers import executable, graph  # noqa: F401  (graph is a fixture)
 
 pytestmark = pytest.mark.graph
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject04_48dof.urdf"
+URDF = str(reference_urdf(4))
 RATE = 120.0
 DURATION = 3.0
 FIRST = 2**32 - 150  # the counter wraps after 150 frames

@@ -44,7 +44,7 @@ insole_ingest:
     diagnostic_period_s: 1.0
 human_state:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf_path: humanSubject01_48dof.urdf
     use_gyros: true
     max_wait_frames: 10            # segments frames queued while their ImuFrame is late
     executor: single               # single | events (rclpy experimental EventsExecutor)

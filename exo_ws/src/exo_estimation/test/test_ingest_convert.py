@@ -1,4 +1,5 @@
 """Message conversions of the ingest nodes: array -> message -> (rclpy serialization) -> arrays."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import numpy as np
 import pytest
 from rclpy.serialization import serialize_message
@@ -11,7 +12,7 @@ from exo_estimation.nodes import convert
 
 @pytest.fixture(scope="module")
 def frame():
-    model = HumanModel.from_urdf("/work/shared/reference/human-gazebo/humanSubject06_48dof.urdf")
+    model = HumanModel.from_urdf(str(reference_urdf(6)))
     _, q, v, a = next(iter(fake_mvn.builtin_motion(model, 240.0, 0.1)))
     return fake_mvn.frame_from_model(model, q, v, a, sample_counter=4_000_000_000, time_code_ms=5)
 

@@ -1,4 +1,5 @@
 """IMU frame from MVN (sign of gravity), stamps, MVNX write/read round trip."""
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 
 import numpy as np
@@ -11,7 +12,7 @@ from exo_estimation.ingest.imu_from_mvn import StampMapper, imu_frame_from_mvn, 
 from exo_estimation.ingest.mvnx import read_mvnx, write_mvnx
 from exo_estimation.model.human_model import HumanModel
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject03_48dof.urdf"
+URDF = str(reference_urdf(3))
 
 
 @pytest.fixture(scope="module")

@@ -20,6 +20,7 @@ Command: `fake_mvn_sender --port 9763 --rate 240 --duration 10 [--urdf F] [--hos
 """
 from __future__ import annotations
 
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import argparse
 import socket
 import sys
@@ -43,7 +44,7 @@ def _default_urdf() -> str:
         from exo_estimation.model.reference import reference_urdf
         return str(reference_urdf(1))
     except (ImportError, ModelError):
-        return "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+        return str(reference_urdf(1))
 
 
 DEFAULT_URDF = _default_urdf()
