@@ -48,7 +48,8 @@ def _rnea_with_loads(subject, geo, q, v, a, loads, truth):
 
     add("LeftHand", loads.left_hand_force, np.zeros(3), world("LeftHand", loads.left_hand_point))
     for k, link in enumerate(EXO_LINKS):
-        add(link, loads.exo_forces[k], np.zeros(3), world(link, loads.exo_points[k]))
+        M = np.zeros(3) if loads.exo_moments is None else loads.exo_moments[k]
+        add(link, loads.exo_forces[k], M, world(link, loads.exo_points[k]))
     for k, link in enumerate(FEET):
         add(link, truth.foot_wrenches_world[k, :3], truth.foot_wrenches_world[k, 3:],
             d.oMf[h.link_frame_id(link)].translation)
@@ -72,6 +73,51 @@ def test_mujoco_and_pinocchio_inverse_dynamics_agree_on_the_motion(sim):
     assert worst_rel < 1e-6
     # the split satisfies Pinocchio's floating-base rows too (1e-9 kg massless-link fill: < 1e-6 N)
     assert worst_base < 1e-5
+
+
+def test_paexo_wrenches_mujoco_and_pinocchio_agree_and_the_device_is_balanced(sim):
+    """WE: the PAEXO wrenches (arm forces, belt force + equilibrium couple, 1.8 kg on the belt)
+    applied in MuJoCo (point and rotational Jacobians) and in Pinocchio's RNEA give the same
+    torques; the device's net wrench is its weight at the belt, so the feet carry exactly that
+    much more than without it (force and moment about the belt point)."""
+    pytest.importorskip("exo_control.paexo.forces")
+    from exo_sim_bridge.sim.exo_loads import paexo_source, unpack
+
+    subject, geo, frames = sim
+    exo = paexo_source(subject, device_mass=1.8)
+    tc = TruthComputer(subject)
+    worst_rel, worst_base, worst_bal, peak_couple = 0.0, 0.0, 0.0, 0.0
+    for f in frames[::7]:
+        F, P, M = unpack(exo(f.t, f.q))
+        peak_couple = max(peak_couple, float(np.linalg.norm(M[2])))
+        lh = np.array([2.0, -1.0, 15.0])
+        loads = AppliedLoads(lh, geo.left_hand_link_point, F, P, M)
+        tr = tc.compute(f.q, f.v, f.a, loads)
+        tau = _rnea_with_loads(subject, geo, f.q, f.v, f.a, loads, tr)
+        worst_rel = max(worst_rel, np.abs(tau[6:] - tr.tau).max() / np.abs(tr.tau).max())
+        worst_base = max(worst_base, np.abs(tau[:6]).max())
+        ne = tc.compute(f.q, f.v, f.a, AppliedLoads(lh, geo.left_hand_link_point))
+        # feet (world, about the world origin) with the device minus without = minus its weight
+        h = subject.human
+        d = h.model.createData()
+        pin.framesForwardKinematics(h.model, d, f.q)
+        belt = d.oMf[h.link_frame_id("Pelvis")].act(P[2])
+
+        def about_belt(t):
+            w = np.zeros(6)
+            for k, link in enumerate(FEET):
+                o = d.oMf[h.link_frame_id(link)].translation
+                w[:3] += t.foot_wrenches_world[k, :3]
+                w[3:] += t.foot_wrenches_world[k, 3:] + np.cross(o - belt, t.foot_wrenches_world[k, :3])
+            return w
+
+        diff = about_belt(tr) - about_belt(ne)
+        worst_bal = max(worst_bal, float(np.abs(diff - np.r_[-1.8 * G, np.zeros(3)]).max()))
+    print(f"PAEXO: MuJoCo vs Pinocchio max relative difference {worst_rel:.2e}, base residual {worst_base:.2e}; "
+          f"belt couple up to {peak_couple:.2f} N m; feet change minus the device weight {worst_bal:.2e}")
+    assert peak_couple > 1.0  # the belt couple is really applied
+    assert worst_rel < 1e-6 and worst_base < 1e-5
+    assert worst_bal < 1e-6
 
 
 def test_pure_inverse_dynamics_agree_on_random_states():

@@ -39,14 +39,18 @@ def test_estimator_on_noisy_simulated_case(recording, tmp_path):
 
 
 def test_estimator_on_exact_we_case_with_paexo(tmp_path):
-    """WE session: the PAEXO forces act on the MuJoCo subject and are measured by the estimator."""
+    """WE session: the PAEXO wrenches (belt couple, 1.8 kg device on the belt) act on the MuJoCo
+    subject and are measured by the estimator (case key exo_moments -> exo_wrenches)."""
     pytest.importorskip("exo_control.paexo.forces")
     from exo_estimation.model import HumanModel
     from exo_sim_bridge.sim.exo_loads import paexo_source
     from exo_sim_bridge.sim.subject import DEFAULT_URDF
 
-    exo = paexo_source(HumanModel.from_urdf(DEFAULT_URDF))
+    exo = paexo_source(HumanModel.from_urdf(DEFAULT_URDF), device_mass=1.8)
     we = run_session(SessionConfig(duration=0.5, seed=1, exo=exo))
+    export_case(we, tmp_path / "we_check.npz", measured=False)
+    case = read_case(str(tmp_path / "we_check.npz"))
+    assert np.abs(case["exo_moments"][:, 2]).max() > 1.0 and not case["exo_moments"][:, :2].any()
     ne = run_session(SessionConfig(duration=0.5, seed=1))
     rmse, worst, _ = _rmse(we, tmp_path / "we.npz", measured=False)
     j = list(we["joint_names"]).index("jRightShoulder_roty")

@@ -4,6 +4,11 @@
 naming the key); `case_frames(case)` yields one `EstimatorFrame` per time step;
 `case_payloads(case)` the known payloads; `write_result` / `read_result` the result file.
 Strings are stored as numpy unicode arrays (no pickles: files load with allow_pickle=False).
+
+Optional key ``exo_moments`` (T, e, 3; N m, link axes, only with ``exo_links`` and
+``exo_force_frame = "link"``): a moment on each exo link in addition to its force (e.g. PAEXO's
+belt couple on Pelvis). When present the frames carry ``exo_wrenches`` (e, 6) =
+``[f; p x f + m]`` about the link origins (link axes), which replace ``exo_forces``/``exo_points``.
 """
 from __future__ import annotations
 
@@ -114,6 +119,10 @@ def read_case(path: str) -> dict:
             c["exo_force_frame"] = _str(z, "exo_force_frame")
             if c["exo_force_frame"] not in ("link", "world"):
                 raise CaseFormatError("exo_force_frame", f"must be 'link' or 'world', got {c['exo_force_frame']!r}")
+            if "exo_moments" in keys:
+                if c["exo_force_frame"] != "link":
+                    raise CaseFormatError("exo_moments", "requires exo_force_frame 'link'")
+                c["exo_moments"] = _num(z, "exo_moments", (T, e, 3))
         else:
             c["exo_links"] = ()
         if "payload_links" in keys:
@@ -167,6 +176,10 @@ def case_frames(case: dict) -> Iterator[EstimatorFrame]:
     base_acc = base_acceleration(case)
     dds = joint_acceleration(case)
     exo = len(case["exo_links"]) > 0
+    exo_w = None
+    if exo and case.get("exo_moments") is not None:
+        f_exo = case["exo_forces"]
+        exo_w = np.concatenate([f_exo, np.cross(case["exo_points"][None], f_exo) + case["exo_moments"]], axis=2)
     for f in range(len(case["t"])):
         yield EstimatorFrame(
             base_pos=case["base_pos"][f], base_quat_xyzw=case["base_quat_xyzw"][f],
@@ -176,7 +189,8 @@ def case_frames(case: dict) -> Iterator[EstimatorFrame]:
             contact_wrenches=case["contact_wrenches"][f], contact_wrench_frame=case["contact_wrench_frame"],
             exo_links=case["exo_links"] if exo else (), exo_points=case["exo_points"] if exo else np.zeros((0, 3)),
             exo_forces=case["exo_forces"][f] if exo else np.zeros((0, 3)),
-            exo_force_frame=case.get("exo_force_frame", "link"), t=float(case["t"][f]))
+            exo_force_frame=case.get("exo_force_frame", "link"),
+            exo_wrenches=None if exo_w is None else np.ascontiguousarray(exo_w[f]), t=float(case["t"][f]))
 
 
 def write_result(path: str, result: dict) -> None:

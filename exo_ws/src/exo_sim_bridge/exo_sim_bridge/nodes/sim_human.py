@@ -9,7 +9,10 @@ Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple)
   (exo_msgs/SegmentKinematics) and ``shoes/wrenches`` (exo_msgs/LinkWrenches, feet, link frame).
 Always publishes the truth: ``sim/truth/joint_torques`` (exo_msgs/JointTorques, mode "truth")
 and ``sim/truth/wrenches`` (exo_msgs/LinkWrenches, source "ground_truth": feet, hands, exo;
-link frame, about the link origin), and ``/diagnostics`` every second.
+link frame, about the link origin; the exo wrenches ``[f; p x f + m]`` include PAEXO's belt
+couple), and ``/diagnostics`` every second. WE: ``paexo`` (true), ``paexo_support_level``,
+``paexo_device_mass`` (kg on the hip belt, 0 by default; PAEXO 1.8), ``paexo_belt_couple`` (true:
+the belt carries the device's equilibrium couple, ``exo_control/paexo/forces.py``).
 Follows the overhead game once a ``game/target`` (exo_msgs/GameTarget) arrives: to the trial's
 start point, then to the target when ``game/status`` enters REACH; else runs the built-in
 sequence (``n_trials``, then holds the target). NB: the game must know the screen centre of the
@@ -62,6 +65,8 @@ class SimHuman(Node):
         d("noise", True)
         d("paexo", False)
         d("paexo_support_level", 1.0)
+        d("paexo_device_mass", 0.0)
+        d("paexo_belt_couple", True)
         d("mvn_host", "127.0.0.1")
         d("mvn_port", 9763)
         d("shoe_host", "127.0.0.1")
@@ -85,8 +90,12 @@ class SimHuman(Node):
             from exo_estimation.model import HumanModel
             from exo_sim_bridge.sim.exo_loads import paexo_source
             from exo_sim_bridge.sim.subject import DEFAULT_URDF
+            mass = float(p("paexo_device_mass"))
+            if not np.isfinite(mass) or mass < 0:
+                raise SimParameterError("paexo_device_mass", f"must be >= 0 kg, got {mass}")
             exo = paexo_source(HumanModel.from_urdf(p("urdf") or DEFAULT_URDF),
-                               support_level=float(p("paexo_support_level")))
+                               support_level=float(p("paexo_support_level")), device_mass=mass,
+                               belt_couple=bool(p("paexo_belt_couple")))
         config = SessionConfig(
             urdf=p("urdf") or None, n_trials=int(p("n_trials")), rate=float(p("rate")),
             shoe_rate=float(p("shoe_rate")), seed=int(p("seed")), tool_mass=float(p("tool_mass")),
@@ -217,7 +226,7 @@ class SimHuman(Node):
         wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
         if self.session == "WE":
             pts = self.sim.config.exo(sample.frame.t, sample.frame.q)[1]
-            wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k])]
+            wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k]) + tr.exo_moments_link[k]]
                        for k, e in enumerate(EXO_LINKS)})
         self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
 

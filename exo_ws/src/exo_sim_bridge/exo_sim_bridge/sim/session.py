@@ -21,6 +21,7 @@ import numpy as np
 
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_sim_bridge.errors import SimParameterError
+from exo_sim_bridge.sim.exo_loads import unpack
 from exo_sim_bridge.sim.noise import NoiseParams, SensorNoise
 from exo_sim_bridge.sim.overhead_motion import BuiltinSequence, OverheadMotion, PostureVariation
 from exo_sim_bridge.sim.shoe_layout import combine
@@ -52,7 +53,7 @@ class SessionConfig:
     dwell: float = 2.0
     start_angle_deg: float = 45.0
     noise: NoiseParams | None = field(default_factory=NoiseParams)
-    exo: Callable | None = None  # exo(t, q) -> (forces_world (3,3), points (3,3)); see exo_loads
+    exo: Callable | None = None  # exo(t, q) -> (forces_world, points[, moments_world]) (3,3); see exo_loads
     substep_rate: float = 240.0  # Hz, RK4 steps of the motion
 
     def validate(self) -> None:
@@ -129,10 +130,10 @@ def run_session(config: SessionConfig | None = None) -> Recording:
     for i in range(n_shoe):
         if i > 0:
             frame = motion.step()
-        exo_f = exo_p = None
+        exo_f = exo_p = exo_m = None
         if config.exo is not None:
-            exo_f, exo_p = config.exo(frame.t, frame.q)
-        loads = AppliedLoads(lh_force, geometry.left_hand_link_point, exo_f, exo_p)
+            exo_f, exo_p, exo_m = unpack(config.exo(frame.t, frame.q))
+        loads = AppliedLoads(lh_force, geometry.left_hand_link_point, exo_f, exo_p, exo_m)
         tr = truth.compute(frame.q, frame.v, frame.a, loads)
         shoe_rows["shoe_t"].append(frame.t)
         shoe_rows["shoe_wrenches_true"].append(tr.shoe_wrenches)
@@ -157,7 +158,8 @@ def run_session(config: SessionConfig | None = None) -> Recording:
                          ("imu_acc_true", tr.imu_acc), ("imu_gyro_true", tr.imu_gyro),
                          ("imu_quat_xyzw_true", tr.imu_quat_xyzw), ("tau_true", tr.tau),
                          ("foot_wrenches_true", tr.foot_wrenches), ("hand_wrenches_true", tr.hand_wrenches),
-                         ("exo_forces_true", tr.exo_forces_link), ("base_residual", tr.base_residual),
+                         ("exo_forces_true", tr.exo_forces_link), ("exo_moments_true", tr.exo_moments_link),
+                         ("base_residual", tr.base_residual),
                          ("shoe_wrenches_at_suit", shoe_rows["shoe_wrenches"][-1]),
                          ("tip_ref", frame.tip_ref), ("trial", frame.trial), ("phase", frame.phase)):
             push(key, val)
@@ -191,7 +193,9 @@ def export_case(recording: Recording, path: str | os.PathLike, *, measured: bool
 
     ``measured=True`` puts the noisy readings (IMU, recombined shoe wrenches) in the measurement
     keys; ``False`` puts the noise-free truth there (the exact-data check). The ground truth goes
-    to ``tau_true``, ``contact_wrenches_true``, ``hand_wrenches_true``, ``exo_forces_true``.
+    to ``tau_true``, ``contact_wrenches_true``, ``hand_wrenches_true``, ``exo_forces_true``. With an
+    exo, ``exo_moments`` (T, e, 3; N m, link frame) carries the link moments (PAEXO's belt couple),
+    so the estimator gets the exo wrenches ``[f; p x f + m]`` (``case_io``).
     """
     r, meta = recording.arrays, recording.meta
     path = Path(path)
@@ -217,7 +221,7 @@ def export_case(recording: Recording, path: str | os.PathLike, *, measured: bool
     if meta["with_exo"]:
         case.update(exo_links=np.array(EXO_LINKS), exo_points=r["exo_points"],
                     exo_forces=r["exo_forces_true"], exo_force_frame=np.array("link"),
-                    exo_forces_true=r["exo_forces_true"])
+                    exo_forces_true=r["exo_forces_true"], exo_moments=r["exo_moments_true"])
     path.parent.mkdir(parents=True, exist_ok=True)
     np.savez(path, **case)
     return path
@@ -241,6 +245,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--urdf", default=None)
     ap.add_argument("--no-noise", action="store_true")
     ap.add_argument("--paexo", action="store_true")
+    ap.add_argument("--device-mass", type=float, default=1.8, help="kg on the hip belt with --paexo (seed 003 §II-E)")
     args = ap.parse_args(argv)
     try:
         exo = None
@@ -248,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
             from exo_estimation.model import HumanModel
             from exo_sim_bridge.sim.exo_loads import paexo_source
             from exo_sim_bridge.sim.subject import DEFAULT_URDF
-            exo = paexo_source(HumanModel.from_urdf(args.urdf or DEFAULT_URDF))
+            exo = paexo_source(HumanModel.from_urdf(args.urdf or DEFAULT_URDF), device_mass=args.device_mass)
         cfg = SessionConfig(urdf=args.urdf, n_trials=args.trials, duration=args.duration, rate=args.rate,
                             shoe_rate=args.rate, seed=args.seed, exo=exo,
                             noise=None if args.no_noise else NoiseParams())

@@ -19,6 +19,7 @@ import numpy as np
 
 from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES, segment_id
+from exo_sim_bridge.sim.exo_loads import unpack
 from exo_sim_bridge.sim.noise import NoiseParams, SensorNoise
 from exo_sim_bridge.sim.overhead_motion import MotionFrame, TargetFollower
 from exo_sim_bridge.sim.session import SessionConfig, build_session
@@ -94,11 +95,11 @@ class SimStreamer:
         self._game_trial = (trial[0], trial[1], True)
 
     def _truth(self, frame: MotionFrame) -> TruthFrame:
-        exo_f = exo_p = None
+        exo_f = exo_p = exo_m = None
         if self.config.exo is not None:
-            exo_f, exo_p = self.config.exo(frame.t, frame.q)
+            exo_f, exo_p, exo_m = unpack(self.config.exo(frame.t, frame.q))
         return self.truth.compute(frame.q, frame.v, frame.a,
-                                  AppliedLoads(self.lh_force, self.geometry.left_hand_link_point, exo_f, exo_p))
+                                  AppliedLoads(self.lh_force, self.geometry.left_hand_link_point, exo_f, exo_p, exo_m))
 
     def next_sample(self) -> SimSample:
         """The sample at the current time (suit and first shoe instant), then the following

@@ -9,7 +9,9 @@ about their application point ``p_c``, generalized force ``Jp_c^T F_c + Jr_c^T M
     qfrc_inverse = S^T tau + sum_c J_c^T w_c,      S = [0_{n x 6}, I_n].
 
 Known wrenches: the left-hand support on the screen frame (a pure force, a session parameter)
-and the exoskeleton's pure forces at points of RightUpperArm, LeftUpperArm and Pelvis (optional).
+and the exoskeleton's forces at points of RightUpperArm, LeftUpperArm and Pelvis with their
+moments (optional; PAEXO's belt couple on Pelvis, generalized force ``Jr^T M`` through the
+rotational Jacobian of the body).
 The two foot wrenches (about the foot origins, world coordinates) are the unknowns of the six
 base rows ``G [w_L; w_R] = r``; **split rule: weighted minimum norm**
 ``min sum_f |F_f|^2 + |M_f|^2 / L^2`` (``L = moment_length``, 0.05 m: moments cost as forces
@@ -54,13 +56,15 @@ class AppliedLoads:
     """Known external loads of one sample, world coordinates (N).
 
     ``left_hand_force`` acts at the left-hand contact point (``left_hand_point``, LeftHand frame,
-    m); ``exo_forces`` (3, 3) act at ``exo_points`` (3, 3, link frames) of ``EXO_LINKS``.
+    m); ``exo_forces`` (3, 3) act at ``exo_points`` (3, 3, link frames) of ``EXO_LINKS``, with the
+    moments ``exo_moments`` (3, 3, world, N m; None = pure forces).
     """
 
     left_hand_force: np.ndarray
     left_hand_point: np.ndarray
     exo_forces: np.ndarray | None = None
     exo_points: np.ndarray | None = None
+    exo_moments: np.ndarray | None = None
 
 
 @dataclass
@@ -70,6 +74,7 @@ class TruthFrame:
     foot_wrenches_world: np.ndarray  # (2, 6) world coordinates, about the foot origins
     hand_wrenches: np.ndarray  # (2, 6) [LeftHand support, RightHand tool payload], link frame
     exo_forces_link: np.ndarray  # (3, 3) exo forces in their link frames (zeros if none)
+    exo_moments_link: np.ndarray  # (3, 3) exo moments (N m) in their link frames (zeros if none)
     imu_acc: np.ndarray  # (k, 3) m/s^2
     imu_gyro: np.ndarray  # (k, 3) rad/s
     imu_quat_xyzw: np.ndarray  # (k, 4)
@@ -132,14 +137,19 @@ class TruthComputer:
         hand[0] = self._to_link(lh_body, F_lh, np.zeros(3), p_lh)
         # exoskeleton pure forces
         exo_link = np.zeros((len(EXO_LINKS), 3))
+        exo_mom_link = np.zeros((len(EXO_LINKS), 3))
         if loads.exo_forces is not None:
             Fx = np.asarray(loads.exo_forces, float).reshape(len(EXO_LINKS), 3)
             Px = np.asarray(loads.exo_points, float).reshape(len(EXO_LINKS), 3)
+            Mx = (np.zeros((len(EXO_LINKS), 3)) if loads.exo_moments is None
+                  else np.asarray(loads.exo_moments, float).reshape(len(EXO_LINKS), 3))
             for k, body in enumerate(self.exo_bodies):
                 p = self._world_point(body, Px[k])
-                jp, _ = self._jac(body, p)
-                known += jp.T @ Fx[k]
-                exo_link[k] = d.xmat[body].reshape(3, 3).T @ Fx[k]
+                jp, jr = self._jac(body, p)
+                known += jp.T @ Fx[k] + jr.T @ Mx[k]
+                Rb = d.xmat[body].reshape(3, 3)
+                exo_link[k] = Rb.T @ Fx[k]
+                exo_mom_link[k] = Rb.T @ Mx[k]
         # tool payload seen by the hand (truth only: MuJoCo's dynamics contain the Tool body)
         if self.tool_body >= 0:
             acc = np.zeros(6)
@@ -176,7 +186,7 @@ class TruthComputer:
         imu_gyro = np.array([sd[i:i + 3] for i in adr["gyro"]])
         imu_quat = quat_wxyz_to_xyzw(np.array([sd[i:i + 4] for i in adr["quat"]]))
         return TruthFrame(tau=gen[6:].copy(), foot_wrenches=feet_link, foot_wrenches_world=feet_world,
-                          hand_wrenches=hand, exo_forces_link=exo_link, imu_acc=imu_acc,
+                          hand_wrenches=hand, exo_forces_link=exo_link, exo_moments_link=exo_mom_link, imu_acc=imu_acc,
                           imu_gyro=imu_gyro, imu_quat_xyzw=imu_quat,
                           shoe_wrenches=self._shoe_readings(feet_link), base_residual=gen[:6].copy(),
                           qfrc_inverse=mj_force_to_pin(s, q, qfrc), com=com)
