@@ -167,3 +167,16 @@ def test_simulate_command_writes_a_case_and_names_bad_parameters(tmp_path, capsy
     np.testing.assert_array_equal(case["contact_wrenches"], case["contact_wrenches_true"])
     assert main(["--out", str(out), "--rate", "0"]) == 2
     assert "rate" in capsys.readouterr().err
+
+
+def test_default_noise_is_consistent_with_the_estimator_covariances():
+    """noise.py rule: white std = sqrt(estimator covariance), bias/offset = 0.2 x that."""
+    from exo_estimation.estimation.params import EstimatorParams
+
+    est, p = EstimatorParams(), NoiseParams()
+    assert p.acc_std == pytest.approx(np.sqrt(est.accelerometer_cov))
+    assert p.force_std == pytest.approx(np.sqrt(est.foot_ft_cov[0]))
+    assert p.torque_std == pytest.approx(np.sqrt(est.foot_ft_cov[3]))
+    for white, offset in ((p.acc_std, p.acc_bias_std), (p.force_std, p.force_offset_std),
+                          (p.torque_std, p.torque_offset_std)):
+        assert offset == pytest.approx(0.2 * white)

@@ -1,14 +1,24 @@
 """Sensor noise models of the simulated suit and shoes (issue 5 part 3), seeded and reproducible.
 
+**Default rule: consistent with the estimator's default covariances** (``EstimatorParams``,
+PRODUCT.md §3): for a measurement the estimator weights with a covariance ``sigma^2``, the
+simulated white noise has std ``sigma`` and the constant per-sensor bias / offset has std
+``OFFSET_FRACTION * sigma`` (0.2): a bias the estimator cannot see in one frame stays small next
+to the noise it is told about. (Before this rule the F/T offsets were 0.5 N / 0.05 N m per sensor,
+twice / once the estimator's std, and ended up in the unmeasured left-hand estimate: NE RMSE
+0.95 N m against a 1 N m limit.) Terms without an estimator covariance (gyro, orientation) keep
+their own values.
+
 - IMU accelerometer: ``y = a + b_a + n``, constant bias ``b_a ~ N(0, acc_bias_std^2 I)`` drawn once
-  per sensor, white ``n ~ N(0, acc_std^2 I)`` per sample (m/s^2). Default ``acc_std`` 0.033 m/s^2
-  (the estimator's accelerometer covariance 1.1e-3 (m/s^2)^2, PRODUCT.md §3), bias 0.02 m/s^2.
+  per sensor, white ``n ~ N(0, acc_std^2 I)`` per sample (m/s^2). Default ``acc_std`` =
+  sqrt(accelerometer_cov 1.1e-3 (m/s^2)^2) = 0.033 m/s^2, bias 0.2 x 0.033 = 0.0066 m/s^2.
 - gyroscope: same structure (rad/s): white 0.01, bias 0.005.
 - orientation: ``R_meas = R Exp(b_o) Exp(n_o)`` (rotation vectors in the sensor frame, rad):
   constant offset ``orient_bias_std`` 0.01 rad, white ``orient_std`` 0.005 rad.
-- shoe F/T: ``w = w_true + o + n`` per sensor, constant offset ``o`` (force 0.5 N, torque
-  0.05 N m std) and white noise (force 0.24 N, torque 0.047 N m: the estimator's foot F/T
-  covariance 0.059 N^2 and 2.25e-3 (N m)^2).
+- shoe F/T: ``w = w_true + o + n`` per sensor, white noise force sqrt(0.059 N^2) = 0.243 N, torque
+  sqrt(2.25e-3 (N m)^2) = 0.047 N m (the estimator's foot F/T covariance, x/y axes, applied
+  isotropically), constant offset ``o`` 0.2 x those: 0.049 N, 0.0095 N m. (Each foot sums a front
+  and a rear sensor, so the per-foot noise is sqrt(2) x the per-sensor one.)
 
 Two independent streams are spawned from ``seed`` (``numpy.random.SeedSequence``): IMUs and shoes,
 so the same seed gives the same readings bit for bit, and changing the shoe rate does not change
@@ -21,21 +31,28 @@ from dataclasses import dataclass, fields
 import numpy as np
 import pinocchio as pin
 
+from exo_estimation.estimation.params import EstimatorParams
 from exo_sim_bridge.errors import SimParameterError
+
+OFFSET_FRACTION = 0.2  # bias / offset std as a fraction of the white-noise std (module docstring)
+_EST = EstimatorParams()
+_ACC_STD = float(np.sqrt(_EST.accelerometer_cov))
+_FORCE_STD = float(np.sqrt(_EST.foot_ft_cov[0]))
+_TORQUE_STD = float(np.sqrt(_EST.foot_ft_cov[3]))
 
 
 @dataclass(frozen=True)
 class NoiseParams:
-    acc_std: float = 0.033
-    acc_bias_std: float = 0.02
+    acc_std: float = _ACC_STD
+    acc_bias_std: float = OFFSET_FRACTION * _ACC_STD
     gyro_std: float = 0.01
     gyro_bias_std: float = 0.005
     orient_std: float = 0.005
     orient_bias_std: float = 0.01
-    force_std: float = 0.24
-    torque_std: float = 0.047
-    force_offset_std: float = 0.5
-    torque_offset_std: float = 0.05
+    force_std: float = _FORCE_STD
+    torque_std: float = _TORQUE_STD
+    force_offset_std: float = OFFSET_FRACTION * _FORCE_STD
+    torque_offset_std: float = OFFSET_FRACTION * _TORQUE_STD
 
     def __post_init__(self) -> None:
         for f in fields(self):
