@@ -15,7 +15,7 @@ start_delay (s)         pause after creating the publishers (discovery) before t
 qos_depth (int)         publisher depth. QoS reliability/durability follow the bag's offered profiles.
 
 Timing: message k is published at ``t0 + (stamp_k - stamp_first) / rate`` of the monotonic
-clock (sleep, then a short busy wait for the last 3 ms), so inter-message intervals follow
+clock (sleep, then a busy wait for the last 0.5 ms), so inter-message intervals follow
 the bag's reception timestamps independently of how long publishing takes.
 Payloads are published as raw CDR bytes (no deserialization).
 """
@@ -36,7 +36,8 @@ from exo_sim_bridge.bag.writer import normalize_topic
 from exo_sim_bridge.errors import BagError
 from exo_sim_bridge.nodes.bag_convert import message_class, qos_from_dicts
 
-SPIN_WAIT_S = 0.003  # busy-wait window before each publish, s
+SPIN_WAIT_S = 0.0005  # busy-wait window before each publish, s (short: a spinning process loses the
+                      # scheduler's wake-up preference on a loaded machine)
 
 
 def sleep_until(deadline: float, stop) -> None:
