@@ -32,11 +32,12 @@ def test_game_targets_node_calibrates_publishes_and_times_out():
     base = (0.2, -0.1, 1.0)
     q = G.calibration_configuration(model, base)  # tool tip exactly at the screen centre
     centre = G.screen_center(model, G.tool_offset(0.3), base)
-    expected = OverheadGame(OverheadProtocol(target=tuple(centre), subject_height=1.75, seed=5, session="WE"))
+    expected = OverheadGame(OverheadProtocol(target=tuple(centre), subject_height=1.75, seed=5, session="WE",
+                                            start_angle_deg=30.0))
 
     proc = subprocess.Popen(
         [_executable("game_targets"), "--ros-args", "-p", f"urdf_path:={URDF}", "-p", "session:=WE",
-         "-p", "seed:=5", "-p", "subject_height:=1.75", "-p", "tool_length:=0.3", "-p", "trial_timeout:=1.0"],
+         "-p", "seed:=5", "-p", "subject_height:=1.75", "-p", "start_angle_deg:=30.0", "-p", "tool_length:=0.3", "-p", "trial_timeout:=1.0"],
         env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rclpy.init()
     node = rclpy.create_node("test_game_node")

@@ -6,6 +6,7 @@ game_targets:
     session: NE                  # NE or WE
     seed: 0                      # trial order (numpy default_rng)
     subject_height: 1.793        # m (start-point circle radius = height / 6); seed 003 mean
+    start_angle_deg: 45.0        # azimuth of the first start point from world +x (45/135/225/315 deg)
     tool_length: 0.25            # m from the wrist along tool_axis (RightHand frame)
     tool_axis: [0.0, -1.0, 0.0]
     trial_timeout: 20.0          # s

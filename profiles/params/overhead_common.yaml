@@ -43,6 +43,7 @@ game_targets:
     tool_axis: [0.0, -1.0, 0.0]
     screen_center: [0.2701, -0.1568, 1.8479]   # m, world: the target sim_human logs at start-up (humanSubject01)
     time_scale: 0.1              # breaks between blocks 3 s instead of 30 s
-    subject_height: 1.2          # m: start-point circle radius H/6 = 0.2 m. With 1.793 (0.3 m) the forward
-                                 # start point is 0.74 m from the right shoulder, beyond sim_human's reach (0.72 m)
+    subject_height: 1.68         # m, humanSubject01 (README of the reference models): radius H/6 = 0.28 m
+    start_angle_deg: 45.0        # start points at 45/135/225/315 deg (at 0 deg the forward one, 0.725 m from
+                                 # the right shoulder, is beyond sim_human's reach of 0.72 m)
     trial_timeout: 8.0           # s

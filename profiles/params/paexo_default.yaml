@@ -8,6 +8,10 @@ paexo_injection:
     support_level: 1.0             # lever-arm setting, 1 = nominal
     force_variance: 4.0            # N^2, isotropic, propagated to the 6x6 wrench covariance
     device_mass: 0.0               # kg carried by the hip belt (PAEXO: 1.8)
+    belt_couple: true              # the belt carries the couple keeping the weightless device in equilibrium
+                                   # (false: seed 003's pure forces; exo_control/paexo/forces.py)
+    belt_torque_variance: -1.0     # (N m)^2 on the belt torque block; < 0: force_variance x 0.5^2 m^2
+    queue_depth: 1000              # reliable human_state / paexo/forces queues (as human_state publishes)
     bracelet_right: [0.0, -0.18, 0.0]   # m, RightUpperArm frame
     bracelet_left: [0.0, 0.18, 0.0]     # m, LeftUpperArm frame
     belt_point: [-0.09, 0.0, 0.06]      # m, Pelvis frame

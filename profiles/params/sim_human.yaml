@@ -19,6 +19,8 @@ sim_human:
     noise: true                  # default noise models (exo_sim_bridge/sim/noise.py)
     paexo: false                 # WE session: PAEXO forces (exo_control.paexo) act on the subject
     paexo_support_level: 1.0
+    paexo_device_mass: 0.0       # kg on the hip belt (PAEXO: 1.8, seed 003 §II-E; profiles/params/overhead_we.yaml)
+    paexo_belt_couple: true      # the belt carries the device's equilibrium couple (exo_control/paexo/forces.py)
     mvn_host: 127.0.0.1
     mvn_port: 9763               # xsens_ingest
     shoe_host: 127.0.0.1

@@ -36,6 +36,16 @@ def test_each_combination_three_times_per_block_and_seeded():
     assert OverheadGame(_proto(seed=12)).schedule != sched
 
 
+def test_start_points_at_45_deg_azimuths_by_default():
+    """Decision (overhead_geometry): the 4 points at 45/135/225/315 deg from world +x."""
+    for proto, first in ((_proto(), 45.0), (_proto(start_angle_deg=0.0), 0.0), (_proto(start_angle_deg=10.0), 10.0)):
+        d = proto.start_points[:, :2] - TARGET[:2]
+        az = np.degrees(np.arctan2(d[:, 1], d[:, 0])) % 360.0
+        np.testing.assert_allclose(az, (first + np.array([0.0, 90.0, 180.0, 270.0])) % 360.0, atol=1e-9)
+    with pytest.raises(GameConfigError, match="start_angle_deg"):
+        _proto(start_angle_deg=float("nan"))
+
+
 def test_start_points_on_circle_of_radius_height_over_6():
     pts = _proto().start_points
     assert pts.shape == (4, 3)

@@ -84,7 +84,7 @@ class OverheadProtocol:
     contact_tolerance: float = 0.02
     start_tolerance: float = 0.03
     start_dwell: float = 0.5
-    start_angle: float = 0.0
+    start_angle_deg: float = 45.0  # azimuth of the first start point from world +x (deg); see overhead_geometry
     seed: int = 0
     session: str = "NE"
 
@@ -99,6 +99,8 @@ class OverheadProtocol:
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0.0):
                 raise GameConfigError(f"{name} must be finite and >= 0, got {v}")
+        if not math.isfinite(self.start_angle_deg):
+            raise GameConfigError(f"start_angle_deg must be finite, got {self.start_angle_deg}")
         if self.trial_timeout <= 0.0:
             raise GameConfigError("trial_timeout must be > 0 s")
         for name in ("n_start_points", "repetitions", "n_blocks"):
@@ -108,7 +110,7 @@ class OverheadProtocol:
     @property
     def start_points(self) -> np.ndarray:
         """The start points (n x 3, m) on the circle of radius H/6 around the target."""
-        return start_points(self.target, self.subject_height, self.n_start_points, self.start_angle)
+        return start_points(self.target, self.subject_height, self.n_start_points, math.radians(self.start_angle_deg))
 
     @property
     def trials_per_block(self) -> int:

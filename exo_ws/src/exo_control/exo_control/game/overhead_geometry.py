@@ -10,8 +10,14 @@
   up); the screen is the horizontal plane through the tool tip in that posture, at the subject's
   base pose, and the target is at the screen centre = that tool tip.
 * **Start points**: 4 points equally spaced on the circle of radius ``H / 6`` (H = subject
-  height, m) centred on the target, in the screen plane, at azimuths ``theta0 + k pi/2``
-  (theta0 = 0: the first point is +x, forward of the target in the world).
+  height, m) centred on the target, in the screen plane, at azimuths ``theta0 + k pi/2`` from the
+  world +x axis (forward). Seed 003 §III says only "4 points equally spaced on a circle";
+  **decision**: ``theta0 = 45 deg`` by default (``OverheadProtocol.start_angle_deg``, node
+  parameter ``start_angle_deg``), i.e. 45/135/225/315 deg as the simulated subject
+  (``exo_sim_bridge/sim/task_geometry.py``): at 0 deg the forward point (target + H/6 along +x)
+  lies beyond the arm's reach (humanSubject01, H = 1.68 m, tool tip 0.25 m from the wrist: the
+  forward point is 0.725 m from the right shoulder, the simulated reach 0.720 m); at 45 deg the
+  farthest two are 0.694 m away.
 """
 from __future__ import annotations
 
@@ -69,7 +75,8 @@ def screen_center(model, offset: np.ndarray, base_position=(0.0, 0.0, 0.0),
 
 
 def start_points(target, subject_height: float, n: int = 4, theta0: float = 0.0) -> np.ndarray:
-    """``n`` start points (n x 3, m) equally spaced on the circle of radius H/6 around the target."""
+    """``n`` start points (n x 3, m) equally spaced on the circle of radius H/6 around the target,
+    the first at azimuth ``theta0`` (rad, from world +x)."""
     if not (math.isfinite(subject_height) and subject_height > 0.0):
         raise GameConfigError(f"subject_height must be > 0 m, got {subject_height}")
     if n < 1:

@@ -10,6 +10,7 @@ still run). Bad frames: diagnostic on ``/diagnostics`` naming the field, the gam
 The screen centre is the tool tip in the calibration posture (right shoulder and elbow flexed
 90 deg) at the base pose of the first valid human state, unless ``screen_center`` is given
 ([x, y, z] m, world). Parameters: urdf_path, session ("NE"), seed (0), subject_height (1.793 m),
+start_angle_deg (45: start points at 45/135/225/315 deg from world +x, see game.overhead_geometry),
 tool_length (0.25 m), tool_axis ([0, -1, 0], RightHand frame), trial_timeout (20 s), hold_time
 (2 s), break_time (30 s), time_scale (1.0, multiplies breaks), contact_tolerance (0.02 m),
 start_tolerance (0.03 m), start_dwell (0.5 s), screen_center ([] = calibrate), tick_rate_hz (20).
@@ -90,6 +91,7 @@ class GameTargets(Node):
         self._settings = dict(
             session=str(P("session", "NE").value), seed=int(P("seed", 0).value),
             subject_height=float(P("subject_height", 1.793).value),
+            start_angle_deg=float(P("start_angle_deg", 45.0).value),
             trial_timeout=float(P("trial_timeout", 20.0).value), hold_time=float(P("hold_time", 2.0).value),
             break_time=float(P("break_time", 30.0).value), time_scale=float(P("time_scale", 1.0).value),
             contact_tolerance=float(P("contact_tolerance", 0.02).value),
