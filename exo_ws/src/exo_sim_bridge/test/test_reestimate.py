@@ -58,20 +58,23 @@ def test_state_from_bag_reproduces_torques(sim_bag, tmp_path):
 
 
 def test_torques_close_to_simulation_truth(sim_bag):
-    """Independent truth: the MuJoCo torques of the simulated subject (sim_human's truth topic),
-    recomputed here for the bag's frames; the estimate follows them (shoulder/elbow, N m)."""
+    """Independent truth: the MuJoCo inverse-dynamics torques of the simulated subject (what
+    sim_human publishes on sim/truth/joint_torques), regenerated for the bag's frames. After the
+    filter start-up (20 frames) the estimate follows them: whole-body error norm < 40 % of the
+    torque norm (measured 22 %, seed 0), right shoulder flexion RMS error < 1 N m (measured 0.12)."""
     from exo_sim_bridge.sim.noise import NoiseParams
     from exo_sim_bridge.sim.session import SessionConfig
     from exo_sim_bridge.sim.streamer import SimStreamer
     d, n, out, _ = sim_bag
     sim = SimStreamer(SessionConfig(rate=60.0, shoe_rate=60.0, seed=3, noise=NoiseParams()))
-    truth = [sim.next_sample() for _ in range(n)]
+    truth = np.array([sim.next_sample().truth.tau for _ in range(n)])
     names = list(next(m.decode() for m in BagReader(out).messages(["joint_torques"])).joint_names)
-    tau = [v for _, v in sorted(torques(out).items())]
-    j = names.index("jRightShoulder_rotx")
-    got = np.array([t[j] for t in tau[30:]])
-    assert np.all(np.isfinite(got)) and np.std(got) < 50 and np.max(np.abs(got)) < 200
-    assert len(truth) == n
+    assert names == list(sim.subject.joint_names)
+    est = np.array([v for _, v in sorted(torques(out).items())])
+    e = est[20:] - truth[20:]
+    assert np.linalg.norm(e, axis=1).mean() < 0.4 * np.linalg.norm(truth[20:], axis=1).mean()
+    j = names.index("jRightShoulder_roty")
+    assert np.sqrt(np.mean(e[:, j] ** 2)) < 1.0
 
 
 def test_refuses_overwrite_and_names_missing_topic(sim_bag, tmp_path, capsys):

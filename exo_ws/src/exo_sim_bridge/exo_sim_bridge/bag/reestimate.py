@@ -199,6 +199,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                     writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
                 n_est += 1
 
+        ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
             if topic in copied:
@@ -237,7 +238,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                 emit(est.on_state(raw), ts)
                 if prog:
                     prog.step()
-        emit(est.finish(), ts if n_states else 0)
+        emit(est.finish(), ts)
     finally:
         writer.close()
     wall = time.perf_counter() - t_start
