@@ -17,6 +17,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "make-case": ("exo_estimation.estimation.case_generator", "generate a synthetic estimator case .npz"),
     "simulate": ("exo_sim_bridge.sim.session", "simulated overhead session -> estimator case .npz"),
     "reestimate": ("exo_sim_bridge.bag.reestimate", "re-run human_state + estimator over a bag"),
+    "recover-bag": ("exo_sim_bridge.bag.recover", "make a killed recorder's bag readable again"),
     "analyze": ("exo_sim_bridge.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
     "demo": ("exo_sim_bridge.demo", "the simulated overhead session end to end"),
