@@ -172,3 +172,39 @@ def _flat(msg):
     if dataclasses.is_dataclass(msg):
         return tuple((f.name, _flat(getattr(msg, f.name))) for f in dataclasses.fields(msg))
     return msg
+
+
+def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
+    """Session WE: paexo/forces joins the synchronization (session from the bag's messages when the
+    metadata has none); without it, --session WE is refused naming the topic."""
+    from exo_msgs.msg import PaexoForces
+    from rclpy.serialization import serialize_message
+
+    from exo_estimation.nodes import convert
+    from exo_sim_bridge.bag.writer import BagWriter
+    d, n, out, _ = sim_bag
+    assert main([str(d / "in"), "--out", str(tmp_path / "x"), "--session", "WE", "--quiet"]) == 2
+    assert "/paexo/forces" in capsys.readouterr().err
+    we = tmp_path / "we"
+    rd = BagReader(d / "in")
+    with BagWriter(we, custom_data={"subject": "sim3"}) as w:
+        for t, typ in rd.topics.items():
+            w.add_topic(t, typ)
+        w.add_topic("paexo/forces", "exo_msgs/msg/PaexoForces")
+        for m in rd.messages():
+            w.write(m.topic, m.timestamp, m.data)
+            if m.topic == "/xsens/segments":
+                seg = m.decode()
+                t = seg.header.stamp.sec + seg.header.stamp.nanosec * 1e-9
+                px = PaexoForces()
+                px.header.stamp = convert.stamp_to_msg(t)
+                px.wrenches = convert.link_wrenches_to_msg(
+                    {"RightUpperArm": [0.0, 0.0, 20.0, 0, 0, 0], "LeftUpperArm": [0.0, 0.0, 20.0, 0, 0, 0],
+                     "Pelvis": [0.0, 0.0, -40.0, 0, 0, 0]}, "paexo", t, frame="world").wrenches
+                w.write("/paexo/forces", m.timestamp, serialize_message(px))
+    s = reestimate(we, tmp_path / "we_out", params_file=str(d / "p.yaml"), progress_stream=None)
+    assert s["session"] == "WE" and s["estimates"] == n and s["degraded"] == 0
+    first = next(m.decode() for m in BagReader(tmp_path / "we_out").messages(["joint_torques"]))
+    assert first.session == "WE"
+    a, b = torques(out), torques(tmp_path / "we_out")
+    assert max(np.max(np.abs(a[k] - b[k])) for k in a) > 1e-6  # the PAEXO wrenches were used
