@@ -8,8 +8,11 @@ Runs profiles/overhead_ne.yaml then profiles/overhead_we.yaml through the launch
 - during the holds, the right-shoulder flexion moment drops by the injected PAEXO support
   within 5 %;
 - the pelvis/hip torques rise NE -> WE (the load goes to the hips, seed 003 Fig. 9-11);
-- the whole-body torque norm: the estimate must move as the truth does; the seed 003 drop is
-  expected-to-fail while the simulated truth itself rises (see the test).
+- the whole-body torque norm drops NE -> WE, in the MuJoCo truth and in the estimate (seed 003
+  Fig. 9-11). It holds since the hip belt carries the couple that keeps the weightless device in
+  equilibrium (exo_control/paexo/forces.py, ``belt_couple``): with the seed's three pure forces
+  the unbalanced couple was a spurious external moment that the legs carried (truth -47 %, right
+  leg x3).
 Figures are printed (run with -s to see them).
 """
 import os
@@ -88,9 +91,5 @@ def test_whole_body_torque_norm(sessions):
     est = cmp["reduction_percent"]["whole_body"]
     truth = cmp["reduction_percent_truth"]["whole_body"]
     print(f"whole-body torque norm reduction NE -> WE: estimate {est:.1f} %, MuJoCo truth {truth:.1f} %")
-    assert np.sign(est) == np.sign(truth), "the estimate and the truth disagree on the whole-body change"
-    if truth <= 0:
-        pytest.xfail(f"the simulated truth itself rises ({truth:.1f} %): PAEXO's belt reaction as a pure force at "
-                     "Pelvis [-0.09, 0, 0.06] leaves a pitch couple that the legs carry (exo_sim_bridge/sim/exo_loads.py"
-                     " + exo_control/paexo); seed 003 reports a drop")
-    assert est > 0
+    assert truth > 0, f"the simulated truth rises ({truth:.1f} %)"
+    assert est > 0, f"the estimate rises ({est:.1f} %) while the truth drops ({truth:.1f} %)"
