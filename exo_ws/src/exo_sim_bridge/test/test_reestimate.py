@@ -191,6 +191,10 @@ def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
         for t, typ in rd.topics.items():
             w.add_topic(t, typ)
         w.add_topic("paexo/forces", "exo_msgs/msg/PaexoForces")
+        w.add_topic("game/status", "exo_msgs/msg/GameStatus")
+        from exo_msgs.msg import GameStatus
+        status = serialize_message(GameStatus(session="WE", block=2))
+        w.write("game/status", 1000 * 10**9, status)
         for m in rd.messages():
             w.write(m.topic, m.timestamp, m.data)
             if m.topic == "/xsens/segments":
@@ -206,5 +210,7 @@ def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
     assert s["session"] == "WE" and s["estimates"] == n and s["degraded"] == 0
     first = next(m.decode() for m in BagReader(tmp_path / "we_out").messages(["joint_torques"]))
     assert first.session == "WE"
+    copied = [m for m in BagReader(tmp_path / "we_out").messages(["game/status"])]
+    assert [(m.timestamp, m.data) for m in copied] == [(1000 * 10**9, status)]  # copied for exo analyze
     a, b = torques(out), torques(tmp_path / "we_out")
     assert max(np.max(np.abs(a[k] - b[k])) for k in a) > 1e-6  # the PAEXO wrenches were used
