@@ -8,8 +8,10 @@ Runs profiles/overhead_ne.yaml then profiles/overhead_we.yaml through the launch
 - during the holds, the right-shoulder flexion moment drops by the injected PAEXO support
   within 5 %;
 - the pelvis/hip torques rise NE -> WE (the load goes to the hips, seed 003 Fig. 9-11);
-- the whole-body torque norm drops NE -> WE, in the MuJoCo truth and in the estimate (seed 003
-  Fig. 9-11). It holds since the hip belt carries the couple that keeps the weightless device in
+- the whole-body torque norm drops NE -> WE during the holds, in the MuJoCo truth and in the
+  estimate (seed 003 Fig. 9-11); over the whole sessions the estimate and the truth must agree on
+  the sign (the session means are not asserted to drop: the game runs on the wall clock, so the
+  two sessions cover different trial mixes and phases; two runs gave +3.6 % and -2.8 %). It holds since the hip belt carries the couple that keeps the weightless device in
   equilibrium (exo_control/paexo/forces.py, ``belt_couple``): with the seed's three pure forces
   the unbalanced couple was a spurious external moment that the legs carried (truth -47 %, right
   leg x3).
@@ -90,6 +92,13 @@ def test_whole_body_torque_norm(sessions):
     _, _, cmp = sessions
     est = cmp["reduction_percent"]["whole_body"]
     truth = cmp["reduction_percent_truth"]["whole_body"]
-    print(f"whole-body torque norm reduction NE -> WE: estimate {est:.1f} %, MuJoCo truth {truth:.1f} %")
-    assert truth > 0, f"the simulated truth rises ({truth:.1f} %)"
-    assert est > 0, f"the estimate rises ({est:.1f} %) while the truth drops ({truth:.1f} %)"
+    h_est = cmp["hold_reduction_percent"]["whole_body"]
+    h_truth = cmp["hold_reduction_percent_truth"]["whole_body"]
+    print(f"whole-body torque norm reduction NE -> WE: during the holds estimate {h_est:.1f} %, MuJoCo truth "
+          f"{h_truth:.1f} %; whole sessions estimate {est:.1f} %, truth {truth:.1f} %")
+    print("per-area reduction during the holds (estimate / truth, %): " + "  ".join(
+        f"{k} {cmp['hold_reduction_percent'][k]:+.1f}/{cmp['hold_reduction_percent_truth'][k]:+.1f}"
+        for k in cmp["hold_reduction_percent"]))
+    assert np.sign(est) == np.sign(truth), "the estimate and the truth disagree on the whole-session change"
+    assert h_truth > 0, f"the simulated truth rises during the holds ({h_truth:.1f} %)"
+    assert h_est > 0, f"the estimate rises during the holds ({h_est:.1f} %) while the truth drops ({h_truth:.1f} %)"

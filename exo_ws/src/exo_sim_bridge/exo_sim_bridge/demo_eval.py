@@ -376,17 +376,26 @@ def evaluate_session(s: Session) -> dict:
 
 def compare_sessions(ne: Session, we: Session, urdf: str) -> dict:
     """NE vs WE: effort per area (estimate and truth, whole sessions and holds), reductions,
-    the right-shoulder flexion support check."""
+    the right-shoulder flexion support check.
+
+    The holds (tool tip on the target, the same posture in both sessions) are the comparable
+    part: the whole-session means cover whatever trials and phases each session reached in its
+    wall time (the game runs on the wall clock), so their difference mixes in the trial mix."""
     e_ne, e_we = evaluate_session(ne), evaluate_session(we)
     out = {"effort_ne": e_ne["effort_est"], "effort_we": e_we["effort_est"],
            "reduction_percent": reduction_percent(e_ne["effort_est"], e_we["effort_est"]),
            "reduction_percent_truth": reduction_percent(e_ne["effort_truth"], e_we["effort_truth"])}
-    hold_eff = {}
+    hold_eff, hold_truth = {}, {}
     for key, s in (("ne", ne), ("we", we)):
         idx = np.concatenate([np.arange(a, b) for a, b in session_holds(s)] or [np.zeros(0, dtype=int)])
         ia, _ = match_stamps(s.est_t, s.state_t[idx])
         hold_eff[key] = area_effort(s.est[ia], s.body_area) if len(ia) else {}
+        it, _ = match_stamps(s.truth_t, s.state_t[idx])
+        hold_truth[key] = area_effort(s.truth[it], s.body_area) if len(it) else {}
     out["hold_effort_ne"], out["hold_effort_we"] = hold_eff["ne"], hold_eff["we"]
+    out["hold_effort_truth_ne"], out["hold_effort_truth_we"] = hold_truth["ne"], hold_truth["we"]
+    out["hold_reduction_percent_truth"] = (reduction_percent(hold_truth["ne"], hold_truth["we"])
+                                           if hold_truth["ne"] and hold_truth["we"] else {})
     out["hold_difference_nm"] = {k: hold_eff["ne"][k] - hold_eff["we"][k] for k in hold_eff["ne"] if k in hold_eff["we"]}
     out["hold_reduction_percent"] = reduction_percent(hold_eff["ne"], hold_eff["we"]) if hold_eff["ne"] and hold_eff["we"] else {}
     sc = shoulder_check(ne, we, ShoulderModel(urdf))
@@ -415,11 +424,14 @@ def format_session(ev: dict) -> list[str]:
 def format_comparison(cmp: dict) -> list[str]:
     keys = [k for k in (*AREAS, "whole_body") if k in cmp["effort_ne"]]
     lines = ["NE vs WE effort (mean torque norm, N m; reduction = 100 (NE - WE) / NE):",
-             f"  {'area':<11}{'NE':>9}{'WE':>9}{'red. %':>9}{'truth %':>9}{'hold NE-WE':>12}"]
+             f"  {'area':<11}{'NE':>9}{'WE':>9}{'red. %':>9}{'truth %':>9}{'hold NE-WE':>12}"
+             f"{'hold red. %':>12}{'truth %':>9}"]
     for k in keys:
         lines.append(f"  {k:<11}{cmp['effort_ne'][k]:>9.2f}{cmp['effort_we'][k]:>9.2f}"
                      f"{cmp['reduction_percent'][k]:>9.1f}{cmp['reduction_percent_truth'].get(k, float('nan')):>9.1f}"
-                     f"{cmp['hold_difference_nm'].get(k, float('nan')):>12.2f}")
+                     f"{cmp['hold_difference_nm'].get(k, float('nan')):>12.2f}"
+                     f"{cmp.get('hold_reduction_percent', {}).get(k, float('nan')):>12.1f}"
+                     f"{cmp.get('hold_reduction_percent_truth', {}).get(k, float('nan')):>9.1f}")
     s = cmp["shoulder"]
     lines.append(f"right-shoulder flexion moment (about the lateral axis; jRightShoulder_roty's axis in the world "
                  f"{s['roty_axis_world']}) during {s['holds_compared']} holds ({s['frames']} frames): NE {s['est_ne']:.2f} N m, WE {s['est_we']:.2f} N m, drop {s['est_drop']:.2f} N m "
