@@ -2,12 +2,24 @@
 Cholesky with the fixed leaves-to-root ordering). Same problem and result as `task2.Task2Solver`
 (seed 003 eq. 8, PRODUCT.md §3); this is the per-frame production solver.
 
+Local variables first (exact Gaussian marginalization, elementwise, all bodies at once):
+- f_ext_b appears only in the wrench balance of b (weight w = 1/model_cov, rows r = u_b + f_ext_b,
+  u_b = f_b - I_b alpha_b - sum_c X*_c f_c - h_b), its measurement (weight w_f, mean y) and the
+  prior (w_p, mu), all diagonal: with a = w_f + w_p, m = (w_f y + w_p mu) / a, integrating f_ext_b
+  out leaves the wrench balance `u_b + m` with the diagonal weight w a / (w + a), and
+  f_ext_b = (a m - w u_b) / (w + a) at the posterior mean.
+- s_ddot_b appears only in the acceleration equation of b (g_b - S_b s, g_b = alpha_b - X_b alpha_p
+  - c_b, weight w I6), its measurement (w_s, dds) and the prior: with a_s = w_s + w_p,
+  m_s = (w_s dds + w_p mu) / a_s, integrating it out leaves `g_b - S_b m_s` with the constant weight
+  W_b = w I6 - w^2 S_b S_b^T / (w |S_b|^2 + a_s), and s_ddot_b = m_s + w S_b^T g'_b / (w |S_b|^2 + a_s).
+The marginals of the remaining variables (and the torque variances) are unchanged.
+
 Grouping that makes every factor pairwise between a body and its parent: group H_b holds
-`[alpha_b (6), f_ext_b (6), s_ddot_b (1), f_c (6) for each child joint c of b]` (padded to a common
-size m with inert unit-information slots). Then
-- the acceleration equation of body c couples H_c (alpha_c, s_ddot_c) with H_p (alpha_p),
-- the wrench balance of body b couples H_b (alpha_b, f_ext_b, the children's f_c) with H_p (f_b),
-- every measurement and the prior are local to a group.
+`[alpha_b (6), f_c (6) for each child joint c of b]` (padded to a common size with inert
+unit-information slots). Then
+- the acceleration equation of body c couples H_c (alpha_c) with H_p (alpha_p),
+- the wrench balance of body b couples H_b (alpha_b, the children's f_c) with H_p (f_b),
+- the accelerometers and the prior are local to a group.
 Information blocks Lambda_bb, Lambda_bp and vectors eta_b are assembled vectorized over bodies;
 elimination runs level by level from the deepest bodies (batched over each level):
     K_b = Lambda_bb^-1 [Lambda_bp | eta_b],  Lambda_pp -= Lambda_bp^T K_b,  eta_p -= ...,
@@ -18,11 +30,21 @@ the torque variances `S_c^T Sigma[f_c] S_c` follow. No dense 924 x 924 matrix is
 from __future__ import annotations
 
 import numpy as np
+from numpy.linalg import _umath_linalg as _ula
 
 from exo_estimation.estimation.kinematics_terms import FrameKinematics, skew
 from exo_estimation.estimation.task2 import Task2Result, Task2Solver
 
-A0, F0, S0, C0 = 0, 6, 12, 13  # offsets in a group: alpha, f_ext, s_ddot, children's f
+A0, C0 = 0, 6  # offsets in a group: alpha, children's f
+
+
+def _inv(a: np.ndarray) -> np.ndarray:
+    """Batched inverse (numpy's gufunc without the np.linalg wrapper: the blocks are SPD)."""
+    return _ula.inv(a, signature="d->d")
+
+
+def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return _ula.solve(a, b, signature="dd->d")
 
 
 class TreeTask2Solver(Task2Solver):
@@ -49,6 +71,7 @@ class TreeTask2Solver(Task2Solver):
         # the coupled variables of a child's parent: alpha_p (6) and the child's f slot (6)
         self.pidx = np.concatenate([np.tile(np.arange(6), (n, 1)), slot[1:, None] + np.arange(6)[None, :]], axis=1)
         self._plan = []
+        oL, oB, oE = 0, nb * m * m, nb * m * m + n * m * 13
         for B in self.levels:
             P = par[B - 1]
             to_root = bool(np.all(P == 0))
@@ -58,7 +81,6 @@ class TreeTask2Solver(Task2Solver):
             # flat positions (in the work buffer [L | Lbp | eta_base]) of the parent updates
             # upd (k, 12, 13): columns 0-11 -> L[P, pidx, pidx], column 12 -> eta_P[pidx] (the
             # 13th column of the parent's coupling block, or eta of the base)
-            oL, oB, oE = 0, nb * m * m, nb * m * m + n * m * 13
             flat = np.zeros((len(B), 12, 13), dtype=np.int64)
             flat[:, :, :12] = oL + P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :]
             if to_root:
@@ -67,40 +89,44 @@ class TreeTask2Solver(Task2Solver):
                 flat[:, :, 12] = oB + (P - 1)[:, None] * (m * 13) + pidx * 13 + 12
             flat = flat.ravel()
             unique = len(np.unique(flat)) == len(flat)
-            self._plan.append((B, B - 1, P, int(gsize[B].max()), pidx, unique, flat))
+            ml = int(gsize[B].max())
+            # the parents' (alpha_p, f_b) entries of the back-substitution, flat in x (nb*m)
+            xflat = P[:, None] * m + pidx
+            sflat = (P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :])
+            self._plan.append((B, B - 1, P, ml, pidx, unique, flat, xflat, sflat))
         self._zsize = nb * m * m + n * m * 13 + m
         P = params
         wm = 1.0 / P.model_cov
-        self.wm = wm
-        # constant information: prior, inert padding, acceleration equations on H_c, joint accelerations
+        wp = 1.0 / P.prior_cov
+        self.wm, self.wp, self.mu = wm, wp, P.prior_mean
+        # s_ddot marginalized: constant weight of the acceleration equation, (n,6,6)
+        a_s = 1.0 / P.joint_acc_cov + wp
+        self._as = a_s
+        self._den_s = wm * np.sum(self.S * self.S, axis=1) + a_s  # (n,)
+        self.W_acc = wm * np.eye(6)[None] - (wm * wm) * self.S[:, :, None] * self.S[:, None, :] / self._den_s[:, None, None]
+        # constant information: prior, inert padding, acceleration equation on alpha_b
         L0 = np.zeros((nb, m, m))
         used = np.zeros((nb, m), dtype=bool)
         used[:, :C0] = True
-        used[0, S0] = False  # the base has no joint acceleration
         for b in range(nb):
             used[b, C0:C0 + 6 * len(children[b])] = True
         self.used = used
         idx = np.arange(m)
-        L0[:, idx, idx] = np.where(used, 1.0 / P.prior_cov, 1.0)
-        for b in range(1, nb):
-            Jc = np.zeros((6, m))
-            Jc[:, A0:A0 + 6] = np.eye(6)
-            Jc[:, S0] = -self.S[b - 1]
-            L0[b] += wm * Jc.T @ Jc
-            L0[b, S0, S0] += 1.0 / P.joint_acc_cov
-        # the wrench balance of a child b contributes w I6 on the f_b slot of its parent
-        for b in range(1, nb):
-            p, s = par[b - 1], slot[b]
-            L0[p, s:s + 6, s:s + 6] += wm * np.eye(6)
+        L0[:, idx, idx] = np.where(used, wp, 1.0)
+        L0[1:, A0:A0 + 6, A0:A0 + 6] += self.W_acc
         self.L0 = L0
-        self.eta0 = np.where(used, P.prior_mean / P.prior_cov, 0.0)
-        # dynamics Jacobian of body b in H_b: [-I_b | I6 | 0 | -X*_c ...] (X* filled per frame)
+        self.eta0 = np.where(used, P.prior_mean * wp, 0.0)
+        # positions of the f_b slot diagonals in L (flat): the wrench balance of b adds its weight there
+        self._slot_diag = (par[:, None] * m * m + (slot[1:, None] + np.arange(6)) * (m + 1)).ravel()
+        # dynamics Jacobian of body b in H_b: [-I_b | -X*_c ...] (X* filled per frame)
         Jd0 = np.zeros((nb, 6, m))
         Jd0[:, :, A0:A0 + 6] = -self.inertia
-        Jd0[:, :, F0:F0 + 6] = np.eye(6)
         self.Jd0 = Jd0
-        self.child_b = np.arange(1, nb)
         self.child_cols = slot[1:, None] + np.arange(6)[None, :]  # (n,6)
+        self._jd_flat = (par[:, None, None] * 6 * m + np.arange(6)[None, :, None] * m
+                         + self.child_cols[:, None, :]).ravel()
+        self._f_flat = (par[:, None] * m + self.child_cols).ravel()  # f_c inside x (nb*m)
+        self._fvar_flat = (par[:, None, None] * m * m + self.child_cols[:, :, None] * m + self.child_cols[:, None, :])
         # accelerometers: H^T H and H^T per IMU on the alpha block
         H = np.array([np.hstack([self.imu_R[s].T, -self.imu_R[s].T @ skew(self.imu_p[s])]) for s in range(self.K)])
         self.imu_H = H.reshape(-1, 3, 6)
@@ -117,58 +143,64 @@ class TreeTask2Solver(Task2Solver):
 
     def solve(self, kin: FrameKinematics, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
               want_var: bool = True) -> Task2Result:
-        nb, n, m, wm = self.nb, self.n, self.m, self.wm
+        nb, n, m, wm, wp, mu = self.nb, self.n, self.m, self.wm, self.wp, self.mu
         par = self.parent
         X, Xs, c_acc, h = self.model_terms(kin, sd)
+        # --- marginalize f_ext (diagonal) and s_ddot (scalar) out, see the module docstring
+        with np.errstate(divide="ignore"):
+            wf = np.where(np.isfinite(wrench_var), 1.0 / wrench_var, 0.0)
+        af = wf + wp
+        amf = wf * wrench + wp * mu  # a m
+        weff = wm * af / (wm + af)  # (nb,6)
+        hp = h - amf / af  # wrench balance right-hand side with f_ext integrated out
+        m_s = (self.w_sdd * dds + wp * mu) / self._as
+        cp = c_acc + self.S * m_s[:, None]  # acceleration equation right-hand side
         Z = np.empty(self._zsize)  # work buffer: [L | Lbp | eta of the base]
-        L = Z[:nb * m * m].reshape(nb, m, m)
+        Lflat = Z[:nb * m * m]
+        L = Lflat.reshape(nb, m, m)
         L[:] = self.L0
         eta = self.eta0.copy()
-        # --- wrench balance of every body (H_b part): w Jd^T Jd, w Jd^T h
+        # --- wrench balance of every body (H_b part): Jd^T W Jd, Jd^T W h'
         Jd = self.Jd0.copy()
-        Jd[par[:, None, None], np.arange(6)[None, :, None], self.child_cols[:, None, :]] = -Xs
-        JdT = Jd.transpose(0, 2, 1)
-        L += wm * (JdT @ Jd)
-        eta += wm * (JdT @ h[:, :, None])[:, :, 0]
-        # f_b slot of the parent gets w h_b ((parent, slot) pairs are unique)
-        eta[par[:, None], self.child_cols] += wm * h[1:]
+        Jd.reshape(-1)[self._jd_flat] = -Xs.ravel()
+        JdTW = Jd.transpose(0, 2, 1) * weff[:, None, :]  # (nb,m,6)
+        L += JdTW @ Jd
+        eta += (JdTW @ hp[:, :, None])[:, :, 0]
+        # f_b slot of the parent: weight on the diagonal, W h'_b in eta ((parent, slot) pairs unique)
+        Lflat[self._slot_diag] += weff[1:].ravel()
+        eta.reshape(-1)[self._f_flat] += (weff[1:] * hp[1:]).ravel()
         # --- acceleration equation of body c: alpha_p part and the cross blocks
-        XtX = X.transpose(0, 2, 1) @ X
-        L[:, A0:A0 + 6, A0:A0 + 6] += (self._Pinc @ (wm * XtX).reshape(n, 36)).reshape(nb, 6, 6)
-        eta[1:, A0:A0 + 6] += wm * c_acc
-        eta[1:, S0] += -wm * np.sum(self.S * c_acc, axis=1) + self.w_sdd * dds
-        eta[:, A0:A0 + 6] -= self._Pinc @ (wm * (X.transpose(0, 2, 1) @ c_acc[:, :, None])[:, :, 0])
-        # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 12)
+        WX = self.W_acc @ X  # (n,6,6)
+        XT = X.transpose(0, 2, 1)
+        L[:, A0:A0 + 6, A0:A0 + 6] += (self._Pinc @ (XT @ WX).reshape(n, 36)).reshape(nb, 6, 6)
+        Wc = (self.W_acc @ cp[:, :, None])[:, :, 0]
+        eta[1:, A0:A0 + 6] += Wc
+        eta[:, A0:A0 + 6] -= self._Pinc @ (XT @ Wc[:, :, None])[:, :, 0]
+        # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 13)
         Lbp = Z[nb * m * m:nb * m * m + n * m * 13].reshape(n, m, 13)
-        Lbp[:] = 0.0
-        Lbp[:, A0:A0 + 6, 0:6] = -wm * X
-        Lbp[:, S0, 0:6] = wm * (self.S[:, None, :] @ X)[:, 0, :]
-        Lbp[:, :, 6:12] += wm * JdT[1:]
-        # --- measurements local to a group
+        Lbp[:, :, 6:12] = JdTW[1:]
+        Lbp[:, A0:A0 + 6, 0:6] = -WX
+        Lbp[:, C0:, 0:6] = 0.0
+        # --- accelerometers (local to a group)
         if self.K:
             wi = self.w_imu * imu_weight
             yb = imu_acc - self.imu_prediction_bias(kin)
             L[:, A0:A0 + 6, A0:A0 + 6] += (self._Iinc @ (wi[:, None] * self._imu_HtH_flat)).reshape(nb, 6, 6)
             eta[:, A0:A0 + 6] += self._Iinc @ (wi[:, None] * (self._imu_HT @ yb[:, :, None])[:, :, 0])
-        with np.errstate(divide="ignore"):
-            wf = np.where(np.isfinite(wrench_var), 1.0 / wrench_var, 0.0)
-        fi = np.arange(F0, F0 + 6)
-        L[:, fi, fi] += wf
-        eta[:, F0:F0 + 6] += wf * wrench
         # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns).
         # The 13th column of the coupling block carries eta_b (kept current by the children's updates).
         Lbp[:, :, 12] = eta[1:]
         eta_root = Z[nb * m * m + n * m * 13:]
         eta_root[:] = eta[0]
         saved = []
-        for B, k, P, ml, pidx, unique, flat in self._plan:
+        for B, k, P, ml, pidx, unique, flat, _, _ in self._plan:
             rhs = Lbp[k, :ml]
             if want_var:
-                Li = np.linalg.inv(L[B, :ml, :ml])
+                Li = _inv(L[B, :ml, :ml])
                 sol = Li @ rhs
             else:
                 Li = None
-                sol = np.linalg.solve(L[B, :ml, :ml], rhs)
+                sol = _solve(L[B, :ml, :ml], rhs)
             upd = (rhs[:, :, :12].transpose(0, 2, 1) @ sol).ravel()  # (k, 12, 13)
             if unique:
                 Z[flat] -= upd
@@ -176,28 +208,31 @@ class TreeTask2Solver(Task2Solver):
                 np.subtract.at(Z, flat, upd)
             saved.append((Li, sol))
         x = np.zeros((nb, m))
+        xf = x.reshape(-1)
         Sig = None
         if want_var:
             Sig = np.zeros((nb, m, m))
-            Sig[0] = np.linalg.inv(L[0])
+            Sigf = Sig.reshape(-1)
+            Sig[0] = _inv(L[0])
             x[0] = Sig[0] @ eta_root
         else:
-            x[0] = np.linalg.solve(L[0], eta_root)
-        for (B, k, P, ml, pidx, _, _), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+            x[0] = _solve(L[0], eta_root[:, None])[:, 0]
+        for (B, k, P, ml, pidx, _, _, xflat, sflat), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
             G = sol[:, :, :12]
-            xp = x[P[:, None], pidx]
-            x[B, :ml] = sol[:, :, 12] - (G @ xp[:, :, None])[:, :, 0]
+            x[B, :ml] = sol[:, :, 12] - (G @ xf[xflat][:, :, None])[:, :, 0]
             if want_var:
-                Sp = Sig[P[:, None, None], pidx[:, :, None], pidx[:, None, :]]
-                Sig[B, :ml, :ml] = Li + G @ Sp @ G.transpose(0, 2, 1)
-        f = x[par[:, None], self.child_cols]  # (n,6) joint wrenches from the parents' groups
+                Sig[B, :ml, :ml] = Li + G @ Sigf[sflat] @ G.transpose(0, 2, 1)
+        f = xf[self._f_flat].reshape(n, 6)  # (n,6) joint wrenches from the parents' groups
         tau = np.einsum("ki,ki->k", f, self.S)
         tau_var = None
         if want_var:
-            blocks = Sig[par[:, None, None], self.child_cols[:, :, None], self.child_cols[:, None, :]]
-            tau_var = np.einsum("ki,kij,kj->k", self.S, blocks, self.S)
+            tau_var = np.einsum("ki,kij,kj->k", self.S, Sigf[self._fvar_flat], self.S)
         alpha = x[:, A0:A0 + 6]
-        fext = x[:, F0:F0 + 6]
-        sdd = x[1:, S0]
+        # --- the marginalized variables at the posterior mean
+        u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
+        u[1:] += f
+        fext = (amf - wm * u) / (wm + af)
+        g = alpha[1:] - (X @ alpha[par][:, :, None])[:, :, 0] - cp
+        sdd = m_s + wm * np.sum(self.S * g, axis=1) / self._den_s
         d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
         return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
