@@ -4,7 +4,11 @@ export VIRTUAL_ENV="$_exo_top/.venv"
 export PATH="$VIRTUAL_ENV/bin:$PATH"
 export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 # shellcheck disable=SC1091
+# colcon's setup scripts read unset variables: relax `set -u` around them, then restore it
+case $- in *u*) _exo_u=1; set +u ;; *) _exo_u=0 ;; esac
 source "$_exo_top/exo_ws/install/local_setup.bash"
+[ "$_exo_u" = 1 ] && set -u
+unset _exo_u
 # node executables (what `ros2 run` would find) on PATH, for scripts and tests
 for _d in "$_exo_top"/exo_ws/install/*/; do _p="$(basename "$_d")"; [ -d "$_d/lib/$_p" ] && PATH="$_d/lib/$_p:$PATH"; done; unset _p
 export PATH
