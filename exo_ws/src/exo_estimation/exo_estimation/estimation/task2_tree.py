@@ -47,6 +47,17 @@ def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return _ula.solve(a, b, signature="dd->d")
 
 
+# a x b = (a b^T).ravel() @ _EPS (Levi-Civita as a (9,3) matrix: one product, no per-column work)
+_EPS = np.zeros((9, 3))
+for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+    _EPS[3 * _j + _k, _i], _EPS[3 * _k + _j, _i] = 1.0, -1.0
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b for (N,3) arrays."""
+    return (a[:, :, None] * b[:, None, :]).reshape(len(a), 9) @ _EPS
+
+
 class TreeTask2Solver(Task2Solver):
     """Drop-in replacement of `Task2Solver.solve` (same arguments and `Task2Result`)."""
 
@@ -140,6 +151,72 @@ class TreeTask2Solver(Task2Solver):
         self._Iinc[self.imu_bodies, np.arange(self.K)] = 1.0
         self._imu_HtH_flat = self.imu_HtH.reshape(self.K, 36)
         self._imu_HT = np.ascontiguousarray(self.imu_H.transpose(0, 2, 1))
+        self._L0_imu: dict = {}  # L0 with the accelerometer information, per imu_weight pattern
+        # fused cross products of `model_terms`: left operands gathered from v (nb,6), right ones
+        # from [v | vJ | Iv] (flattened); blocks: omega x v_lin (nb), omega x vJ_lin, v_lin x vJ_ang,
+        # omega x vJ_ang (n each), omega x (Iv)_f, omega x (Iv)_t, v_lin x (Iv)_f (nb each)
+        bi, ci = np.arange(nb), np.arange(1, nb)
+        lin, ang = np.arange(3), np.arange(3, 6)
+        oV, oJ, oI = 0, 6 * nb, 6 * nb + 6 * n
+        kk = np.arange(n)
+        left = [bi[:, None] * 6 + ang, ci[:, None] * 6 + ang, ci[:, None] * 6 + lin, ci[:, None] * 6 + ang,
+                bi[:, None] * 6 + ang, bi[:, None] * 6 + ang, bi[:, None] * 6 + lin]
+        right = [oV + bi[:, None] * 6 + lin, oJ + kk[:, None] * 6 + lin, oJ + kk[:, None] * 6 + ang,
+                 oJ + kk[:, None] * 6 + ang, oI + bi[:, None] * 6 + lin, oI + bi[:, None] * 6 + ang,
+                 oI + bi[:, None] * 6 + lin]
+        self._cl = np.concatenate(left)
+        self._cr = np.concatenate(right)
+
+    def _base_information(self, wi: np.ndarray) -> np.ndarray:
+        """L0 plus the accelerometers' information (w_i H^T H on the alpha blocks), cached per
+        weight pattern (it only changes when an IMU is missing)."""
+        key = wi.tobytes()
+        L0 = self._L0_imu.get(key)
+        if L0 is None:
+            L0 = self.L0.copy()
+            if self.K:
+                L0[:, A0:A0 + 6, A0:A0 + 6] += (self._Iinc @ (wi[:, None] * self._imu_HtH_flat)).reshape(self.nb, 6, 6)
+            if len(self._L0_imu) > 16:
+                self._L0_imu.clear()
+            self._L0_imu[key] = L0
+        return L0
+
+    def imu_prediction_bias(self, kin: FrameKinematics) -> np.ndarray:
+        """b_Y of the accelerometers: R_s^T omega x (omega x p_s), (K,3) m/s^2."""
+        om = kin.v[self.imu_bodies, 3:]
+        cc = _cross(om, _cross(om, self.imu_p))
+        return (cc[:, None, :] @ self.imu_R)[:, 0, :]
+
+    def model_terms(self, kin: FrameKinematics, sd: np.ndarray):
+        """`Task2Solver.model_terms` (same X, X*, c_acc, h) with the eight cross products in one
+        product and X = X*^T."""
+        nb, n = self.nb, self.n
+        R = kin.R_lp
+        Xs = np.zeros((n, 6, 6))
+        Xs[:, :3, :3] = R
+        Xs[:, 3:, 3:] = R
+        Xs[:, 3:, :3] = skew(kin.p_lp) @ R
+        X = Xs.transpose(0, 2, 1)
+        v = kin.v
+        vJ = self.S * sd[:, None]
+        Iv = (self.inertia @ v[:, :, None])[:, :, 0]
+        cr = _cross(v.reshape(-1)[self._cl], np.concatenate([v.reshape(-1), vJ.reshape(-1), Iv.reshape(-1)])[self._cr])
+        o = 0
+        wv = cr[o:o + nb]; o += nb
+        mc_l = cr[o:o + n] + cr[o + n:o + 2 * n]
+        mc_a = cr[o + 2 * n:o + 3 * n]; o += 3 * n
+        fc_f = cr[o:o + nb]
+        fc_t = cr[o + nb:o + 2 * nb] + cr[o + 2 * nb:o + 3 * nb]
+        # c_acc = w_b - X_b w_p + v_b x (S s_dot), w = [omega x v; 0]: X w_p = [R^T (omega x v)_p; 0]
+        c_acc = np.empty((n, 6))
+        c_acc[:, :3] = wv[1:] - (wv[self.parent][:, None, :] @ R)[:, 0, :] + mc_l
+        c_acc[:, 3:] = mc_a
+        # h = -I_b w_b + v_b x* I_b v_b
+        h = np.empty((nb, 6))
+        h[:, :3] = fc_f
+        h[:, 3:] = fc_t
+        h -= (self.inertia[:, :, :3] @ wv[:, :, None])[:, :, 0]
+        return X, Xs, c_acc, h
 
     def solve(self, kin: FrameKinematics, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
               want_var: bool = True) -> Task2Result:
@@ -158,7 +235,8 @@ class TreeTask2Solver(Task2Solver):
         Z = np.empty(self._zsize)  # work buffer: [L | Lbp | eta of the base]
         Lflat = Z[:nb * m * m]
         L = Lflat.reshape(nb, m, m)
-        L[:] = self.L0
+        wi = self.w_imu * np.asarray(imu_weight, dtype=float)
+        L[:] = self._base_information(wi)
         eta = self.eta0.copy()
         # --- wrench balance of every body (H_b part): Jd^T W Jd, Jd^T W h'
         Jd = self.Jd0.copy()
@@ -183,9 +261,7 @@ class TreeTask2Solver(Task2Solver):
         Lbp[:, C0:, 0:6] = 0.0
         # --- accelerometers (local to a group)
         if self.K:
-            wi = self.w_imu * imu_weight
             yb = imu_acc - self.imu_prediction_bias(kin)
-            L[:, A0:A0 + 6, A0:A0 + 6] += (self._Iinc @ (wi[:, None] * self._imu_HtH_flat)).reshape(nb, 6, 6)
             eta[:, A0:A0 + 6] += self._Iinc @ (wi[:, None] * (self._imu_HT @ yb[:, :, None])[:, :, 0])
         # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns).
         # The 13th column of the coupling block carries eta_b (kept current by the children's updates).
