@@ -3,7 +3,7 @@
 # humanSubject01 (sim_human, human_state, torque_estimator, paexo_injection).
 sim_human:
   ros__parameters:
-    urdf: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf: humanSubject01_48dof.urdf
     output: direct               # direct: the sim's stamps = the truth's stamps (see profiles/README.md)
     rate: 60.0
     shoe_rate: 60.0
@@ -16,11 +16,11 @@ sim_human:
     paexo: false
 human_state:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf_path: humanSubject01_48dof.urdf
     rate_hz: 60.0
 torque_estimator:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf_path: humanSubject01_48dof.urdf
     session: NE
     # covariances, the tool payload (0.66 kg at [0, -0.08358834, 0] in RightHand) and the unmeasured
     # left-hand contact; relative to the working directory (the repository root; exo demo passes it absolute)
@@ -36,7 +36,7 @@ bag_recorder:
     profile: overhead
 game_targets:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf_path: humanSubject01_48dof.urdf
     session: NE
     seed: 0
     tool_length: 0.25            # m from the wrist along -y of RightHand: sim_human's tip (0.084 + 0.166)

@@ -11,7 +11,7 @@ torque_estimator:
     session: WE
 paexo_injection:
   ros__parameters:
-    urdf_path: /work/shared/reference/human-gazebo/humanSubject01_48dof.urdf
+    urdf_path: humanSubject01_48dof.urdf
     support_level: 1.0           # = sim_human's paexo_support_level
     device_mass: 1.8             # kg on the belt (seed 003 §II-E) = sim_human's paexo_device_mass
     belt_couple: true            # = sim_human's paexo_belt_couple

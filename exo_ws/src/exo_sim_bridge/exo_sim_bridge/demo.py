@@ -38,7 +38,7 @@ REPO = Path(__file__).resolve().parents[4]  #: repository root (exo_sim_bridge i
 PROFILES = REPO / "profiles"
 PROFILE = PROFILES / "demo_dataflow.yaml"
 SESSION_PROFILES = {"NE": PROFILES / "overhead_ne.yaml", "WE": PROFILES / "overhead_we.yaml"}
-URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+URDF = "humanSubject01_48dof.urdf"  # a reference subject name (exo_estimation.model.reference)
 STARTUP_S = 30.0  # wall s allowed for the nodes to come up, on top of the simulated duration
 
 

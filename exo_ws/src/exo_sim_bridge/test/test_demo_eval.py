@@ -4,7 +4,7 @@ import pytest
 
 from exo_sim_bridge import demo_eval as de
 
-URDF = "/work/shared/reference/human-gazebo/humanSubject01_48dof.urdf"
+URDF = "humanSubject01_48dof.urdf"  # a reference subject name (exo_estimation.model.reference)
 
 
 def test_match_stamps_pairs_nearest_within_tolerance():
