@@ -46,13 +46,21 @@ def force_cross(v: np.ndarray, f: np.ndarray) -> np.ndarray:
 
 
 class FrameKinematics:
-    """Forward kinematics of one frame; arrays are overwritten by each `update` (workspace)."""
+    """Forward kinematics of one frame; arrays are overwritten by each `update` (workspace).
+
+    One Pinocchio pass per frame; its per-body results are read with a single conversion
+    (`oMi`): the placements in the parents follow as `R_lp = oR_p^T oR_b`,
+    `p_lp = oR_p^T (op_b - op_p)`, and the body twists from the world-frame joint Jacobian
+    (`data.J`, one product with the support mask): `v_b = [R_b^T (v_o + omega x op_b); R_b^T omega]`
+    with (v_o; omega) the world-frame spatial velocity of body b (linear part at the world origin).
+    """
 
     def __init__(self, hm: HumanModel):
         self.hm = hm
         self.model = hm.model
         self.data = hm.create_data()
-        nb = self.model.njoints - 1
+        m = self.model
+        nb = m.njoints - 1
         self.n_bodies = nb
         self.R_lp = np.zeros((nb - 1, 3, 3))
         self.p_lp = np.zeros((nb - 1, 3))
@@ -61,6 +69,13 @@ class FrameKinematics:
         self.op = np.zeros((nb, 3))
         self.q = None
         self.nu = None
+        self._parent = np.array([m.parents[b + 1] - 1 for b in range(1, nb)], dtype=int)
+        support = np.zeros((nb, m.nv))
+        for i in range(1, m.njoints):
+            for j in m.supports[i][1:]:
+                jm = m.joints[j]
+                support[i - 1, jm.idx_v:jm.idx_v + jm.nv] = 1.0
+        self._support = support
 
     def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None,
                centroidal: bool = True) -> "FrameKinematics":
@@ -74,12 +89,19 @@ class FrameKinematics:
             pin.computeCentroidalMomentumTimeVariation(self.model, d, q, nu, a)
         else:
             pin.forwardKinematics(self.model, d, q, nu, a)
+        pin.computeJointJacobians(self.model, d)
         self.q, self.nu = q, nu
         H = np.array([M.homogeneous for M in d.oMi])
-        self.oR[:] = H[1:, :3, :3]
-        self.op[:] = H[1:, :3, 3]
-        self.v[:] = np.array([m.vector for m in d.v])[1:]
-        Hl = np.array([M.homogeneous for M in d.liMi])
-        self.R_lp[:] = Hl[2:, :3, :3]
-        self.p_lp[:] = Hl[2:, :3, 3]
+        oR, op = self.oR, self.op
+        oR[:] = H[1:, :3, :3]
+        op[:] = H[1:, :3, 3]
+        par = self._parent
+        Rp = oR[par]
+        RpT = Rp.transpose(0, 2, 1)
+        np.matmul(RpT, oR[1:], out=self.R_lp)
+        self.p_lp[:] = (RpT @ (op[1:] - op[par])[:, :, None])[:, :, 0]
+        Vw = (self._support * nu) @ d.J.T  # (nb, 6) world-frame spatial velocities
+        vlin = Vw[:, :3] + cross(Vw[:, 3:], op)
+        self.v[:, :3] = (vlin[:, None, :] @ oR)[:, 0, :]
+        self.v[:, 3:] = (Vw[:, None, 3:] @ oR)[:, 0, :]
         return self
