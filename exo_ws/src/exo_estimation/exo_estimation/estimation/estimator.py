@@ -117,6 +117,7 @@ class Estimator:
         self.kin = FrameKinematics(model)
         self._joint_idx_cache: dict = {}
         self._imu_cache: dict = {}
+        self._links_cache: dict = {}
         if solver not in ("tree", "sparse"):
             raise MeasurementError("solver", f"must be 'tree' or 'sparse', got {solver!r}")
         cls = TreeTask2Solver if solver == "tree" else Task2Solver
@@ -172,6 +173,19 @@ class Estimator:
     def _to_body(self, link: str, w_link: np.ndarray) -> np.ndarray:
         return self._link_dual[link] @ w_link
 
+    def _links(self, links, field_name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Body indices (e,), joint<-link wrench transforms (e,6,6) and link rotations in their
+        joint frames (e,3,3) of a list of link names (cached per list; unknown names raise
+        MeasurementError(field_name))."""
+        key = (field_name, tuple(links))
+        hit = self._links_cache.get(key)
+        if hit is None:
+            names = [str(l) for l in links]
+            bodies = np.array([self.body_of(l, field_name) for l in names], dtype=int)
+            hit = (bodies, np.array([self._link_dual[l] for l in names]), np.array([self._link_R[l] for l in names]))
+            self._links_cache[key] = hit
+        return hit
+
     def _from_body(self, link: str, w_body: np.ndarray) -> np.ndarray:
         return np.linalg.solve(self._link_dual[link], w_body)
 
@@ -179,17 +193,20 @@ class Estimator:
         """Model indices of the frame's joint columns (cached per name list)."""
         if names is None:
             return None
-        key = tuple(str(n) for n in names)
-        idx = self._joint_idx_cache.get(key)
-        if idx is None:
+        raw = names if isinstance(names, tuple) else tuple(names)
+        hit = self._joint_idx_cache.get(raw, False)
+        if hit is False:
+            key = tuple(str(n) for n in raw)
             try:
                 idx = self.hm.joint_indices(key)
             except ModelError as exc:
                 raise MeasurementError("joint_names", str(exc)) from None
             if len(set(idx.tolist())) != len(idx):
                 raise MeasurementError("joint_names", "duplicate joint names")
-            self._joint_idx_cache[key] = idx
-        return idx
+            # None when the columns are already in model order (no scatter needed)
+            hit = None if np.array_equal(idx, np.arange(self.hm.n_joints)) else idx
+            self._joint_idx_cache[raw] = hit
+        return hit
 
     def _state(self, x: dict, frame: EstimatorFrame):
         """Pinocchio q, nu and (if the base acceleration is known) nu_dot; joints not listed are 0."""
@@ -203,13 +220,12 @@ class Estimator:
             out[idx] = values
             return out
 
-        q = np.empty(self.hm.nq)
-        q[:3] = x["base_pos"]
-        q[3:7] = x["base_quat_xyzw"] / np.sqrt(np.sum(x["base_quat_xyzw"] ** 2))
-        q[7:] = scatter(x["s"])
+        quat = x["base_quat_xyzw"]
+        q = np.concatenate([x["base_pos"], quat / np.sqrt(quat @ quat), scatter(x["s"])])
         nu = np.concatenate([x["base_twist"], scatter(x["ds"])])
-        a = None if x["base_acc"] is None else np.concatenate([x["base_acc"], scatter(x["dds"])])
-        return q, nu, a, scatter(x["dds"])
+        dds = scatter(x["dds"])
+        a = None if x["base_acc"] is None else np.concatenate([x["base_acc"], dds])
+        return q, nu, a, dds
 
     def _imu_slots(self, links) -> tuple[np.ndarray, np.ndarray]:
         key = tuple(str(l) for l in links)
@@ -250,39 +266,42 @@ class Estimator:
         Y = np.zeros((nb, 6))
         V = np.full((nb, 6), P.unmeasured_wrench_cov)
         measured = np.zeros(nb, dtype=bool)
-        cw = x["contact_wrenches"]
-        shoe_bodies, shoe_meas = [], []
-        for k, link in enumerate(frame.contact_links):
-            b = self.body_of(link, "contact_links")
-            w = cw[k]
+        shoe_bodies: list[int] = []
+        if len(frame.contact_links):
+            bodies, duals, Rlk = self._links(frame.contact_links, "contact_links")
+            w = x["contact_wrenches"]
             if frame.contact_wrench_frame == "mixed":
-                Rl = self.link_rotation(link)
-                w = np.concatenate([Rl.T @ w[:3], Rl.T @ w[3:]])
-            wb = self._to_body(link, w)
-            self._add(Y, V, measured, b, wb, np.asarray(P.foot_ft_cov))
-            shoe_bodies.append(b)
+                w = _rotate_T(kin.oR[bodies] @ Rlk, w)
+            wb = (duals @ w[:, :, None])[:, :, 0]
+            ft = np.asarray(P.foot_ft_cov, dtype=float)
+            shoe_bodies = bodies.tolist()
+            for k, b in enumerate(shoe_bodies):
+                self._add(Y, V, measured, b, wb[k], ft)
         missing_contacts = [c for c in self.contact_links if c not in frame.contact_links]
         if missing_contacts:
             degraded.append("shoes")
-        exo_meas = []
+        exo_bodies: list[int] = []
         if session == "WE":
             if len(frame.exo_links) == 0:
                 degraded.append("exo")
-            F = x["exo_forces"]
-            for k, link in enumerate(frame.exo_links):
-                b = self.body_of(link, "exo_links")
+            else:
+                bodies, duals, Rlk = self._links(frame.exo_links, "exo_links")
+                world = frame.exo_force_frame == "world"
+                Rl = kin.oR[bodies] @ Rlk if world else None
                 if "exo_wrenches" in x:
-                    w = x["exo_wrenches"][k]
-                    if frame.exo_force_frame == "world":
-                        Rl = self.link_rotation(link)
-                        w = np.concatenate([Rl.T @ w[:3], Rl.T @ w[3:]])
+                    w = x["exo_wrenches"]
+                    if world:
+                        w = _rotate_T(Rl, w)
                 else:
-                    f = F[k]
-                    if frame.exo_force_frame == "world":
-                        f = self.link_rotation(link).T @ f
-                    w = np.concatenate([f, cross(x["exo_points"][k], f)])
-                self._add(Y, V, measured, b, self._to_body(link, w), P.exo_cov6())
-                exo_meas.append((b, link))
+                    f = x["exo_forces"]
+                    if world:
+                        f = (f[:, None, :] @ Rl)[:, 0, :]
+                    w = np.concatenate([f, cross(x["exo_points"], f)], axis=1)
+                wb = (duals @ w[:, :, None])[:, :, 0]
+                ec = P.exo_cov6()
+                exo_bodies = bodies.tolist()
+                for k, b in enumerate(exo_bodies):
+                    self._add(Y, V, measured, b, wb[k], ec)
         for p in P.payloads:
             b = self._body_of_link[p.link]
             jd = kin.data
@@ -326,11 +345,11 @@ class Estimator:
         r2 = self.task2.solve(kin, nu[6:], dds, acc, wimu, Y, V, want_var=want_var)
 
         ext = r2.f_ext.copy()
+        on = wimu > 0
         rel = {
-            "accelerometers": relative_error(acc[wimu > 0], self.task2.predicted_imu(kin, r2.alpha)[wimu > 0]),
+            "accelerometers": relative_error(acc[on], self.task2.predicted_imu(kin, r2.alpha)[on]),
             "shoes": relative_error(Y[shoe_bodies], r2.f_ext[shoe_bodies]) if shoe_bodies else float("nan"),
-            "exo": (relative_error(np.array([Y[b] for b, _ in exo_meas]), np.array([r2.f_ext[b] for b, _ in exo_meas]))
-                    if exo_meas else float("nan")),
+            "exo": relative_error(Y[exo_bodies], r2.f_ext[exo_bodies]) if exo_bodies else float("nan"),
         }
         wb_eff, area_eff = effort(r2.tau, self._area_idx, self.hm.body_areas)
         return TorqueEstimate(
@@ -350,6 +369,11 @@ class Estimator:
             Y[b] = w
             V[b] = var
             measured[b] = True
+
+
+def _rotate_T(R: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """[R^T f; R^T t] for (e,3,3) rotations and (e,6) wrenches."""
+    return (w.reshape(-1, 2, 3) @ R).reshape(-1, 6)
 
 
 def _link_motion(m_body: pin.Motion, dual_jHl: np.ndarray) -> np.ndarray:
