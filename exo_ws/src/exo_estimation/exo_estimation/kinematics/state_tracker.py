@@ -7,8 +7,17 @@ Pipeline per MVN frame (one call to `update`):
    the angular velocities (gyros rotated to world for instrumented links; the segments' type-22
    angular velocities for the others, when streamed) and the pelvis origin velocity (type 21);
    without any angular velocity, s_dot is the backward difference of s (delay half a period);
-3. `CausalDifferentiator` (filters.py) of [base twist; s_dot]: base acceleration and s_ddot,
-   delayed by `filter_delay` = (window - 1) / 2 periods (reported in HumanState.filter_delay).
+3. accelerations, `acceleration_source`:
+   - "segments" (default): when the frame carries the segments' angular accelerations and the
+     base link's linear acceleration (MVN types 21/22, sim_human), `SegmentAccelerationSolver`
+     (acceleration.py): base acceleration (LOCAL, d/dt of the base twist) and s_ddot by least
+     squares through the frame Jacobians and their time variation, at the frame's own stamp
+     (`filter_delay` 0); a frame without them (or without measured angular velocities, which
+     the term Jdot nu needs) falls back on the filter (next item);
+   - "filter": `CausalDifferentiator` (filters.py) of [base twist; s_dot], delayed by
+     `filter_delay` = (window - 1) / 2 periods (reported in HumanState.filter_delay). The filter
+     is fed every frame in both modes, so a fallback frame has a full window.
+   `HumanStateData.acceleration_source` says which one a frame used.
 """
 from __future__ import annotations
 
@@ -19,6 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.kinematics.acceleration import SegmentAccelerationSolver
 from exo_estimation.kinematics.filters import CausalDifferentiator
 from exo_estimation.kinematics.ik import SegmentIK
 from exo_estimation.kinematics.velocity import JointVelocitySolver
@@ -39,6 +49,7 @@ class HumanStateData:
     filter_delay: float              # s
     ik_iterations: int = 0
     ik_residual_rad: float = 0.0
+    acceleration_source: str = "filter"   # "segments" | "filter" (this frame)
 
     @property
     def q(self) -> np.ndarray:
@@ -49,13 +60,21 @@ class HumanStateData:
         return np.concatenate([self.base_twist, self.velocity])
 
 
+ACCELERATION_SOURCES = ("segments", "filter")
+
+
 class HumanStateTracker:
     def __init__(self, model, segments: Sequence[str], rate_hz: float = 240.0, window: int = 5,
                  segment_R_link: Mapping[str, np.ndarray] | None = None, ik_tol: float = 1e-7,
-                 ik_max_iter: int = 30):
+                 ik_max_iter: int = 30, acceleration_source: str = "segments"):
+        if acceleration_source not in ACCELERATION_SOURCES:
+            raise MeasurementError("acceleration_source",
+                                   f"expected one of {ACCELERATION_SOURCES}, got '{acceleration_source}'")
         self.model = model
+        self.acceleration_source = acceleration_source
         self.ik = SegmentIK(model, segments, segment_R_link, tol=ik_tol, max_iter=ik_max_iter)
         self.vel = JointVelocitySolver(model, segments)
+        self.acc = SegmentAccelerationSolver(model, segments)
         self.diff = CausalDifferentiator(window, rate_hz)
         self.segments = tuple(segments)
         self._prev: tuple[float, np.ndarray] | None = None
@@ -68,8 +87,13 @@ class HumanStateTracker:
 
     def update(self, t: float, positions: np.ndarray, orientations_xyzw: np.ndarray,
                base_velocity_w: np.ndarray | None = None,
-               omegas_w: Mapping[str, np.ndarray] | None = None) -> HumanStateData:
-        """One frame: segment positions (S,3) m and orientations (S,4) in `segments` order."""
+               omegas_w: Mapping[str, np.ndarray] | None = None,
+               base_acceleration_w: np.ndarray | None = None,
+               alphas_w: np.ndarray | None = None) -> HumanStateData:
+        """One frame: segment positions (S,3) m and orientations (S,4) in `segments` order;
+        optional: the base link origin velocity (3,) m/s, world, the link angular velocities
+        {link: (3,)} rad/s, world, the base link origin classical acceleration (3,) m/s^2, world,
+        gravity not included, and the segment angular accelerations (S,3) rad/s^2, world."""
         positions = np.asarray(positions, dtype=float)
         q_init = None
         if self._prev is not None and self._prev_nu is not None and t > self._prev[0]:
@@ -78,7 +102,8 @@ class HumanStateTracker:
         r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw, q_init)
         q = r.q
         if omegas_w and base_velocity_w is not None:
-            nu = self.vel.solve(q, base_velocity_w, omegas_w)
+            full = all(seg in omegas_w for seg in self.segments)
+            nu = self.vel.solve(q, base_velocity_w, omegas_w, damping=1e-12 if full else None)
         elif self._prev is not None:
             t0, q0 = self._prev
             if t <= t0:
@@ -89,5 +114,10 @@ class HumanStateTracker:
         self._prev = (t, q.copy())
         self._prev_nu = nu.copy()
         acc = self.diff.update(t, nu)
+        source, delay = "filter", self.diff.delay
+        if (self.acceleration_source == "segments" and base_acceleration_w is not None and alphas_w is not None
+                and omegas_w and base_velocity_w is not None):
+            acc = self.acc.solve(q, nu, base_acceleration_w, alphas_w)
+            source, delay = "segments", 0.0
         return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
-                              self.diff.delay, r.iterations, r.residual_rad)
+                              delay, r.iterations, r.residual_rad, source)

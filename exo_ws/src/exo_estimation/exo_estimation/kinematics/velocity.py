@@ -44,8 +44,10 @@ class JointVelocitySolver:
         self.row = {l: k for k, l in enumerate(links)}
 
     def solve(self, q: np.ndarray, base_link_velocity_w: np.ndarray,
-              omegas_w: Mapping[str, np.ndarray]) -> np.ndarray:
-        """Model velocity nu (nv): base twist LOCAL, then joint rates (rad/s)."""
+              omegas_w: Mapping[str, np.ndarray], damping: float | None = None) -> np.ndarray:
+        """Model velocity nu (nv): base twist LOCAL, then joint rates (rad/s). `damping`
+        overrides mu for this call (the tracker passes 1e-12 with all 23 segment rates: the
+        system then has full column rank and mu = 1e-8 would bias s_dot by ~1e-8 relative)."""
         base = self.model.base_link
         if base not in omegas_w:
             raise MeasurementError("angular_velocity", f"no angular velocity for the base link '{base}'")
@@ -72,5 +74,6 @@ class JointVelocitySolver:
         w = np.sqrt(np.array([self.weights.get(l, 1.0) for l in names]))[:, None]
         A = (J[:, :, 6:] * w[:, :, None]).reshape(-1, pm.nv - 6)
         b = ((om - J[:, :, :6] @ nu[:6]) * w).ravel()
-        nu[6:] = np.linalg.solve(A.T @ A + self.damping * np.eye(A.shape[1]), A.T @ b)
+        mu = self.damping if damping is None else float(damping)
+        nu[6:] = np.linalg.solve(A.T @ A + mu * np.eye(A.shape[1]), A.T @ b)
         return nu

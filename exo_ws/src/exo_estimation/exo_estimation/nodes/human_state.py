@@ -4,16 +4,26 @@ Core: `exo_estimation.kinematics.state_tracker.HumanStateTracker` (IK of the 23 
 orientations + pelvis position, gyro-consistent joint rates, causal acceleration filter with
 delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 
-Per SegmentKinematics message: angular velocities are taken from the ImuFrame with the same
-sample counter (`use_gyros`, sensor gyro rotated to world with the sensor orientation; once
-IMU frames flow, segments messages wait in arrival order for their ImuFrame, at most
-`max_wait_frames` (10) of them; beyond, the oldest goes without gyros) and from the segments' twists for the other segments; the base linear velocity
-from the Pelvis twist. Without twists or gyros the rates are finite differences of the IK.
+Per SegmentKinematics message, angular velocities (`velocity_source`):
+- "segments" (default): the segments' twists (MVN type 22 angular velocity, all 23 segments)
+  when the message has them; a message without twists falls back on the gyros;
+- "gyros": the ImuFrame with the same sample counter (`use_gyros`, sensor gyro rotated to world
+  with the sensor orientation) for the instrumented links, the segments' twists for the others.
+Whenever the gyros are to be used and IMU frames flow, segments messages wait in arrival order
+for their ImuFrame, at most `max_wait_frames` (10) of them; beyond, the oldest goes without
+gyros. The base linear velocity comes from the Pelvis twist. Without twists or gyros the rates
+are finite differences of the IK.
+Accelerations (`acceleration_source`): "segments" (default): from the segments' angular
+accelerations and the Pelvis linear acceleration (kinematics/acceleration.py, no delay,
+HumanState.filter_delay = 0) when the message has them (and angular velocities), else the
+causal filter for that frame; "filter": always the causal filter. The diagnostics count the
+frames of each source (`frames_acc_segments`, `frames_acc_filter`).
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
-use_gyros (true), max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
+use_gyros (true), velocity_source (segments | gyros), acceleration_source (segments | filter),
+max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
 ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
 executor (single | events: rclpy experimental EventsExecutor), diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
@@ -51,6 +61,10 @@ class HumanStateNode(Node):
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
         urdf = str(P("urdf_path", DEFAULT_URDF))
         self.use_gyros = bool(P("use_gyros", True))
+        self.velocity_source = str(P("velocity_source", "segments"))
+        if self.velocity_source not in ("segments", "gyros"):
+            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{self.velocity_source}'")
+        acc_source = str(P("acceleration_source", "segments"))
         self.max_wait = int(P("max_wait_frames", 10))
         P("executor", "single")
         rate = float(P("rate_hz", 240.0))
@@ -64,7 +78,8 @@ class HumanStateNode(Node):
             seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
         self.model = HumanModel.from_urdf(resolve_urdf(urdf))  # a path or a reference model name
         self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
+                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
+                                         acc_source)  # MeasurementError (an ExoEstimationError) names it
         qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
@@ -80,10 +95,12 @@ class HumanStateNode(Node):
         self._waiting: OrderedDict[int, dict] = OrderedDict()
         self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
+        self.acc_frames = {"segments": 0, "filter": 0}
         self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
         self.last_error = ""
-        self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), filter delay "
-                               f"{self.tracker.diff.delay * 1e3:.2f} ms")
+        self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), velocities from "
+                               f"{self.velocity_source}, accelerations from {acc_source} (filter delay "
+                               f"{self.tracker.diff.delay * 1e3:.2f} ms when used)")
 
     def on_imu(self, raw: bytes) -> None:
         if not self.use_gyros:
@@ -116,11 +133,14 @@ class HumanStateNode(Node):
         (other topic, may be behind) unless more than `max_wait_frames` are queued."""
         while self._waiting:
             counter, seg = next(iter(self._waiting.items()))
-            if (self.use_gyros and self._imu_seen and counter not in self._imu
+            if (self._wants_gyros(seg) and self._imu_seen and counter not in self._imu
                     and len(self._waiting) <= self.max_wait):
                 return
             del self._waiting[counter]
             self._process(seg)
+
+    def _wants_gyros(self, seg: dict) -> bool:
+        return self.use_gyros and (self.velocity_source == "gyros" or seg["angular_velocity"] is None)
 
     def _process(self, seg: dict) -> None:
         try:
@@ -133,14 +153,19 @@ class HumanStateNode(Node):
             if seg["angular_velocity"] is not None:
                 omegas = {s: seg["angular_velocity"][index[s]] for s in SEGMENT_NAMES}
             gyros = self._imu.pop(seg["sample_counter"], None)
-            if gyros:
+            if gyros and self._wants_gyros(seg):
                 omegas.update(gyros)
                 self.with_gyros += 1
-            vbase = seg["velocity"][index[self.model.base_link]] if seg["velocity"] is not None else None
+            base = index[self.model.base_link]
+            vbase = seg["velocity"][base] if seg["velocity"] is not None else None
+            abase = alphas = None
+            if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
+                abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
             t0 = time.perf_counter()
             st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
-                                     omegas if omegas and self.model.base_link in omegas else None)
+                                     omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
             self.ik_time.append(time.perf_counter() - t0)
+            self.acc_frames[st.acceleration_source] += 1
         except ExoEstimationError as exc:
             self.errors += 1
             self.last_error = str(exc)
@@ -161,6 +186,8 @@ class HumanStateNode(Node):
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
             ("frames", self.frames), ("errors", self.errors), ("frames_with_gyros", self.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
+            ("velocity_source", self.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
+            ("frames_acc_segments", self.acc_frames["segments"]), ("frames_acc_filter", self.acc_frames["filter"]),
             ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", self.last_error))]
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = self.get_clock().now().to_msg()
@@ -198,7 +225,8 @@ def main(args=None) -> int:
     finally:
         mean, mx = node.timing()
         print(f"human_state: {node.frames} frames, {node.errors} errors, {node.with_gyros} with gyros, "
-              f"state time mean {mean:.3f} ms max {mx:.3f} ms", flush=True)
+              f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
+              f"{node.acc_frames['segments']} / filter {node.acc_frames['filter']} frames", flush=True)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
