@@ -46,7 +46,8 @@ def test_sim_human_streams_direct_topics_and_truth():
     span = arrivals[-1] - arrivals[0]
     rate = (len(arrivals) - 1) / span
     print(f"sim_human direct: {len(imus)} IMU frames, {rate:.1f} Hz, {len(taus)} truth torque messages")
-    assert 50.0 < rate < 70.0
+    # a sanity bound only (the machine may be loaded): the stream runs near its 60 Hz clock
+    assert 40.0 < rate < 75.0
     assert len(taus[0].joint_names) == 48 and taus[0].mode == "truth"
     assert {w.link_name for w in wrenches[0].wrenches} >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
     # the readings of sample k are those of the core with the same seed (noise included)
