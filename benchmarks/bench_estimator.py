@@ -13,7 +13,9 @@ Timed for iDynTree: `updateEstimateInformationFloatingBase` + `doEstimate` + tor
 effort, eq. 17 errors), with and without the posterior torque variances; and the like-for-like
 "core" (forward kinematics + Task 2 assembly and solve + torques, inputs prepared outside). "Task 1 + Task 2" runs the SoT on the case with the unmeasured
 left-hand support (iDynTree has no Task 1: compared against its Task 2 time).
-Prints the medians, the ratio ours/iDynTree and the max |torque difference| between the two.
+Prints the medians, the ratio ours/iDynTree and the max |torque difference| between the two,
+and the whole `Estimator.estimate` call in the node's default configuration (SoT, WE, with
+variances: the per-frame price of the `torque_estimator` node and of `exo reestimate`).
 """
 from __future__ import annotations
 
@@ -225,6 +227,10 @@ def main(argv=None) -> int:
     print(f"ratio ours/iDynTree (Task 2 core, like for like)  : {med['core'] / mi:.2f}")
     print(f"ratio ours (Task 1 + Task 2) / iDynTree (Task 2)  : {med['sot_var'] / mi:.2f} with variances, "
           f"{med['sot'] / mi:.2f} without")
+    p90 = float(np.percentile(T["sot_var"], 90))
+    print(f"Estimator.estimate, whole call as the node / `exo reestimate` pay it (SoT, WE, with variances): "
+          f"median {1e3 * med['sot_var']:.3f} ms/frame, p90 {1e3 * p90:.3f} ms; ratio to iDynTree's Task 2 "
+          f"{med['sot_var'] / mi:.2f}")
     print(f"max |tau_ours - tau_iDynTree| over {len(frames2)} frames x {hm.n_joints} joints: "
           f"{np.abs(tau['t2_var'] - tau['idt']).max():.3e} N m")
     return 0
