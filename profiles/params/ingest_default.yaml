@@ -46,6 +46,9 @@ human_state:
   ros__parameters:
     urdf_path: humanSubject01_48dof.urdf
     use_gyros: true
+    velocity_source: segments      # segments (type-22 angular velocities when streamed, else gyros) | gyros
+    acceleration_source: segments  # segments (type-21/22 accelerations, no delay; per frame the filter
+                                   # when a message has none) | filter (causal, delay below)
     max_wait_frames: 10            # segments frames queued while their ImuFrame is late
     executor: single               # single | events (rclpy experimental EventsExecutor)
     rate_hz: 240.0                 # MVN rate: filter delay (accel_window - 1) / 2 / rate_hz

@@ -18,6 +18,8 @@ human_state:
   ros__parameters:
     urdf_path: humanSubject01_48dof.urdf
     rate_hz: 60.0
+    velocity_source: segments      # sim_human streams the MuJoCo segment twists and accelerations
+    acceleration_source: segments  # (no filter delay); filter: the causal differentiator
 torque_estimator:
   ros__parameters:
     urdf_path: humanSubject01_48dof.urdf
