@@ -69,6 +69,7 @@ class FrameKinematics:
         self.op = np.zeros((nb, 3))
         self.q = None
         self.nu = None
+        self.stamp = 0  # incremented by every `update` (lets consumers cache per-frame terms)
         self._parent = np.array([m.parents[b + 1] - 1 for b in range(1, nb)], dtype=int)
         support = np.zeros((nb, m.nv))
         for i in range(1, m.njoints):
@@ -91,6 +92,7 @@ class FrameKinematics:
             pin.forwardKinematics(self.model, d, q, nu, a)
         pin.computeJointJacobians(self.model, d)
         self.q, self.nu = q, nu
+        self.stamp += 1
         H = np.array([M.homogeneous for M in d.oMi])
         oR, op = self.oR, self.op
         oR[:] = H[1:, :3, :3]

@@ -7,6 +7,8 @@ the group is absent or its measurement is zero.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -25,7 +27,8 @@ def relative_error(meas: np.ndarray, estim: np.ndarray) -> float:
     meas = np.asarray(meas, dtype=float).ravel()
     if meas.size == 0:
         return float("nan")
-    den = _norm(meas)
+    den = math.sqrt(float(meas @ meas))
     if den == 0.0:
         return float("nan")
-    return _norm(meas - np.asarray(estim, dtype=float).ravel()) / den
+    r = meas - np.asarray(estim, dtype=float).ravel()
+    return math.sqrt(float(r @ r)) / den

@@ -151,6 +151,8 @@ class TreeTask2Solver(Task2Solver):
         self._Iinc[self.imu_bodies, np.arange(self.K)] = 1.0
         self._imu_HtH_flat = self.imu_HtH.reshape(self.K, 36)
         self._imu_HT = np.ascontiguousarray(self.imu_H.transpose(0, 2, 1))
+        self._S_row = self.S[:, None, :].copy()
+        self._S_col = self.S[:, :, None].copy()
         self._L0_imu: dict = {}  # L0 with the accelerometer information, per imu_weight pattern
         # fused cross products of `model_terms`: left operands gathered from v (nb,6), right ones
         # from [v | vJ | Iv] (flattened); blocks: omega x v_lin (nb), omega x vJ_lin, v_lin x vJ_ang,
@@ -185,7 +187,21 @@ class TreeTask2Solver(Task2Solver):
         """b_Y of the accelerometers: R_s^T omega x (omega x p_s), (K,3) m/s^2."""
         om = kin.v[self.imu_bodies, 3:]
         cc = _cross(om, _cross(om, self.imu_p))
-        return (cc[:, None, :] @ self.imu_R)[:, 0, :]
+        bias = (cc[:, None, :] @ self.imu_R)[:, 0, :]
+        self._bias_of = (kin, getattr(kin, "stamp", None), bias)
+        return bias
+
+    def predicted_imu(self, kin: FrameKinematics, alpha: np.ndarray) -> np.ndarray:
+        """Accelerometer readings implied by the estimated proper accelerations, (K,3) (the bias
+        of the last `solve` is reused when `kin` has not been updated since)."""
+        a = alpha[self.imu_bodies]
+        lin = a[:, :3] - _cross(self.imu_p, a[:, 3:])
+        hit = getattr(self, "_bias_of", None)
+        if hit is not None and hit[0] is kin and hit[1] is not None and hit[1] == getattr(kin, "stamp", None):
+            bias = hit[2]
+        else:
+            bias = self.imu_prediction_bias(kin)
+        return (lin[:, None, :] @ self.imu_R)[:, 0, :] + bias
 
     def model_terms(self, kin: FrameKinematics, sd: np.ndarray):
         """`Task2Solver.model_terms` (same X, X*, c_acc, h) with the eight cross products in one
@@ -224,8 +240,8 @@ class TreeTask2Solver(Task2Solver):
         par = self.parent
         X, Xs, c_acc, h = self.model_terms(kin, sd)
         # --- marginalize f_ext (diagonal) and s_ddot (scalar) out, see the module docstring
-        with np.errstate(divide="ignore"):
-            wf = np.where(np.isfinite(wrench_var), 1.0 / wrench_var, 0.0)
+        wf = np.zeros_like(wrench_var)
+        np.divide(1.0, wrench_var, out=wf, where=np.isfinite(wrench_var))
         af = wf + wp
         amf = wf * wrench + wp * mu  # a m
         weff = wm * af / (wm + af)  # (nb,6)
@@ -299,16 +315,16 @@ class TreeTask2Solver(Task2Solver):
             if want_var:
                 Sig[B, :ml, :ml] = Li + G @ Sigf[sflat] @ G.transpose(0, 2, 1)
         f = xf[self._f_flat].reshape(n, 6)  # (n,6) joint wrenches from the parents' groups
-        tau = np.einsum("ki,ki->k", f, self.S)
+        tau = np.add.reduce(f * self.S, axis=1)
         tau_var = None
         if want_var:
-            tau_var = np.einsum("ki,kij,kj->k", self.S, Sigf[self._fvar_flat], self.S)
+            tau_var = (self._S_row @ Sigf[self._fvar_flat] @ self._S_col).reshape(n)
         alpha = x[:, A0:A0 + 6]
         # --- the marginalized variables at the posterior mean
         u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
         u[1:] += f
         fext = (amf - wm * u) / (wm + af)
         g = alpha[1:] - (X @ alpha[par][:, :, None])[:, :, 0] - cp
-        sdd = m_s + wm * np.sum(self.S * g, axis=1) / self._den_s
+        sdd = m_s + wm * np.add.reduce(self.S * g, axis=1) / self._den_s
         d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
         return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
