@@ -46,7 +46,7 @@ human_state:
   ros__parameters:
     urdf_path: humanSubject01_48dof.urdf
     use_gyros: true
-    velocity_source: segments      # segments (type-22 angular velocities when streamed, else gyros) | gyros
+    velocity_source: gyros         # gyros (+ type-22 for the other segments) | segments (type-22 for all, else gyros)
     acceleration_source: segments  # segments (type-21/22 accelerations, no delay; per frame the filter
                                    # when a message has none) | filter (causal, delay below)
     max_wait_frames: 10            # segments frames queued while their ImuFrame is late

@@ -5,9 +5,11 @@ orientations + pelvis position, gyro-consistent joint rates, causal acceleration
 delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 
 Per SegmentKinematics message, angular velocities (`velocity_source`):
-- "segments" (default): the segments' twists (MVN type 22 angular velocity, all 23 segments)
-  when the message has them; a message without twists falls back on the gyros;
-- "gyros": the ImuFrame with the same sample counter (`use_gyros`, sensor gyro rotated to world
+- "segments": the segments' twists (MVN type 22 angular velocity, all 23 segments) when the
+  message has them; a message without twists falls back on the gyros (the simulated sessions,
+  profiles/params/overhead_common.yaml: MuJoCo's exact segment kinematics);
+- "gyros" (default, the issue-4 behaviour whose gyro pairing tests/test_ingest_graph.py checks):
+  the ImuFrame with the same sample counter (`use_gyros`, sensor gyro rotated to world
   with the sensor orientation) for the instrumented links, the segments' twists for the others.
 Whenever the gyros are to be used and IMU frames flow, segments messages wait in arrival order
 for their ImuFrame, at most `max_wait_frames` (10) of them; beyond, the oldest goes without
@@ -22,7 +24,7 @@ Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
-use_gyros (true), velocity_source (segments | gyros), acceleration_source (segments | filter),
+use_gyros (true), velocity_source (gyros | segments), acceleration_source (segments | filter),
 max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
 ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
 23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
@@ -61,7 +63,7 @@ class HumanStateNode(Node):
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
         urdf = str(P("urdf_path", DEFAULT_URDF))
         self.use_gyros = bool(P("use_gyros", True))
-        self.velocity_source = str(P("velocity_source", "segments"))
+        self.velocity_source = str(P("velocity_source", "gyros"))
         if self.velocity_source not in ("segments", "gyros"):
             raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{self.velocity_source}'")
         acc_source = str(P("acceleration_source", "segments"))
