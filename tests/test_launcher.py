@@ -133,8 +133,8 @@ def test_bad_parameter_value_fails_the_launch_with_a_clear_line(graph, tmp_path)
          "parameters": [{"rate_hz": -1.0}]}])
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
     assert launch.wait(timeout=30) == 1, launch.tail()
-    assert "[bad_rate] fake_imu_publisher: parameter rate_hz must be > 0 Hz, got -1.0" in launch.lines, launch.tail()
-    assert "[exo launch] FAILED: node 'bad_rate' died unexpectedly (exit code 1)" in launch.lines
+    assert "[bad_rate] fake_imu_publisher: error: parameter rate_hz must be > 0 Hz, got -1.0" in launch.lines, launch.tail()
+    assert "[exo launch] FAILED: node 'bad_rate' died unexpectedly (exit code 2)" in launch.lines
 
 
 @pytest.mark.graph

@@ -9,7 +9,10 @@ the last joint values.
 """
 from __future__ import annotations
 
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import AircraftState, GameStatus, GameTarget, WexosState
 from rclpy.node import Node
@@ -90,18 +93,9 @@ class FlightGameNode(Node):
         self.diag.publish(arr)
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    node = FlightGameNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(FlightGameNode, "flight_game", args, startup_errors=(GameConfigError, ValueError))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

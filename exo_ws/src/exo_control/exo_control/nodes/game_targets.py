@@ -17,10 +17,12 @@ start_tolerance (0.03 m), start_dwell (0.5 s), screen_center ([] = calibrate), t
 """
 from __future__ import annotations
 
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, HumanState
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -164,21 +166,9 @@ class GameTargets(Node):
         self._diag.publish(arr)
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = GameTargets()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ExoControlError as exc:
-        raise SystemExit(f"{NODE_NAME}: {exc}") from exc
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(GameTargets, NODE_NAME, args, startup_errors=(ExoControlError,))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -27,10 +27,12 @@ carries the device's equilibrium couple; false: seed 003's pure forces), belt_to
 """
 from __future__ import annotations
 
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, LinkWrench, PaexoForces
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -176,21 +178,9 @@ class PaexoInjection(Node):
         self._publish_diag(level, msg, "")
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = PaexoInjection()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ExoControlError as exc:
-        raise SystemExit(f"{NODE_NAME}: {exc}") from exc
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(PaexoInjection, NODE_NAME, args, startup_errors=(ExoControlError,))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

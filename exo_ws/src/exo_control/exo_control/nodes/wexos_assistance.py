@@ -10,7 +10,10 @@ The game errors e_J1, e_J2 are computed here from the aircraft and the target
 from __future__ import annotations
 
 import numpy as np
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import AircraftState, GameTarget, WexosCommand, WexosState
 from rclpy.node import Node
@@ -146,18 +149,9 @@ class WexosAssistance(Node):
         self.diag.publish(arr)
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    node = WexosAssistance()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(WexosAssistance, "wexos_assistance", args, startup_errors=(ExoControlError, ValueError))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

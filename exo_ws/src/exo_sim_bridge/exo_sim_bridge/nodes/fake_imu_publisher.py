@@ -11,9 +11,11 @@ test the launcher's crash handling).
 """
 from __future__ import annotations
 
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from exo_msgs.msg import ImuFrame
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import Imu
 
@@ -73,21 +75,9 @@ class FakeImuPublisher(Node):
         self._counter += 1
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = FakeImuPublisher()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except ValueError as exc:  # a bad parameter: one clear line, exit code 1
-        raise SystemExit(f"fake_imu_publisher: {exc}") from exc
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(FakeImuPublisher, "fake_imu_publisher", args, startup_errors=(ValueError,))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

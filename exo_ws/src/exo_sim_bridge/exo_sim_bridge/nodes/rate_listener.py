@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import time
 
+import sys
+
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from exo_estimation.nodes.runtime import run_node
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -56,21 +58,9 @@ class RateListener(Node):
         self._meter.reset()
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = RateListener()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (MessageTypeError, ValueError) as exc:
-        raise SystemExit(f"rate_listener: {exc}") from exc
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(RateListener, "rate_listener", args, startup_errors=(MessageTypeError, ValueError))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -9,7 +9,10 @@ sees). Publishes `wexos/state` (exo_msgs/WexosState) at `rate_hz`; `/diagnostics
 from __future__ import annotations
 
 import numpy as np
+import sys
+
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import AircraftState, GameTarget, WexosCommand, WexosState
 from rclpy.node import Node
@@ -111,18 +114,9 @@ class SimWexos(Node):
         self.diag.publish(arr)
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    node = SimWexos()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(SimWexos, "sim_wexos", args, startup_errors=(ValueError,))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
