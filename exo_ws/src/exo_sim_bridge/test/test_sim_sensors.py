@@ -96,3 +96,29 @@ def test_motion_meets_its_tasks(sim):
     # the reach moves the tip from the start point (radius height/6) towards the target
     assert np.linalg.norm(frames[0].tip_ref - geo.target) == pytest.approx(geo.height / 6, rel=1e-9)
     assert np.linalg.norm(frames[-1].tip_ref - geo.target) < 0.5 * geo.height / 6
+
+
+def test_segment_kinematics_are_those_of_the_link_origins(sim):
+    """The segment stream (SegmentKinematics: origin velocity / classical acceleration, world axes)
+    equals Pinocchio's kinematics of the URDF link frames (regression: MuJoCo's mjOBJ_BODY is the CoM)."""
+    subject, geo, frames, tc = sim
+    h = subject.human
+    links = ("Pelvis", "RightUpperArm", "LeftHand", "RightFoot")
+    bodies = [subject.body_id(link) for link in links]
+    worst = 0.0
+    for f in frames[::7]:
+        tc.compute(f.q, f.v, f.a, AppliedLoads(np.zeros(3), geo.left_hand_link_point))
+        pos, quat, lv, av, la, aa = tc.segment_kinematics(bodies)
+        d = h.create_data()
+        pin.forwardKinematics(h.model, d, f.q, f.v, f.a)
+        pin.updateFramePlacements(h.model, d)
+        for k, link in enumerate(links):
+            fid = h.link_frame_id(link)
+            rf = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+            vel = pin.getFrameVelocity(h.model, d, fid, rf)
+            acc = pin.getFrameClassicalAcceleration(h.model, d, fid, rf)
+            worst = max(worst, np.abs(pos[k] - d.oMf[fid].translation).max(),
+                        np.abs(lv[k] - vel.linear).max(), np.abs(av[k] - vel.angular).max(),
+                        np.abs(la[k] - acc.linear).max(), np.abs(aa[k] - acc.angular).max())
+    print(f"segment kinematics MuJoCo vs Pinocchio link origins: {worst:.1e}")
+    assert worst < 1e-9

@@ -29,7 +29,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import ModelError
-from exo_estimation.model.reference import reference_dir
+from exo_estimation.model.reference import reference_dir, resolve_urdf
 from exo_estimation.model import HumanModel
 from exo_sim_bridge.errors import SimModelError, SimParameterError
 from exo_sim_bridge.sim.mujoco_prep import spec_from_urdf
@@ -113,10 +113,13 @@ class SimSubject:
     # ----------------------------------------------------------------- construction
     @classmethod
     def from_urdf(cls, path: str | os.PathLike | None = None, **kw) -> "SimSubject":
-        """Subject of a URDF file (default: humanSubject01 of the shared reference folder)."""
-        path = DEFAULT_URDF if path is None else Path(path)
-        if not Path(path).is_file():
-            raise SimParameterError("urdf", f"no URDF file at '{path}'")
+        """Subject of a URDF file (default: humanSubject01 of the shared reference folder).
+
+        `path` may also be a reference model's file or subject name (`humanSubject01`)."""
+        try:
+            path = resolve_urdf(DEFAULT_URDF if path is None else path)
+        except ModelError as exc:
+            raise SimParameterError("urdf", str(exc)) from None
         return cls(HumanModel.from_urdf(path), **kw)
 
     @classmethod

@@ -210,9 +210,10 @@ class TruthComputer:
         for i, b in enumerate(bodies):
             pos[i] = d.xpos[b]
             quat[i] = quat_wxyz_to_xyzw(d.xquat[b])
-            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, b, res, 0)
+            # mjOBJ_XBODY: at the body (= URDF link) frame origin; mjOBJ_BODY would be the CoM
+            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_XBODY, b, res, 0)
             av[i], lv[i] = res[:3], res[3:]
-            mujoco.mj_objectAcceleration(m, d, mujoco.mjtObj.mjOBJ_BODY, b, res, 0)
+            mujoco.mj_objectAcceleration(m, d, mujoco.mjtObj.mjOBJ_XBODY, b, res, 0)
             aa[i], la[i] = res[:3], res[3:] + g
         return pos, quat, lv, av, la, aa
 
