@@ -26,6 +26,7 @@ import threading
 import time
 
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import LinkWrenches
 from geometry_msgs.msg import WrenchStamped
@@ -206,26 +207,16 @@ class InsoleIngest(Node):
             self.sock.close()
 
 
+def _close(node: InsoleIngest) -> None:
+    """Release the socket and print the session's counts (read by operators and the demo)."""
+    node.close()
+    s = node.assembler.stats
+    print(f"insole_ingest: {s.samples} samples, {node.published} published, {s.bad_lines} bad lines, "
+          f"{s.gaps} gaps, {s.incomplete} incomplete", flush=True)
+
+
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = InsoleIngest()
-    except (StartupError, ExoEstimationError) as exc:
-        print(f"insole_ingest: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.close()
-        s = node.assembler.stats
-        print(f"insole_ingest: {s.samples} samples, {node.published} published, {s.bad_lines} bad lines, "
-              f"{s.gaps} gaps, {s.incomplete} incomplete", flush=True)
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(InsoleIngest, "insole_ingest", args, startup_errors=(StartupError, ExoEstimationError), on_close=_close)
 
 
 if __name__ == "__main__":

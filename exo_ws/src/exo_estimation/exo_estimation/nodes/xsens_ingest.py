@@ -28,6 +28,7 @@ import threading
 import time
 
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import ImuFrame, SegmentKinematics
 from rcl_interfaces.msg import ParameterDescriptor
@@ -183,26 +184,16 @@ class XsensIngest(Node):
             self.sock.close()
 
 
+def _close(node: XsensIngest) -> None:
+    """Release the socket and print the session's counts (read by operators and the demo)."""
+    node.close()
+    s = node.assembler.stats
+    print(f"xsens_ingest: {s.frames} frames, {node.published} published, {s.parse_errors} parse errors, "
+          f"{s.gaps} gaps ({s.gap_samples} samples), {s.incomplete} incomplete", flush=True)
+
+
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = XsensIngest()
-    except (StartupError, ExoEstimationError) as exc:
-        print(f"xsens_ingest: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.close()
-        s = node.assembler.stats
-        print(f"xsens_ingest: {s.frames} frames, {node.published} published, {s.parse_errors} parse errors, "
-              f"{s.gaps} gaps ({s.gap_samples} samples), {s.incomplete} incomplete", flush=True)
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(XsensIngest, "xsens_ingest", args, startup_errors=(StartupError, ExoEstimationError), on_close=_close)
 
 
 if __name__ == "__main__":
