@@ -127,6 +127,7 @@ class Estimator:
         self._body_area = tuple(model.body_area[j] for j in model.joint_names)
         self._g = np.asarray(self.params.gravity, dtype=float)
         self._mass = model.total_mass
+        self._mg6 = np.concatenate([self._mass * self._g, np.zeros(3)])
         self._payload_bodies = {}
         for p in self.params.payloads:
             self.body_of(p.link, "payloads.link")
@@ -228,9 +229,10 @@ class Estimator:
         return q, nu, a, dds
 
     def _imu_slots(self, links) -> tuple[np.ndarray, np.ndarray]:
-        key = tuple(str(l) for l in links)
-        hit = self._imu_cache.get(key)
+        raw = links if isinstance(links, tuple) else tuple(links)
+        hit = self._imu_cache.get(raw)
         if hit is None:
+            key = tuple(str(l) for l in raw)
             pos = {l: i for i, l in enumerate(self.imu_links)}
             pos.update({nm: i for i, nm in enumerate(self.imu_names)})
             slots = []
@@ -243,7 +245,7 @@ class Estimator:
             w = np.zeros(len(self.imu_links))
             w[slots] = 1.0
             hit = (np.asarray(slots, dtype=int), w)
-            self._imu_cache[key] = hit
+            self._imu_cache[raw] = hit
         return hit
 
     # ------------------------------------------------------------------ estimation
@@ -323,7 +325,7 @@ class Estimator:
                 Pv[u] = P.unknown_wrench_prior_cov
                 Yt[u] = 0.0
             A = centroidal_maps(kin.oR, kin.op, d.com[0])
-            b = d.dhg.vector - np.concatenate([self._mass * self._g, np.zeros(3)])
+            b = d.dhg.vector - self._mg6
             r1 = solve_task1(A, Yt, Pv, b, P.centroidal_cov, tuple(unknown), self.body_links)
             for u in unknown:
                 Y[u] = r1.wrenches[u]

@@ -10,14 +10,20 @@ from __future__ import annotations
 
 import numpy as np
 
-from exo_estimation.estimation.kinematics_terms import cross
+
+
+def _cx(a, b) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def payload_wrench(mass: float, point: np.ndarray, R_world_link: np.ndarray, v_link: np.ndarray,
                    a_link: np.ndarray, gravity: np.ndarray) -> np.ndarray:
-    """Wrench [N; N m] of the payload on its link, link frame, about the link origin."""
-    c = np.asarray(point, dtype=float)
-    w, vl = v_link[3:], v_link[:3]
-    acc = a_link[:3] + cross(w, vl) + cross(a_link[3:], c) + cross(w, cross(w, c))
-    F = -mass * (acc - R_world_link.T @ np.asarray(gravity, dtype=float))
-    return np.concatenate([F, cross(c, F)])
+    """Wrench [N; N m] of the payload on its link, link frame, about the link origin.
+    (3-vectors in Python floats: a dozen numpy calls on 3 elements cost more than the arithmetic.)"""
+    c = np.asarray(point, dtype=float).tolist()
+    v, a = np.asarray(v_link, dtype=float).tolist(), np.asarray(a_link, dtype=float).tolist()
+    w, vl, al, ad = v[3:], v[:3], a[:3], a[3:]
+    gl = (np.asarray(R_world_link).T @ np.asarray(gravity, dtype=float)).tolist()
+    wv, adc, wwc = _cx(w, vl), _cx(ad, c), _cx(w, _cx(w, c))
+    F = [-mass * (al[i] + wv[i] + adc[i] + wwc[i] - gl[i]) for i in range(3)]
+    return np.array(F + list(_cx(c, F)))

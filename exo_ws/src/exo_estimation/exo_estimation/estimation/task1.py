@@ -19,9 +19,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.linalg import _umath_linalg as _ula
 
 from exo_estimation.errors import NotIdentifiable
 from exo_estimation.estimation.kinematics_terms import skew
+
+_EYE6 = np.eye(6)
 
 
 @dataclass
@@ -54,8 +57,8 @@ def solve_task1(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, cent
     AP = A * P[:, None, :]  # A_b diag(P_b)
     Aw = A.transpose(1, 0, 2).reshape(6, 6 * nb)  # [A_0 ... A_NB]
     APw = AP.transpose(1, 0, 2).reshape(6, 6 * nb)
-    S = APw @ Aw.T + centroidal_cov * np.eye(6)
+    S = APw @ Aw.T + centroidal_cov * _EYE6
     resid = b - Aw @ y.ravel()
-    lam = np.linalg.solve(S, resid)
+    lam = _ula.solve1(S, resid, signature="dd->d")  # S is SPD (centroidal_cov > 0)
     f = y + (lam @ APw).reshape(nb, 6)
     return Task1Result(wrenches=f, unknown_bodies=tuple(unknown_bodies), residual=resid)
