@@ -103,8 +103,11 @@ class TreeTask2Solver(Task2Solver):
             ml = int(gsize[B].max())
             # the parents' (alpha_p, f_b) entries of the back-substitution, flat in x (nb*m)
             xflat = P[:, None] * m + pidx
-            sflat = (P[:, None, None] * m * m + pidx[:, :, None] * m + pidx[:, None, :])
-            self._plan.append((B, B - 1, P, ml, pidx, unique, flat, xflat, sflat))
+            # with variances: [Sigma_p | x_p] rows pidx, columns (pidx, m), flat in SX (nb,m,m+1)
+            sxflat = (P[:, None, None] * m * (m + 1) + pidx[:, :, None] * (m + 1)
+                      + np.concatenate([pidx, np.full((len(B), 1), m)], axis=1)[:, None, :])
+            need_sig = bool(np.any(gsize[B] > C0))  # leaves' covariances are never used
+            self._plan.append((B, B - 1, P, ml, pidx, unique, flat, xflat, (sxflat, need_sig)))
         self._zsize = nb * m * m + n * m * 13 + m
         P = params
         wm = 1.0 / P.model_cov
@@ -137,7 +140,9 @@ class TreeTask2Solver(Task2Solver):
         self._jd_flat = (par[:, None, None] * 6 * m + np.arange(6)[None, :, None] * m
                          + self.child_cols[:, None, :]).ravel()
         self._f_flat = (par[:, None] * m + self.child_cols).ravel()  # f_c inside x (nb*m)
-        self._fvar_flat = (par[:, None, None] * m * m + self.child_cols[:, :, None] * m + self.child_cols[:, None, :])
+        mm1 = m * (m + 1)
+        self._fx_flat = (par[:, None] * mm1 + self.child_cols * (m + 1) + m).ravel()  # f_c in SX
+        self._fvar_sx = (par[:, None, None] * mm1 + self.child_cols[:, :, None] * (m + 1) + self.child_cols[:, None, :])
         # accelerometers: H^T H and H^T per IMU on the alpha block
         H = np.array([np.hstack([self.imu_R[s].T, -self.imu_R[s].T @ skew(self.imu_p[s])]) for s in range(self.K)])
         self.imu_H = H.reshape(-1, 3, 6)
@@ -298,27 +303,33 @@ class TreeTask2Solver(Task2Solver):
                 Z[flat] -= upd
             else:
                 np.subtract.at(Z, flat, upd)
-            saved.append((Li, sol))
-        x = np.zeros((nb, m))
-        xf = x.reshape(-1)
-        Sig = None
-        if want_var:
-            Sig = np.zeros((nb, m, m))
-            Sigf = Sig.reshape(-1)
-            Sig[0] = _inv(L[0])
-            x[0] = Sig[0] @ eta_root
-        else:
-            x[0] = _solve(L[0], eta_root[:, None])[:, 0]
-        for (B, k, P, ml, pidx, _, _, xflat, sflat), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
-            G = sol[:, :, :12]
-            x[B, :ml] = sol[:, :, 12] - (G @ xf[xflat][:, :, None])[:, :, 0]
-            if want_var:
-                Sig[B, :ml, :ml] = Li + G @ Sigf[sflat] @ G.transpose(0, 2, 1)
-        f = xf[self._f_flat].reshape(n, 6)  # (n,6) joint wrenches from the parents' groups
-        tau = np.add.reduce(f * self.S, axis=1)
+            saved.append((Li, sol) if want_var else sol)
         tau_var = None
         if want_var:
-            tau_var = (self._S_row @ Sigf[self._fvar_flat] @ self._S_col).reshape(n)
+            # back-substitution of the mean and the covariance recursion in one product per
+            # level: G [Sigma_p | x_p] (SX holds [Sigma_b | x_b] per group)
+            SX = np.zeros((nb, m, m + 1))
+            SXf = SX.reshape(-1)
+            S0 = _inv(L[0])
+            SX[0, :, :m] = S0
+            SX[0, :, m] = S0 @ eta_root
+            for (B, k, P, ml, pidx, _, _, _, (sxflat, need_sig)), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
+                G = sol[:, :, :12]
+                GS = G @ SXf[sxflat]
+                SX[B, :ml, m] = sol[:, :, 12] - GS[:, :, 12]
+                if need_sig:
+                    SX[B, :ml, :ml] = Li + GS[:, :, :12] @ G.transpose(0, 2, 1)
+            x = SX[:, :, m]
+            f = SXf[self._fx_flat].reshape(n, 6)
+            tau_var = (self._S_row @ SXf[self._fvar_sx] @ self._S_col).reshape(n)
+        else:
+            x = np.zeros((nb, m))
+            xf = x.reshape(-1)
+            x[0] = _solve(L[0], eta_root[:, None])[:, 0]
+            for (B, k, P, ml, pidx, _, _, xflat, _), sol in zip(self._plan[::-1], saved[::-1]):
+                x[B, :ml] = sol[:, :, 12] - (sol[:, :, :12] @ xf[xflat][:, :, None])[:, :, 0]
+            f = xf[self._f_flat].reshape(n, 6)  # (n,6) joint wrenches from the parents' groups
+        tau = np.add.reduce(f * self.S, axis=1)
         alpha = x[:, A0:A0 + 6]
         # --- the marginalized variables at the posterior mean
         u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
