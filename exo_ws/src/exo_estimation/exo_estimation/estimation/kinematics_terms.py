@@ -77,6 +77,34 @@ class FrameKinematics:
                 jm = m.joints[j]
                 support[i - 1, jm.idx_v:jm.idx_v + jm.nv] = 1.0
         self._support = support
+        # revolute joints about x/y/z (the IIT models): liMi = placement * rot(axis, q), so
+        # R_lp = Rpl + sin q (Rpl K) + (1 - cos q) (Rpl K^2) (Rodrigues, K = [axis]x), p_lp = ppl,
+        # and the world placements by pointer doubling over the tree (log2(depth) batched products)
+        # instead of reading Pinocchio's 49 oMi objects one by one.
+        axes = {"JointModelRX": (1.0, 0.0, 0.0), "JointModelRY": (0.0, 1.0, 0.0), "JointModelRZ": (0.0, 0.0, 1.0)}
+        shortnames = [m.joints[i].shortname() for i in range(2, m.njoints)]
+        self._fast = m.joints[1].shortname() == "JointModelFreeFlyer" and all(sn in axes for sn in shortnames)
+        if self._fast:
+            K = skew(np.array([axes[sn] for sn in shortnames]))
+            Rpl = np.array([m.jointPlacements[i].rotation for i in range(2, m.njoints)])
+            self._Rpl = Rpl
+            self._RK = Rpl @ K
+            self._RK2 = Rpl @ K @ K
+            self._ppl = np.array([m.jointPlacements[i].translation for i in range(2, m.njoints)])
+            self._iq = np.array([m.joints[i].idx_q for i in range(2, m.njoints)])
+            anc = np.empty(nb + 1, dtype=int)  # index nb: the world (identity, its own ancestor)
+            anc[0], anc[nb] = nb, nb
+            anc[1:nb] = self._parent
+            depth = np.zeros(nb, dtype=int)
+            for b in range(1, nb):
+                depth[b] = depth[self._parent[b - 1]] + 1
+            self._anc = anc
+            self._rounds = int(np.ceil(np.log2(depth.max() + 1)))
+            H0 = np.zeros((nb + 1, 4, 4))
+            H0[:, 3, 3] = 1.0
+            H0[nb, :3, :3] = np.eye(3)
+            H0[1:nb, :3, 3] = self._ppl
+            self._H0 = H0
 
     def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None,
                centroidal: bool = True) -> "FrameKinematics":
@@ -93,15 +121,30 @@ class FrameKinematics:
         pin.computeJointJacobians(self.model, d)
         self.q, self.nu = q, nu
         self.stamp += 1
-        H = np.array([M.homogeneous for M in d.oMi])
         oR, op = self.oR, self.op
-        oR[:] = H[1:, :3, :3]
-        op[:] = H[1:, :3, 3]
-        par = self._parent
-        Rp = oR[par]
-        RpT = Rp.transpose(0, 2, 1)
-        np.matmul(RpT, oR[1:], out=self.R_lp)
-        self.p_lp[:] = (RpT @ (op[1:] - op[par])[:, :, None])[:, :, 0]
+        if self._fast:
+            qj = q[self._iq]
+            sn, cs = np.sin(qj), np.cos(qj)
+            self.R_lp[:] = self._Rpl + sn[:, None, None] * self._RK + (1.0 - cs)[:, None, None] * self._RK2
+            self.p_lp[:] = self._ppl
+            nb = self.n_bodies
+            H = self._H0.copy()
+            H[0] = d.oMi[1].homogeneous
+            H[1:nb, :3, :3] = self.R_lp
+            A = self._anc
+            for _ in range(self._rounds):  # H_b <- H_A(b) H_b, A(b) <- A(A(b))
+                H = H[A] @ H
+                A = A[A]
+            oR[:] = H[:nb, :3, :3]
+            op[:] = H[:nb, :3, 3]
+        else:
+            H = np.array([M.homogeneous for M in d.oMi])
+            oR[:] = H[1:, :3, :3]
+            op[:] = H[1:, :3, 3]
+            par = self._parent
+            RpT = oR[par].transpose(0, 2, 1)
+            np.matmul(RpT, oR[1:], out=self.R_lp)
+            self.p_lp[:] = (RpT @ (op[1:] - op[par])[:, :, None])[:, :, 0]
         Vw = (self._support * nu) @ d.J.T  # (nb, 6) world-frame spatial velocities
         vlin = Vw[:, :3] + cross(Vw[:, 3:], op)
         self.v[:, :3] = (vlin[:, None, :] @ oR)[:, 0, :]
