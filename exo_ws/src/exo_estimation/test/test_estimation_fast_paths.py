@@ -1,0 +1,91 @@
+"""The per-frame fast paths of the estimator against independent references.
+
+- `FrameKinematics` (Rodrigues + pointer doubling for the placements, twists from the world
+  Jacobian) against Pinocchio's own `oMi`, `liMi` and `v`, on the fast path and on the generic
+  fallback;
+- the tree solver (f_ext and s_ddot integrated out, accelerometer information cached per IMU
+  pattern, fused covariance recursion) against the assembled sparse LU solver (`task2`) when the
+  IMU pattern changes from frame to frame and back;
+- the accelerometer prediction (bias reused from the last solve) against the reference solver's
+  after the kinematics moved on.
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from exo_estimation.estimation.kinematics_terms import FrameKinematics
+from exo_estimation.estimation.params import EstimatorParams
+from exo_estimation.estimation.task2 import Task2Solver
+from exo_estimation.estimation.task2_tree import TreeTask2Solver
+from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import reference_dir
+
+URDF = os.path.join(str(reference_dir()), "humanSubject03_48dof.urdf")
+
+
+@pytest.fixture(scope="module")
+def hm() -> HumanModel:
+    return HumanModel.from_urdf(URDF)
+
+
+def _random_state(m, rng):
+    q = pin.randomConfiguration(m, -1.5 * np.ones(m.nq), 1.5 * np.ones(m.nq))
+    return q, rng.normal(size=m.nv), rng.normal(size=m.nv)
+
+
+@pytest.mark.parametrize("fast", [True, False])
+def test_frame_kinematics_matches_pinocchio(hm, fast):
+    m = hm.model
+    kin = FrameKinematics(hm)
+    assert kin._fast  # the IIT models only have revolute x/y/z joints
+    kin._fast = fast
+    ref = m.createData()
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        q, v, a = _random_state(m, rng)
+        kin.update(q, v, a, centroidal=True)
+        pin.forwardKinematics(m, ref, q, v)
+        oM = np.array([M.homogeneous for M in ref.oMi])[1:]
+        lM = np.array([M.homogeneous for M in ref.liMi])[2:]
+        vb = np.array([x.vector for x in ref.v])[1:]
+        np.testing.assert_allclose(kin.oR, oM[:, :3, :3], atol=1e-12)
+        np.testing.assert_allclose(kin.op, oM[:, :3, 3], atol=1e-12)
+        np.testing.assert_allclose(kin.R_lp, lM[:, :3, :3], atol=1e-12)
+        np.testing.assert_allclose(kin.p_lp, lM[:, :3, 3], atol=1e-12)
+        np.testing.assert_allclose(kin.v, vb, atol=1e-11)
+
+
+def test_tree_solver_follows_imu_pattern_changes(hm):
+    imus = hm.imus
+    args = ([i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],
+            [i.joint_H_sensor.translation for i in imus], EstimatorParams())
+    sparse, tree = Task2Solver(hm, *args), TreeTask2Solver(hm, *args)
+    m = hm.model
+    rng = np.random.default_rng(11)
+    nb, K = m.njoints - 1, len(imus)
+    kin = FrameKinematics(hm)
+    patterns = [np.ones(K), np.r_[0.0, np.ones(K - 1)], np.ones(K), np.r_[np.ones(K - 2), 0.0, 0.0]]
+    for w in patterns:
+        q, v, a = _random_state(m, rng)
+        kin.update(q, v)
+        acc = rng.normal(size=(K, 3)) + [0, 0, 9.81]
+        Y = rng.normal(size=(nb, 6))
+        V = np.full((nb, 6), 1e-6)
+        V[3] = np.inf
+        V[7] = [0.059, 0.059, 0.036, 2.25e-3, 2.25e-3, 5.6e-4]
+        r1 = sparse.solve(kin, v[6:], a[6:], acc, w, Y, V)
+        r2 = tree.solve(kin, v[6:], a[6:], acc, w, Y, V)
+        np.testing.assert_allclose(r2.d, r1.d, atol=1e-9 * np.abs(r1.d).max())
+        np.testing.assert_allclose(r2.tau_var, r1.tau_var, rtol=1e-8)
+        # prediction with the bias of this solve == the reference's from scratch
+        np.testing.assert_allclose(tree.predicted_imu(kin, r2.alpha), sparse.predicted_imu(kin, r2.alpha),
+                                   atol=1e-12)
+    # the kinematics moved on without a solve: the cached bias must not be reused
+    q, v, _ = _random_state(m, rng)
+    kin.update(q, v)
+    alpha = rng.normal(size=(nb, 6))
+    np.testing.assert_allclose(tree.predicted_imu(kin, alpha), sparse.predicted_imu(kin, alpha), atol=1e-12)
