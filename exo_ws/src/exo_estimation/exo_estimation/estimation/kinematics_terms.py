@@ -14,14 +14,15 @@ import pinocchio as pin
 from exo_estimation.model.human_model import HumanModel
 
 
+# skew(p).ravel() = p @ _SKEW (one product instead of six strided assignments)
+_SKEW = np.zeros((3, 9))
+_SKEW[2, 1], _SKEW[1, 2], _SKEW[2, 3], _SKEW[0, 5], _SKEW[1, 6], _SKEW[0, 7] = -1, 1, 1, -1, -1, 1
+
+
 def skew(p: np.ndarray) -> np.ndarray:
     """[p]x for p of shape (..., 3) -> (..., 3, 3)."""
     p = np.asarray(p, dtype=float)
-    out = np.zeros(p.shape[:-1] + (3, 3))
-    out[..., 0, 1], out[..., 0, 2] = -p[..., 2], p[..., 1]
-    out[..., 1, 0], out[..., 1, 2] = p[..., 2], -p[..., 0]
-    out[..., 2, 0], out[..., 2, 1] = -p[..., 1], p[..., 0]
-    return out
+    return (p @ _SKEW).reshape(p.shape[:-1] + (3, 3))
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
