@@ -25,6 +25,11 @@ from exo_estimation.errors import NotIdentifiable
 from exo_estimation.estimation.kinematics_terms import skew
 
 _EYE6 = np.eye(6)
+if hasattr(_ula, "solve1"):
+    def _solve1(a, b):
+        return _ula.solve1(a, b, signature="dd->d")
+else:  # pragma: no cover - a numpy without the private gufuncs
+    _solve1 = np.linalg.solve
 
 
 @dataclass
@@ -59,6 +64,6 @@ def solve_task1(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, cent
     APw = AP.transpose(1, 0, 2).reshape(6, 6 * nb)
     S = APw @ Aw.T + centroidal_cov * _EYE6
     resid = b - Aw @ y.ravel()
-    lam = _ula.solve1(S, resid, signature="dd->d")  # S is SPD (centroidal_cov > 0)
+    lam = _solve1(S, resid)  # S is SPD (centroidal_cov > 0)
     f = y + (lam @ APw).reshape(nb, 6)
     return Task1Result(wrenches=f, unknown_bodies=tuple(unknown_bodies), residual=resid)

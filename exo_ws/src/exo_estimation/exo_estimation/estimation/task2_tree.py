@@ -38,13 +38,15 @@ from exo_estimation.estimation.task2 import Task2Result, Task2Solver
 A0, C0 = 0, 6  # offsets in a group: alpha, children's f
 
 
-def _inv(a: np.ndarray) -> np.ndarray:
-    """Batched inverse (numpy's gufunc without the np.linalg wrapper: the blocks are SPD)."""
-    return _ula.inv(a, signature="d->d")
+if hasattr(_ula, "inv") and hasattr(_ula, "solve"):
+    def _inv(a: np.ndarray) -> np.ndarray:
+        """Batched inverse (numpy's gufunc without the np.linalg wrapper: the blocks are SPD)."""
+        return _ula.inv(a, signature="d->d")
 
-
-def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return _ula.solve(a, b, signature="dd->d")
+    def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return _ula.solve(a, b, signature="dd->d")
+else:  # pragma: no cover - a numpy without the private gufuncs
+    _inv, _solve = np.linalg.inv, np.linalg.solve
 
 
 # a x b = (a b^T).ravel() @ _EPS (Levi-Civita as a (9,3) matrix: one product, no per-column work)
