@@ -146,15 +146,31 @@ def human_state_view(raw: bytes):
                joint_names=names, position=pos, velocity=vel, acceleration=acc, filter_delay=delay)
 
 
+_IMU_MEMO: dict = {}
+
+
+def imu_frame_decoded(raw: bytes):
+    """``convert.imu_frame_from_cdr(raw)``, remembered for the last few payloads (by identity, the
+    payload kept alive): human_state and the estimator decode the same ImuFrame (read only)."""
+    from exo_estimation.nodes.convert import imu_frame_from_cdr
+    hit = _IMU_MEMO.get(id(raw))
+    if hit is not None and hit[0] is raw:
+        return hit[1]
+    d = imu_frame_from_cdr(raw)
+    if len(_IMU_MEMO) >= 16:
+        del _IMU_MEMO[next(iter(_IMU_MEMO))]
+    _IMU_MEMO[id(raw)] = (raw, d)
+    return d
+
+
 def imu_frame_view(raw: bytes):
     """Serialized exo_msgs/ImuFrame -> an object with link_names, sensor_names, imus[k].linear_acceleration."""
     from exo_msgs.msg import ImuFrame
     from rclpy.serialization import deserialize_message
 
-    from exo_estimation.nodes.convert import imu_frame_from_cdr
     if not _le(raw):
         return deserialize_message(bytes(raw), ImuFrame)
-    _, d = imu_frame_from_cdr(raw)
+    _, d = imu_frame_decoded(raw)
     return _NS(sensor_names=list(d.sensor_names), link_names=list(d.link_names),
                imus=[_NS(linear_acceleration=_xyz(a)) for a in d.proper_acceleration])
 
@@ -235,7 +251,7 @@ class HumanStatePipeline:
         if not self.use_gyros:
             return out
         try:
-            _, data = convert.imu_frame_from_cdr(raw)
+            _, data = imu_frame_decoded(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
             self.errors += 1
             self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
@@ -292,8 +308,8 @@ class HumanStatePipeline:
             self.errors += 1
             self.last_error = str(exc)
             return
-        out.append((seg["t"], convert.human_state_to_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]),
-                    convert.joint_state_to_cdr(self.model.joint_names, st.position, st.velocity, seg["t"])))
+        out.append((seg["t"], human_state_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]),
+                    joint_state_cdr(self.model.joint_names, st.position, st.velocity, seg["t"])))
         self.frames += 1
 
     @property
@@ -361,10 +377,12 @@ class _Buffer:
 
 class EstimatorPipeline:
     """``TorqueEstimatorNode`` without rclpy. Feed :meth:`on_state` (human_state CDR or message)
-    and :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` raw CDR); each returns the estimated
-    frames as ``{output topic: message}`` dicts (the node's four messages, header stamps = the
-    state's; with ``fast`` the inputs are decoded by the views above and ``estimator/wrenches`` is
-    given serialized, bytes equal to rclpy's). :meth:`finish` estimates what still waits at the end of the bag."""
+    and :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` raw CDR); each returns the frames it
+    completed: with ``fast`` (default) as :class:`EstimatorJob` s (inputs decoded by the views
+    above; solve them with :class:`EstimatorDispatcher` / :class:`EstimatorCore`, which count them
+    through :meth:`collect` and serialize the four outputs directly, bytes field-equal to rclpy's),
+    otherwise as ``{output topic: rclpy message}`` dicts (the node's exact path, header stamps =
+    the state's). :meth:`finish` releases what still waits at the end of the bag."""
 
     def __init__(self, params: Mapping | None = None, *, mode: str | None = None, session: str | None = None,
                  urdf: str | None = None, complete: bool = True, fast: bool = True):
@@ -375,6 +393,7 @@ class EstimatorPipeline:
         from exo_estimation.nodes.torque_estimator import DEFAULT_URDF, params_from_node
 
         params = dict(params or {})
+        self.params = params
         P = _getter(params)
         self.urdf = str(urdf or P("urdf_path", DEFAULT_URDF))
         self.mode = str(mode or P("mode", "sot"))
@@ -442,25 +461,26 @@ class EstimatorPipeline:
                 buf.drop_before(t - 2 * self.tol - self.stale)
         return out
 
-    def estimate(self, t: float, state, chosen: dict, missing: list) -> dict | None:
-        """The node's ``estimate``: frame, Estimator, the four output messages (or None: dropped)."""
+
+    def estimate(self, t: float, state, chosen: dict, missing: list):
+        """The node's ``estimate``. ``fast``: the frame is assembled here and returned as an
+        :class:`EstimatorJob` (solved by :class:`EstimatorCore`, here or in a worker, and counted by
+        :meth:`collect`); otherwise the node's rclpy path: the four output messages (None: dropped)."""
         from exo_estimation.errors import ExoEstimationError
         from exo_estimation.nodes import convert
 
         try:
             exo = chosen["exo"].wrenches if "exo" in chosen else None
             frame = convert.estimator_frame_from_msgs(state, chosen.get("imu"), chosen.get("shoes"), exo)
+            if self.fast:
+                stamp = state.header.stamp
+                return EstimatorJob(t, int(stamp.sec), int(stamp.nanosec), frame, tuple(missing))
             r = self.est.estimate(frame, want_var=self.want_var)
         except ExoEstimationError as exc:
             self.dropped += 1
             self.last_error = f"frame t={t:.6f}: {exc}"
             return None
-        self.frames += 1
-        flags = sorted(set(missing) | set(r.degraded))
-        if flags:
-            self.degraded += 1
-            for f in flags:
-                self.missing_counts[f] = self.missing_counts.get(f, 0) + 1
+        self._count(tuple(missing), r.degraded)
         stamp = state.header.stamp
         tau_msg = convert.joint_torques_to_msg(r, t)
         tau_msg.header.stamp = stamp
@@ -471,13 +491,334 @@ class EstimatorPipeline:
         pos[idx], vel[idx] = s["position"], s["velocity"]
         js = convert.joint_torque_state_to_msg(r, pos, vel, t)
         js.header.stamp = stamp
-        if self.fast:  # serialized directly (51 LinkWrench messages cost ~2 ms to build)
-            w = link_wrenches_cdr(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", stamp)
-        else:
-            w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
-            w.header.stamp = stamp
+        w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
+        w.header.stamp = stamp
         e = convert.effort_to_msg(r, t)
         e.header.stamp = stamp
         T = self.topics
         return {T["torques_topic"]: tau_msg, T["torque_states_topic"]: js, T["wrenches_topic"]: w,
                 T["effort_topic"]: e}
+
+    def _count(self, missing: tuple, degraded) -> None:
+        self.frames += 1
+        flags = sorted(set(missing) | set(degraded))
+        if flags:
+            self.degraded += 1
+            for f in flags:
+                self.missing_counts[f] = self.missing_counts.get(f, 0) + 1
+
+    def core_spec(self) -> dict:
+        """What a worker process needs to build the same :class:`EstimatorCore` (picklable)."""
+        return {"params": self.params, "urdf": self.urdf, "mode": self.mode, "session": self.session,
+                "want_var": self.want_var, "topics": dict(self.topics)}
+
+    def collect(self, job: "EstimatorJob", result) -> dict | None:
+        """Count one solved job (in stamp order) and return its serialized outputs (None: dropped)."""
+        if isinstance(result, str):
+            self.dropped += 1
+            self.last_error = f"frame t={job.t:.6f}: {result}"
+            return None
+        outputs, degraded = result
+        self._count(job.missing, degraded)
+        return outputs
+
+
+# ============================================================================ estimator jobs
+class EstimatorJob:
+    """One synchronized frame, compact (numpy arrays, no rclpy message): what a worker solves."""
+
+    __slots__ = ("t", "sec", "nsec", "frame", "missing")
+
+    def __init__(self, t: float, sec: int, nsec: int, frame, missing: tuple = ()):
+        self.t, self.sec, self.nsec, self.frame, self.missing = t, sec, nsec, frame, missing
+
+    def __getstate__(self):
+        return (self.t, self.sec, self.nsec, self.frame, self.missing)
+
+    def __setstate__(self, s):
+        self.t, self.sec, self.nsec, self.frame, self.missing = s
+
+
+_BLOCKS: dict = {}
+
+
+def _strings(w, items) -> None:
+    """``w.strings(items)``, the encoded block cached (a string[] only needs 4-byte alignment, so its
+    bytes do not depend on where it starts once aligned): the joint / link name lists repeat."""
+    key = tuple(items)
+    block = _BLOCKS.get(key)
+    if block is None:
+        from exo_estimation.nodes.convert import _CdrWriter
+        b = _CdrWriter()
+        b.strings(list(key))
+        block = bytes(b.b[4:])
+        if len(_BLOCKS) > 256:
+            _BLOCKS.clear()
+        _BLOCKS[key] = block
+    w.align(4)
+    w.b += block
+
+
+def _header(w, sec: int, nsec: int, frame_id: str = "") -> None:
+    w.u32(sec)
+    w.u32(nsec)
+    w.string(frame_id)
+
+
+def _dseq(w, v) -> None:
+    v = np.asarray(v, dtype=float)
+    w.u32(len(v))
+    if len(v):
+        w.doubles(v)
+
+
+def _writer():
+    from exo_estimation.nodes.convert import _CdrWriter
+    return _CdrWriter()
+
+
+def joint_torques_cdr(r, sec: int, nsec: int) -> bytes:
+    """Serialized exo_msgs/JointTorques of ``convert.joint_torques_to_msg(r)`` stamped (sec, nsec)."""
+    w = _writer()
+    _header(w, sec, nsec)
+    _strings(w, r.joint_names)
+    _dseq(w, r.tau)
+    _dseq(w, r.tau_var if r.tau_var is not None else np.zeros(len(r.tau)))
+    _strings(w, r.body_area)
+    w.string(r.mode)
+    w.string(r.session)
+    return bytes(w.b)
+
+
+def joint_torque_state_cdr(r, position, velocity, sec: int, nsec: int) -> bytes:
+    """Serialized sensor_msgs/JointState of ``convert.joint_torque_state_to_msg`` (effort = tau)."""
+    w = _writer()
+    _header(w, sec, nsec)
+    _strings(w, r.joint_names)
+    _dseq(w, position)
+    _dseq(w, velocity)
+    _dseq(w, r.tau)
+    return bytes(w.b)
+
+
+def effort_cdr(r, sec: int, nsec: int) -> bytes:
+    """Serialized exo_msgs/EffortSummary of ``convert.effort_to_msg``."""
+    w = _writer()
+    _header(w, sec, nsec)
+    w.doubles([float(r.effort_whole_body)])
+    _strings(w, r.effort_area)
+    _dseq(w, [float(v) for v in r.effort_area.values()])
+    _strings(w, r.relative_error)
+    _dseq(w, [float(v) for v in r.relative_error.values()])
+    return bytes(w.b)
+
+
+def human_state_cdr(state, joint_names, base_link: str, t: float) -> bytes:
+    """``convert.human_state_to_cdr`` with the joint-name block cached (same bytes)."""
+    from exo_estimation.nodes.convert import _double_seq
+    w = _writer()
+    w.stamp(t)
+    w.string("world")
+    w.string(base_link)
+    w.doubles(np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
+                              state.base_acceleration]))
+    _strings(w, joint_names)
+    _double_seq(w, state.position)
+    _double_seq(w, state.velocity)
+    _double_seq(w, state.acceleration)
+    w.doubles([state.filter_delay])
+    return bytes(w.b)
+
+
+def joint_state_cdr(joint_names, position, velocity, t: float) -> bytes:
+    """``convert.joint_state_to_cdr`` with the name block cached (same bytes)."""
+    from exo_estimation.nodes.convert import _double_seq
+    w = _writer()
+    w.stamp(t)
+    w.string("")
+    _strings(w, joint_names)
+    _double_seq(w, position)
+    _double_seq(w, velocity)
+    w.u32(0)
+    return bytes(w.b)
+
+
+_WRENCH_TEMPLATES: dict = {}
+
+
+def link_wrenches_fast_cdr(links, W, source: str, sec: int, nsec: int) -> bytes:
+    """``link_wrenches_cdr(dict(zip(links, W)), source, stamp)`` from a template per link list:
+    the layout (strings, alignment, zero points and covariances) is fixed, only the stamp and the
+    (L, 6) wrenches are filled in (same bytes, test_reestimate.py)."""
+    key = (tuple(links), source)
+    if len(set(key[0])) != len(key[0]):  # a repeated link: the dict keeps the last one
+        return link_wrenches_cdr(dict(zip(links, W)), source, _NS(sec=sec, nanosec=nsec))
+    tp = _WRENCH_TEMPLATES.get(key)
+    if tp is None:
+        w = _writer()
+        w.stamp(0.0)
+        w.string("")
+        w.string(source)
+        w.u32(len(links))
+        offs = []
+        for link in links:
+            w.string(link)
+            w.string("link")
+            w.align(8)
+            offs.append(len(w.b) + 24)  # after the application point (3 doubles)
+            w.b += bytes(8 * 45)
+        idx = (np.asarray(offs, dtype=np.intp)[:, None] + np.arange(48)).ravel() if offs else np.zeros(0, np.intp)
+        tp = _WRENCH_TEMPLATES[key] = (bytes(w.b), idx)
+    buf = bytearray(tp[0])
+    struct.pack_into("<iI", buf, 4, int(sec), int(nsec))
+    if len(links):
+        np.frombuffer(buf, dtype=np.uint8)[tp[1]] = np.ascontiguousarray(
+            np.asarray(W, dtype="<f8").reshape(len(links), 6)[:, :6]).view(np.uint8).ravel()
+    return bytes(buf)
+
+
+class EstimatorCore:
+    """The estimator stage of one process: ``Estimator.estimate`` + the four serialized outputs
+    (bytes field-equal to the node's rclpy messages, test_reestimate.py). Stateless across frames,
+    so jobs may be solved in any process; :meth:`run` keeps their order."""
+
+    def __init__(self, model, est, want_var: bool, topics: Mapping):
+        self.model, self.est, self.want_var, self.topics = model, est, want_var, dict(topics)
+
+    @classmethod
+    def build(cls, spec: Mapping) -> "EstimatorCore":
+        from exo_estimation.estimation.estimator import Estimator
+        from exo_estimation.model.human_model import HumanModel
+        from exo_estimation.nodes.torque_estimator import params_from_node
+
+        model = HumanModel.from_urdf(spec["urdf"])
+        est = Estimator(model, params_from_node(_getter(spec["params"])), mode=spec["mode"], session=spec["session"])
+        return cls(model, est, spec["want_var"], spec["topics"])
+
+    def solve(self, job: EstimatorJob):
+        """(outputs {topic: bytes}, degraded groups) or the error text (frame dropped)."""
+        from exo_estimation.errors import ExoEstimationError
+
+        f = job.frame
+        try:
+            r = self.est.estimate(f, want_var=self.want_var)
+            n = self.model.n_joints
+            idx = self.model.joint_indices(f.joint_names) if f.joint_names else np.arange(n)
+            pos, vel = np.zeros(n), np.zeros(n)
+            pos[idx], vel[idx] = f.s, f.ds
+        except ExoEstimationError as exc:
+            return str(exc)
+        sec, nsec, T = job.sec, job.nsec, self.topics
+        w = link_wrenches_fast_cdr(r.ext_wrench_links, r.ext_wrenches, "estimate", sec, nsec)
+        return ({T["torques_topic"]: joint_torques_cdr(r, sec, nsec),
+                 T["torque_states_topic"]: joint_torque_state_cdr(r, pos, vel, sec, nsec),
+                 T["wrenches_topic"]: w, T["effort_topic"]: effort_cdr(r, sec, nsec)}, tuple(r.degraded))
+
+    def run(self, jobs) -> list:
+        return [self.solve(j) for j in jobs]
+
+
+_WORKER_CORE: EstimatorCore | None = None
+
+
+def _worker_init(spec: Mapping) -> None:
+    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle."""
+    import signal
+    global _WORKER_CORE
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _WORKER_CORE = EstimatorCore.build(spec)
+
+
+def _worker_run(jobs: list) -> list:
+    assert _WORKER_CORE is not None
+    return _WORKER_CORE.run(jobs)
+
+
+class EstimatorDispatcher:
+    """Solves :class:`EstimatorJob` s in chunks: ``jobs - 1`` worker processes (multiprocessing,
+    'forkserver' context, each with its own Estimator built once) plus this process, which solves a
+    chunk itself when the workers have enough queued. The other bag writes go through
+    :meth:`write` and are kept in sequence with the jobs, so the output bag is written in exactly
+    the order of the sequential path (``jobs=1``), whatever the workers' timing: same bytes."""
+
+    def __init__(self, pipeline: "EstimatorPipeline", emit, write, jobs: int = 1, chunk: int = 48,
+                 context: str = "forkserver"):
+        from collections import deque
+
+        self.pipeline, self.emit, self.raw_write, self.chunk_size = pipeline, emit, write, max(int(chunk), 1)
+        self.core = EstimatorCore(pipeline.model, pipeline.est, pipeline.want_var, pipeline.topics)
+        self.workers = max(int(jobs), 1) - 1
+        self.pool = None
+        if self.workers:
+            import multiprocessing as mp
+            import os
+            for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+                os.environ.setdefault(k, "1")  # one core per process
+            self.pool = mp.get_context(context).Pool(self.workers, _worker_init, (pipeline.core_spec(),))
+        self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order
+        self.n_jobs = 0
+        self.queue: deque = deque()  # (items, AsyncResult | list of results)
+        self.in_pool = 0
+        self.local_chunks = self.pool_chunks = 0
+
+    def submit(self, job: EstimatorJob, ts: int) -> None:
+        self.items.append((None, job, ts))
+        self.n_jobs += 1
+        if self.n_jobs >= self.chunk_size:
+            self._flush_chunk()
+
+    def write(self, topic: str, ts: int, data) -> None:
+        if self.items or self.queue:
+            self.items.append((topic, ts, data))
+        else:
+            self.raw_write(topic, ts, data)
+
+    def _flush_chunk(self) -> None:
+        if not self.items:
+            return
+        items, self.items, self.n_jobs = self.items, [], 0
+        jobs = [it[1] for it in items if it[0] is None]
+        if not jobs:
+            res: object = []
+        elif self.pool is not None and self.in_pool < 2 * self.workers:
+            res = self.pool.apply_async(_worker_run, (jobs,))
+            self.in_pool += 1
+            self.pool_chunks += 1
+        else:
+            res = self.core.run(jobs)
+            self.local_chunks += 1
+        self.queue.append((items, res))
+        self._drain(block=False)
+
+    def _drain(self, block: bool) -> None:
+        while self.queue:
+            items, res = self.queue[0]
+            if not isinstance(res, list):
+                if not (block or res.ready()):
+                    return
+                res = res.get()
+                self.in_pool -= 1
+            self.queue.popleft()
+            results = iter(res)
+            for it in items:
+                if it[0] is None:
+                    out = self.pipeline.collect(it[1], next(results))
+                    if out is not None:
+                        self.emit(out, it[2])
+                else:
+                    self.raw_write(*it)
+
+    def finish(self) -> None:
+        """Solve what is left and emit everything, in order."""
+        self._flush_chunk()
+        self._drain(block=True)
+        self.close()
+
+    def close(self, terminate: bool = False) -> None:
+        if self.pool is not None:
+            if terminate:
+                self.pool.terminate()
+            else:
+                self.pool.close()
+            self.pool.join()
+            self.pool = None

@@ -33,12 +33,14 @@ link, as insole_ingest publishes them) stand in for a missing ``shoes/wrenches``
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
 import time
 from pathlib import Path
 
 from ..errors import BagError
-from .estimation_pipeline import EstimatorPipeline, HumanStatePipeline, ReestimateError, cdr_stamp, node_parameters
+from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError, cdr_stamp, node_parameters
 
 COPIED_TOPICS = ("game/status", "game/target", "sim/truth/joint_torques", "sim/truth/wrenches")
 OUT_TYPES = {
@@ -119,11 +121,17 @@ class _Progress:
 
 def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = None, session: str | None = None,
                urdf: str | None = None, state_from_bag: bool = False, complete: bool = True,
-               copy_inputs: bool = False, fast: bool = True, progress_stream=sys.stderr) -> dict:
+               copy_inputs: bool = False, fast: bool = True, progress_stream=sys.stderr, jobs: int = 1,
+               chunk: int = 48) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
 
+    ``jobs`` > 1: the estimator stage runs in ``jobs - 1`` worker processes plus this one
+    (``EstimatorDispatcher``; human_state stays sequential here), results written in stamp order,
+    bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
+    at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
+    and left as ``<out>.partial`` (said on stderr), ``out`` is not created.
     ``fast=False``: inputs deserialized by rclpy and every output built as a message (the node's
-    exact path; the fast views give the same bytes, see test_reestimate.py)."""
+    exact path, always sequential; the fast path gives the same fields, see test_reestimate.py)."""
     from .reader import BagReader
     from .writer import BagWriter
 
@@ -180,7 +188,18 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     prog = _Progress(total, progress_stream) if progress_stream is not None else None
     n_states = n_est = 0
     t_start = time.perf_counter()
-    writer = BagWriter(out, custom_data=custom)
+    partial = out.with_name(out.name + ".partial")
+    if partial.exists():
+        from ..errors import BagExistsError
+        raise BagExistsError(f"{partial} exists (an interrupted run?): remove it first", partial)
+    import shutil
+    import tempfile
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp_dir = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    tmp = tmp_dir / out.name  # same bag name -> same storage file names as the final bag
+    writer = BagWriter(tmp, custom_data=custom)
+    disp = None
+    ok = False
     try:
         T = est.topics
         out_topics = {T[k]: v for k, v in OUT_TYPES.items() if k in T}
@@ -192,26 +211,38 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         for topic in copied + [t for t in dict.fromkeys(inputs) if t not in out_topics]:
             writer.add_topic(topic, reader.topics[topic])
 
-        def emit(results, ts):
+        def write_outputs(r, ts):
             nonlocal n_est
-            for r in results:
-                for topic, msg in r.items():
-                    writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
-                n_est += 1
+            for topic, msg in r.items():
+                writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
+            n_est += 1
+
+        if fast:
+            disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
+            write = disp.write
+
+            def emit(results, ts):
+                for r in results:
+                    disp.submit(r, ts)
+        else:
+            def emit(results, ts):
+                for r in results:
+                    write_outputs(r, ts)
+            write = writer.write
 
         ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
             if topic in copied:
-                writer.write(topic, ts, raw)
+                write(topic, ts, raw)
                 continue
             if topic in inputs:
-                writer.write(topic, ts, raw)
+                write(topic, ts, raw)
             if hs is not None and topic == imu_hs_t:
                 for t, state_cdr, js_cdr in hs.on_imu(raw):
                     n_states += 1
-                    writer.write(hs.topics["state_topic"], ts, state_cdr)
-                    writer.write(hs.topics["joint_states_topic"], ts, js_cdr)
+                    write(hs.topics["state_topic"], ts, state_cdr)
+                    write(hs.topics["joint_states_topic"], ts, js_cdr)
                     emit(est.on_state(state_cdr), ts)
                     if prog:
                         prog.step()
@@ -228,8 +259,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             elif hs is not None and topic == seg_t:
                 for t, state_cdr, js_cdr in hs.on_segments(raw):
                     n_states += 1
-                    writer.write(hs.topics["state_topic"], ts, state_cdr)
-                    writer.write(hs.topics["joint_states_topic"], ts, js_cdr)
+                    write(hs.topics["state_topic"], ts, state_cdr)
+                    write(hs.topics["joint_states_topic"], ts, js_cdr)
                     emit(est.on_state(state_cdr), ts)
                     if prog:
                         prog.step()
@@ -239,8 +270,23 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                 if prog:
                     prog.step()
         emit(est.finish(), ts)
+        if disp is not None:
+            disp.finish()
+        ok = True
     finally:
+        if disp is not None:
+            disp.close(terminate=not ok)
         writer.close()
+        if ok:
+            tmp.rename(out)
+            shutil.rmtree(tmp_dir, ignore_errors=True)
+        else:
+            tmp.rename(partial)
+            shutil.rmtree(tmp_dir, ignore_errors=True)
+            if prog:
+                prog.show(end="\n")
+            print(f"reestimate: stopped after {n_states} states / {n_est} estimates written: the partial bag "
+                  f"(closed, readable) is {partial}; {out} was not created", file=sys.stderr, flush=True)
     wall = time.perf_counter() - t_start
     if prog:
         prog.show(end="\n")
@@ -310,15 +356,31 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--copy-inputs", action="store_true", help="also copy the sensor topics into the output")
     ap.add_argument("--greedy-sync", action="store_true", help="the live node's first-arrived sync rule")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
+    ap.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1,
+                    help="processes for the estimator stage (this one + jobs-1 workers; default: the cores)")
     args = ap.parse_args(argv)
+    if args.jobs < 1:
+        ap.error("--jobs must be >= 1")
     from exo_estimation.errors import ExoEstimationError
+
+    def _term(signum, frame):
+        raise KeyboardInterrupt  # SIGTERM as Ctrl-C: workers stopped, partial bag closed and named
+
+    import threading
+    prev = signal.signal(signal.SIGTERM, _term) if threading.current_thread() is threading.main_thread() else None
     try:
         s = reestimate(args.bag, args.out, params_file=args.params, mode=args.mode, session=args.session,
                        urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync, copy_inputs=args.copy_inputs,
-                       progress_stream=None if args.quiet else sys.stderr)
+                       progress_stream=None if args.quiet else sys.stderr, jobs=args.jobs)
     except (BagError, ExoEstimationError) as exc:
         print(f"exo reestimate: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("exo reestimate: interrupted", file=sys.stderr)
+        return 130
+    finally:
+        if prev is not None:
+            signal.signal(signal.SIGTERM, prev)
     dur = s["wall_s"]
     print(f"exo reestimate: {s['states']} states, {s['estimates']} estimates ({s['dropped']} dropped, "
           f"{s['degraded']} degraded {s['missing'] or ''}), session {s['session']}, mode {s['mode']}, "
