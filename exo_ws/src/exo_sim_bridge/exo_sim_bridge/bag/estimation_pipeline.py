@@ -86,6 +86,16 @@ def _getter(params: Mapping):
     return lambda name, default: params.get(name, default)
 
 
+def stamp_parts(raw: bytes) -> tuple[int, int]:
+    """(sec, nanosec) of the std_msgs/Header that opens a serialized message."""
+    if len(raw) >= 12 and raw[0] == 0 and raw[1] == 1:
+        return struct.unpack_from("<iI", raw, 4)
+    from std_msgs.msg import Header
+    from rclpy.serialization import deserialize_message
+    st = deserialize_message(bytes(raw), Header).stamp  # pragma: no cover (our writers are little endian)
+    return int(st.sec), int(st.nanosec)
+
+
 def cdr_stamp(raw: bytes) -> float:
     """Header stamp (s) of a serialized message whose first field is a std_msgs/Header."""
     if len(raw) >= 12 and raw[0] == 0 and raw[1] == 1:
@@ -422,8 +432,15 @@ class EstimatorPipeline:
 
         from exo_estimation.nodes import convert
 
+        if self.fast:  # the payload goes to the job as is, decoded where it is solved
+            if not isinstance(state, (bytes, bytearray, memoryview)):
+                from rclpy.serialization import serialize_message
+                state = serialize_message(state)
+            sec, nsec = stamp_parts(state)
+            self.pending.append((sec + nsec * 1e-9, (bytes(state), sec, nsec)))
+            return self.process()
         if isinstance(state, (bytes, bytearray, memoryview)):
-            state = human_state_view(state) if self.fast else deserialize_message(bytes(state), HumanState)
+            state = deserialize_message(bytes(state), HumanState)
         self.pending.append((convert.stamp_from_msg(state.header.stamp), state))
         return self.process()
 
@@ -447,7 +464,7 @@ class EstimatorPipeline:
                 latest = buf.latest()
                 passed = latest is not None and latest > t + self.tol
                 if i is not None and (not self.complete or passed or final or buf.t[i] == t):
-                    chosen[name] = buf.message(i)
+                    chosen[name] = bytes(buf.raw[i]) if self.fast else buf.message(i)
                     continue
                 if i is None and (passed or final):
                     missing.append(name)  # passed (or the bag ended): removed from this frame
@@ -469,12 +486,13 @@ class EstimatorPipeline:
         from exo_estimation.errors import ExoEstimationError
         from exo_estimation.nodes import convert
 
+        if self.fast:
+            raw, sec, nsec = state
+            return EstimatorJob(t, sec, nsec, (raw, chosen.get("imu"), chosen.get("shoes"), chosen.get("exo")),
+                                tuple(missing))
         try:
             exo = chosen["exo"].wrenches if "exo" in chosen else None
             frame = convert.estimator_frame_from_msgs(state, chosen.get("imu"), chosen.get("shoes"), exo)
-            if self.fast:
-                stamp = state.header.stamp
-                return EstimatorJob(t, int(stamp.sec), int(stamp.nanosec), frame, tuple(missing))
             r = self.est.estimate(frame, want_var=self.want_var)
         except ExoEstimationError as exc:
             self.dropped += 1
@@ -525,7 +543,9 @@ class EstimatorPipeline:
 
 # ============================================================================ estimator jobs
 class EstimatorJob:
-    """One synchronized frame, compact (numpy arrays, no rclpy message): what a worker solves."""
+    """One synchronized frame, compact: the state's stamp and the serialized payloads chosen by the
+    synchronization (human_state, imu, shoes, exo; None = missing), no rclpy message: what a
+    worker decodes (the views above), assembles (``convert.estimator_frame_from_msgs``) and solves."""
 
     __slots__ = ("t", "sec", "nsec", "frame", "missing")
 
@@ -699,8 +719,8 @@ class EstimatorCore:
         """(outputs {topic: bytes}, degraded groups) or the error text (frame dropped)."""
         from exo_estimation.errors import ExoEstimationError
 
-        f = job.frame
         try:
+            f = self.frame(job.frame)
             r = self.est.estimate(f, want_var=self.want_var)
             n = self.model.n_joints
             idx = self.model.joint_indices(f.joint_names) if f.joint_names else np.arange(n)
@@ -713,6 +733,21 @@ class EstimatorCore:
         return ({T["torques_topic"]: joint_torques_cdr(r, sec, nsec),
                  T["torque_states_topic"]: joint_torque_state_cdr(r, pos, vel, sec, nsec),
                  T["wrenches_topic"]: w, T["effort_topic"]: effort_cdr(r, sec, nsec)}, tuple(r.degraded))
+
+    @staticmethod
+    def frame(payloads):
+        """The node's frame assembly from the serialized messages (an EstimatorFrame passes)."""
+        from exo_estimation.nodes import convert
+        if not isinstance(payloads, tuple):
+            return payloads
+        state, imu, shoes, exo = payloads
+        exo_w = None
+        if exo is not None:
+            from exo_msgs.msg import PaexoForces
+            from rclpy.serialization import deserialize_message
+            exo_w = deserialize_message(exo, PaexoForces).wrenches
+        return convert.estimator_frame_from_msgs(human_state_view(state), None if imu is None else imu_frame_view(imu),
+                                                 None if shoes is None else link_wrenches_view(shoes), exo_w)
 
     def run(self, jobs) -> list:
         return [self.solve(j) for j in jobs]
