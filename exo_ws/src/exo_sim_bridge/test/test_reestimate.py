@@ -214,3 +214,75 @@ def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
     assert [(m.timestamp, m.data) for m in copied] == [(1000 * 10**9, status)]  # copied for exo analyze
     a, b = torques(out), torques(tmp_path / "we_out")
     assert max(np.max(np.abs(a[k] - b[k])) for k in a) > 1e-6  # the PAEXO wrenches were used
+
+
+def _messages(bag):
+    return [(m.topic, m.timestamp, bytes(m.data)) for m in BagReader(bag).messages()]
+
+
+def test_parallel_jobs_bit_equal_to_sequential(sim_bag, tmp_path):
+    """--jobs 2 (one worker process + this one, small chunks so that both solve frames) writes the
+    bag of --jobs 1 byte for byte, in the same order."""
+    d, n, out, _ = sim_bag
+    a, b = tmp_path / "j1", tmp_path / "j2"
+    sa = reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None, jobs=1, chunk=8)
+    sb = reestimate(d / "in", b, params_file=str(d / "p.yaml"), progress_stream=None, jobs=2, chunk=8)
+    assert sa["estimates"] == sb["estimates"] == n
+    A, B = _messages(a), _messages(b)
+    assert len(A) == 6 * n and A == B
+    assert not list(tmp_path.glob(".*"))  # no temporary directory left
+
+
+def test_interrupt_stops_workers_and_names_partial_bag(sim_bag, tmp_path, monkeypatch, capsys):
+    """Ctrl-C in the middle: the workers are stopped, ``out`` is not created, the partial bag is
+    closed (readable, its messages a prefix of the full run's) under ``out.partial`` and stderr says so."""
+    from exo_sim_bridge.bag import estimation_pipeline as ep
+    d, n, out, _ = sim_bag
+    calls = {"n": 0}
+    orig = ep.EstimatorPipeline.on_group
+
+    def on_group(self, name, raw):
+        calls["n"] += 1
+        if calls["n"] == n // 2:
+            raise KeyboardInterrupt
+        return orig(self, name, raw)
+
+    monkeypatch.setattr(ep.EstimatorPipeline, "on_group", on_group)
+    o = tmp_path / "o"
+    with pytest.raises(KeyboardInterrupt):
+        reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None, jobs=2, chunk=4)
+    assert not o.exists()
+    part = tmp_path / "o.partial"
+    err = capsys.readouterr().err
+    assert "partial bag" in err and str(part) in err
+    got = _messages(part)
+    assert 0 < len(got) < 6 * n
+    full = {m for m in _messages(out)}
+    assert all(m in full for m in got)
+    with pytest.raises(BagExistsError):  # a second run refuses to mix with the partial one
+        reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None)
+
+
+def test_array_encoders_equal_convert():
+    """The cached-block / template encoders give convert's bytes (human_state, joint_states,
+    estimator/wrenches)."""
+    from types import SimpleNamespace
+
+    from builtin_interfaces.msg import Time
+
+    from exo_estimation.nodes import convert
+    from exo_sim_bridge.bag import estimation_pipeline as ep
+    rng = np.random.default_rng(1)
+    names = [f"j{k}_{'x' * (k % 5)}" for k in range(7)]
+    st = SimpleNamespace(base_position=rng.normal(size=3), base_orientation_xyzw=rng.normal(size=4),
+                         base_twist=rng.normal(size=6), base_acceleration=rng.normal(size=6),
+                         position=rng.normal(size=7), velocity=rng.normal(size=7), acceleration=rng.normal(size=7),
+                         filter_delay=0.01)
+    for _ in range(2):  # second call: from the cache
+        assert ep.human_state_cdr(st, names, "Pelvis", 12.5) == convert.human_state_to_cdr(st, names, "Pelvis", 12.5)
+        assert ep.joint_state_cdr(names, st.position, st.velocity, 3.25) == \
+            convert.joint_state_to_cdr(names, st.position, st.velocity, 3.25)
+        links = ["Pelvis", "L5", "RightUpperArm", "Head"]
+        W = rng.normal(size=(4, 6))
+        assert ep.link_wrenches_fast_cdr(links, W, "estimate", 7, 123) == \
+            ep.link_wrenches_cdr(dict(zip(links, W)), "estimate", Time(sec=7, nanosec=123))
