@@ -286,3 +286,16 @@ def test_array_encoders_equal_convert():
         W = rng.normal(size=(4, 6))
         assert ep.link_wrenches_fast_cdr(links, W, "estimate", 7, 123) == \
             ep.link_wrenches_cdr(dict(zip(links, W)), "estimate", Time(sec=7, nanosec=123))
+
+
+def test_fast_imu_decoder_equals_convert(sim_bag):
+    from exo_estimation.nodes import convert
+    from exo_sim_bridge.bag import estimation_pipeline as ep
+    d, n, out, _ = sim_bag
+    for m in list(BagReader(d / "in").messages(["xsens/imu_frame"]))[:5]:
+        (t1, a), (t2, b) = convert.imu_frame_from_cdr(m.data), ep.imu_frame_from_cdr_fast(m.data)
+        assert t1 == t2 and a.sample_counter == b.sample_counter
+        assert tuple(a.sensor_names) == b.sensor_names and tuple(a.link_names) == b.link_names
+        for x, y in ((a.orientation_xyzw, b.orientation_xyzw), (a.angular_velocity, b.angular_velocity),
+                     (a.proper_acceleration, b.proper_acceleration)):
+            assert x.tobytes() == y.tobytes()

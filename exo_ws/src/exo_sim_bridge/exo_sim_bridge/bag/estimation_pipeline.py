@@ -144,7 +144,7 @@ def human_state_view(raw: bytes):
     sec, nsec = c.i32(), c.u32()
     frame_id, base_link = c.string(), c.string()
     b = c.doubles(19)
-    names = c.strings()
+    names = list(_cached_strings(c, "human_state.joint_names"))
     pos = c.doubles(c.u32())
     vel = c.doubles(c.u32())
     acc = c.doubles(c.u32())
@@ -157,16 +157,70 @@ def human_state_view(raw: bytes):
 
 
 _IMU_MEMO: dict = {}
+_STRINGS_SEEN: dict = {}
+
+
+def _cached_strings(c, slot: str) -> tuple:
+    """``tuple(c.strings())`` at the reader's position; when the encoded block there is byte-equal
+    to the one last decoded for ``slot`` (the same name list, every frame), it is skipped."""
+    c.align(4)
+    hit = _STRINGS_SEEN.get(slot)
+    if hit is not None:
+        block, names = hit
+        if c.b[c.p:c.p + len(block)] == block:
+            c.p += len(block)
+            return names
+    p0 = c.p
+    names = tuple(c.strings())
+    _STRINGS_SEEN[slot] = (bytes(c.b[p0:c.p]), names)
+    return names
+
+
+def imu_frame_from_cdr_fast(raw: bytes):
+    """``convert.imu_frame_from_cdr`` (same arrays): name lists skipped when repeated, the per-IMU
+    doubles gathered in one numpy indexing."""
+    from exo_estimation.ingest.imu_from_mvn import ImuFrameData
+    from exo_estimation.nodes.convert import _Cdr, imu_frame_from_cdr
+    if not _le(raw):
+        return imu_frame_from_cdr(raw)
+    c = _Cdr(raw)
+    t = c.stamp()
+    c.string()
+    counter = c.u32()
+    sensors, links = _cached_strings(c, "imu.sensors"), _cached_strings(c, "imu.links")
+    n = c.u32()
+    b, p = c.b, c.p
+    rows = []
+    for _ in range(n):
+        p += 8  # stamp (p is 4-aligned here)
+        ln = int.from_bytes(b[p:p + 4], "little")
+        p += 4 + ln
+        r = (p - 4) % 8
+        if r:
+            p += 8 - r
+        rows.append((p - 4) // 8)
+        p += 8 * 37
+        r = (p - 4) % 4
+        if r:
+            p += 4 - r
+    if p > len(b):
+        raise ValueError(f"ImuFrame: {len(b)} bytes, {p} needed")
+    if n:
+        base = np.frombuffer(b, dtype="<f8", count=(len(b) - 4) // 8, offset=4)
+        v = base[np.asarray(rows, dtype=np.intp)[:, None] + np.arange(28)]
+        q, w, a = v[:, 0:4].copy(), v[:, 13:16].copy(), v[:, 25:28].copy()
+    else:
+        q, w, a = np.empty((0, 4)), np.empty((0, 3)), np.empty((0, 3))
+    return t, ImuFrameData(counter, sensors, links, q, w, a)
 
 
 def imu_frame_decoded(raw: bytes):
     """``convert.imu_frame_from_cdr(raw)``, remembered for the last few payloads (by identity, the
     payload kept alive): human_state and the estimator decode the same ImuFrame (read only)."""
-    from exo_estimation.nodes.convert import imu_frame_from_cdr
     hit = _IMU_MEMO.get(id(raw))
     if hit is not None and hit[0] is raw:
         return hit[1]
-    d = imu_frame_from_cdr(raw)
+    d = imu_frame_from_cdr_fast(raw)
     if len(_IMU_MEMO) >= 16:
         del _IMU_MEMO[next(iter(_IMU_MEMO))]
     _IMU_MEMO[id(raw)] = (raw, d)
