@@ -808,18 +808,25 @@ class EstimatorCore:
 
 
 _WORKER_CORE: EstimatorCore | None = None
+_WORKER_ERROR = ""
 
 
 def _worker_init(spec: Mapping) -> None:
-    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle."""
+    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
+    A failure is kept and raised by the first task (an initializer that raises would make the
+    pool restart workers forever)."""
     import signal
-    global _WORKER_CORE
+    global _WORKER_CORE, _WORKER_ERROR
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _WORKER_CORE = EstimatorCore.build(spec)
+    try:
+        _WORKER_CORE = EstimatorCore.build(spec)
+    except Exception as exc:  # noqa: BLE001 - reported to the parent by _worker_run
+        _WORKER_ERROR = f"{type(exc).__name__}: {exc}"
 
 
 def _worker_run(jobs: list) -> list:
-    assert _WORKER_CORE is not None
+    if _WORKER_CORE is None:
+        raise RuntimeError(f"reestimate worker could not build its estimator: {_WORKER_ERROR}")
     return _WORKER_CORE.run(jobs)
 
 

@@ -15,14 +15,24 @@ Writes a new MCAP bag (``bag.writer``; refused if it exists) with those topics, 
 the sensor topics too, so BAG2 re-estimates by itself), and the session
 metadata of BAG (custom_data, plus ``reestimated_from``, ``reestimate_mode``, ``session``), so
 ``exo analyze BAG2`` works. Every output message is logged at the bag time of the input
-message that completed it. Progress (frames, %, frames/s) on stderr.
+message that completed it, in the order of the sequential run. Progress (frames, %, frames/s) on stderr.
+
+Parallel (``--jobs N``, default the number of cores): human_state stays sequential in this process
+(warm-started IK, causal filters) together with the reading, the synchronization and the writing;
+the estimator's frames are independent given their synchronized inputs, so they are solved in
+chunks by ``N - 1`` worker processes (multiprocessing 'forkserver', one Estimator each, built once)
+and by this process when the workers are busy (``EstimatorDispatcher``), fed with compact jobs
+(the chosen serialized payloads, no rclpy message), results written in stamp order: the output bag
+is byte-identical for every N (test_reestimate.py). The bag is written under a temporary name and
+renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
+``OUT.partial``, said on stderr (exit code 130).
 
 Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
 ``torque_estimator:`` sections; absent = the nodes' defaults), ``--mode sot|task2``,
 ``--session NE|WE`` (default: the bag's ``session`` metadata, else the recorded
 ``joint_torques`` / ``game/status`` session, else WE if ``paexo/forces`` is in the bag, else NE),
 ``--urdf`` (both models), ``--greedy-sync`` (the live node's first-arrived rule, see
-estimation_pipeline).
+estimation_pipeline), ``--jobs N``.
 
 Foreign bags (another writer, e.g. rosbags' SQLite3 storage) are read the same way; the
 estimator needs the joint state, so a bag with neither ``xsens/segments`` nor ``human_state``
