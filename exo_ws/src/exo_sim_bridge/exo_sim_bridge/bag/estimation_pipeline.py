@@ -286,6 +286,11 @@ class HumanStatePipeline:
         P = _getter(params or {})
         self.urdf = str(P("urdf_path", DEFAULT_URDF))
         self.use_gyros = bool(P("use_gyros", True))
+        self.velocity_source = str(P("velocity_source", "gyros"))
+        if self.velocity_source not in ("segments", "gyros"):
+            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{self.velocity_source}'")
+        acc_source = str(P("acceleration_source", "segments"))
+        self.max_wait = int(P("max_wait_frames", 10))
         rate = float(P("rate_hz", 240.0))
         window = int(P("accel_window", 5))
         calib = list(P("segment_calibration_rpy", [0.0]))
@@ -298,10 +303,11 @@ class HumanStatePipeline:
         self.segment_names = SEGMENT_NAMES
         self.model = HumanModel.from_urdf(self.urdf)
         self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)))
+                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)), acc_source)
         self.topics = {k: str(P(k, v)) for k, v in HUMAN_STATE_TOPICS.items()}
         self._Error = ExoEstimationError
-        self._imu: dict[int, dict] = {}
+        from collections import OrderedDict
+        self._imu: OrderedDict = OrderedDict()
         self._waiting: dict[int, dict] = {}
         self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
@@ -309,7 +315,6 @@ class HumanStatePipeline:
 
     def on_imu(self, raw: bytes) -> list:
         from exo_estimation.ingest.imu_from_mvn import rotation_matrices
-        from exo_estimation.nodes import convert
 
         out: list = []
         if not self.use_gyros:
@@ -324,10 +329,8 @@ class HumanStatePipeline:
         self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
         self._imu_seen = True
         while len(self._imu) > 50:
-            del self._imu[next(iter(self._imu))]
-        waiting = self._waiting.pop(data.sample_counter, None)
-        if waiting is not None:
-            self._process(waiting, out)
+            self._imu.popitem(last=False)
+        self._drain(out)
         return out
 
     def on_segments(self, raw: bytes) -> list:
@@ -340,17 +343,25 @@ class HumanStatePipeline:
             self.errors += 1
             self.last_error = f"xsens/segments: undecodable message: {exc}"
             return out
-        for counter in list(self._waiting):
-            self._process(self._waiting.pop(counter), out)
-        if self.use_gyros and self._imu_seen and seg["sample_counter"] not in self._imu:
-            self._waiting[seg["sample_counter"]] = seg
-            return out
-        self._process(seg, out)
+        self._waiting[seg["sample_counter"]] = seg
+        self._drain(out)
         return out
 
-    def _process(self, seg: dict, out: list) -> None:
-        from exo_estimation.nodes import convert
+    def _drain(self, out: list) -> None:
+        """The node's ``_drain``: waiting segment frames in arrival order; the oldest waits for its
+        ImuFrame unless more than ``max_wait_frames`` are queued."""
+        while self._waiting:
+            counter, seg = next(iter(self._waiting.items()))
+            if (self._wants_gyros(seg) and self._imu_seen and counter not in self._imu
+                    and len(self._waiting) <= self.max_wait):
+                return
+            del self._waiting[counter]
+            self._process(seg, out)
 
+    def _wants_gyros(self, seg: dict) -> bool:
+        return self.use_gyros and (self.velocity_source == "gyros" or seg["angular_velocity"] is None)
+
+    def _process(self, seg: dict, out: list) -> None:
         SEG = self.segment_names
         try:
             index = {n: k for k, n in enumerate(seg["names"])}
@@ -362,12 +373,16 @@ class HumanStatePipeline:
             if seg["angular_velocity"] is not None:
                 omegas = {s: seg["angular_velocity"][index[s]] for s in SEG}
             gyros = self._imu.pop(seg["sample_counter"], None)
-            if gyros:
+            if gyros and self._wants_gyros(seg):
                 omegas.update(gyros)
                 self.with_gyros += 1
-            vbase = seg["velocity"][index[self.model.base_link]] if seg["velocity"] is not None else None
+            base = index[self.model.base_link]
+            vbase = seg["velocity"][base] if seg["velocity"] is not None else None
+            abase = alphas = None
+            if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
+                abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
             st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
-                                     omegas if omegas and self.model.base_link in omegas else None)
+                                     omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
         except self._Error as exc:
             self.errors += 1
             self.last_error = str(exc)
