@@ -76,8 +76,13 @@ def test_reestimate_equals_live_estimator(graph, tmp_path):
     assert p.wait(timeout=600) == 0, p.tail()
     re = _torques(out)
     common = sorted(set(live) & set(re))
-    # the frames whose segments the recorder got (it may subscribe late, see above) are compared
-    assert len(re) >= 200 and len(common) >= 0.95 * len(re), f"{len(common)} of {len(re)} re-estimated frames live"
+    # The live side may lack its first frames (the recorder's joint_torques subscription matches
+    # after the first estimates were published: volatile QoS), so coverage is counted from the
+    # first recorded live estimate on; every frame both have is compared below.
+    first_live = min(live)
+    re_after = [k for k in re if k >= first_live]
+    assert len(common) >= 200 and len(common) >= 0.95 * len(re_after), \
+        f"{len(common)} of {len(re_after)} re-estimated frames (from the first live one) live; {len(re)} in all"
     diffs = np.array([np.max(np.abs(live[k] - re[k])) for k in common])
     order = sorted(live)
     print("live frames not re-estimated (index of", len(order), "):", [order.index(k) for k in sorted(set(live) - set(re))],
@@ -92,7 +97,7 @@ def test_reestimate_equals_live_estimator(graph, tmp_path):
     assert p.wait(timeout=600) == 0, p.tail()
     re2 = _torques(out2)
     common2 = sorted(set(live) & set(re2))
-    assert len(re2) >= 200 and len(common2) >= 0.95 * len(re2)
+    assert len(common2) >= 200 and len(common2) >= 0.95 * len([k for k in re2 if k >= first_live])
     d2 = max(np.max(np.abs(live[k] - re2[k])) for k in common2)
     print(f"reestimate --state-from-bag vs live: {len(common2)}/{len(live)} frames, max |dtau| {d2:.3e} N m")
     assert d2 <= 1e-9
