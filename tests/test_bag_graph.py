@@ -12,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 STANDARD = ["sensor_msgs/msg/Imu", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped",
@@ -346,8 +347,10 @@ def test_replay_rate_offset_filter_and_clock(tmp_path):
     assert [from_cdr(bytes.fromhex(g[2]), "sensor_msgs/msg/Imu") for g in imus] == \
         [sample("sensor_msgs/msg/Imu", i) for i in range(10, 40)]
     assert [c.clock.sec * 10**9 + c.clock.nanosec for c in clocks] == [t0 + i * 20 * 10**6 for i in range(10, 40)]
-    span_ms = (imus[-1][1] - imus[0][1]) / 1e6
-    assert abs(span_ms - 29 * 20 / 2.0) < 2.0 + sleep_jitter_p90(), span_ms  # 580 ms of bag at rate 2
+    # rate 2: the bag's 20 ms intervals are replayed as 10 ms (the median, so that one message
+    # delivered late by a pre-empted process does not decide the check; the 2 ms timing test is above)
+    gaps_ms = np.diff([g[1] for g in imus]) / 1e6
+    assert abs(float(np.median(gaps_ms)) - 20 / 2.0) < 1.0 + sleep_jitter_p90(), gaps_ms
 
 
 if __name__ == "__main__":

@@ -224,6 +224,10 @@ def main(args=None) -> int:
             executor.spin_once(timeout_sec=0.2)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
+    except Exception:
+        if rclpy.ok():
+            raise  # a real crash while running
+        # a stop signal shut the context down while a callback was publishing: a clean stop
     finally:
         mean, mx = node.timing()
         print(f"human_state: {node.frames} frames, {node.errors} errors, {node.with_gyros} with gyros, "

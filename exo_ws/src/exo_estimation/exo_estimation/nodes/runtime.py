@@ -4,7 +4,8 @@
 spin until Ctrl-C / SIGTERM / an external shutdown, destroy, shut down. A node that cannot start
 (a bad parameter, a port in use, an unreadable URDF: one of `startup_errors`) prints one line
 `<name>: error: <message>` on stderr and the process exits with code 2, so `exo launch` names it.
-An exception while spinning is a crash: it propagates (traceback, exit code 1).
+An exception while spinning is a crash: it propagates (traceback, exit code 1), unless the
+context was already shut down by a stop signal (a callback publishing during the shutdown).
 """
 from __future__ import annotations
 
@@ -36,6 +37,11 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        if rclpy.ok():
+            raise  # a real crash while running
+        # SIGINT/SIGTERM shut the context down while a callback was still publishing
+        # ("publisher's context is invalid"): that is a clean stop, not a failure
     finally:
         if on_close is not None:
             on_close(node)

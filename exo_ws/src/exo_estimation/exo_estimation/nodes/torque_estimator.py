@@ -30,6 +30,7 @@ from collections import deque
 
 import numpy as np
 import rclpy
+from exo_estimation.nodes.runtime import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
 from rclpy.node import Node
@@ -234,25 +235,15 @@ class TorqueEstimatorNode(Node):
         self.missing_groups = set()
 
 
+def _report(node: TorqueEstimatorNode) -> None:
+    med, mx = node.timing()
+    print(f"torque_estimator: {node.frames} frames, {node.dropped} dropped, {node.degraded} degraded, "
+          f"solve time median {med:.3f} ms max {mx:.3f} ms", flush=True)
+
+
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = TorqueEstimatorNode()
-    except ExoEstimationError as exc:
-        print(f"torque_estimator: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        med, mx = node.timing()
-        print(f"torque_estimator: {node.frames} frames, {node.dropped} dropped, {node.degraded} degraded, "
-              f"solve time median {med:.3f} ms max {mx:.3f} ms", flush=True)
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(TorqueEstimatorNode, "torque_estimator", args, startup_errors=(ExoEstimationError,),
+                    on_close=_report)
 
 
 if __name__ == "__main__":
