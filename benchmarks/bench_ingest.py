@@ -12,7 +12,6 @@ per frame with the warm start against the cold-start baseline (ratio), and CPU u
 """
 from __future__ import annotations
 
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import argparse
 import os
 import re
@@ -25,6 +24,7 @@ import time
 
 import numpy as np
 import psutil
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 DEFAULT_URDF = str(reference_urdf(1))
 

@@ -61,6 +61,17 @@ def python_command(script: str | Path, *args: str) -> list[str]:
     return [sys.executable, str(script), *args]
 
 
+def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> int:
+    """SIGTERM a plain `subprocess.Popen` node, wait (SIGKILL after `timeout` s); its exit code."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+    return proc.returncode
+
+
 class GraphProcess:
     """A subprocess whose merged stdout/stderr is captured line by line in the background."""
 

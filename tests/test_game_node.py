@@ -1,11 +1,12 @@
 """Cross-process test of the game_targets node (seed 003 §III): target and status vs the core."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 import subprocess
 import time
 
 import numpy as np
 import pytest
+from graph_helpers import stop_process
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(2))
 
@@ -81,9 +82,5 @@ def test_game_targets_node_calibrates_publishes_and_times_out():
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop_process(proc)
     assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"

@@ -5,7 +5,6 @@ forward kinematics) must come back as joint angles within 0.5 deg RMS, and as IM
 accelerations within 1e-6 m/s^2 of the trajectory's; datagrams are split (reassembly across
 the socket) and the sample counter wraps during the run. Start-up errors exit non-zero.
 """
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import socket
 import threading
 import time
@@ -14,6 +13,7 @@ import numpy as np
 import pytest
 
 from graph_helpers import executable, graph  # noqa: F401  (graph is a fixture)
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 pytestmark = pytest.mark.graph
 

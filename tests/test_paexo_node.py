@@ -1,11 +1,12 @@
 """Cross-process test of the paexo_injection node (seed 003 §IV-B): forces equal the core's."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 import subprocess
 import time
 
 import numpy as np
 import pytest
+from graph_helpers import stop_process
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(2))
 
@@ -115,9 +116,5 @@ def test_paexo_injection_node_matches_core():
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop_process(proc)
     assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"

@@ -11,6 +11,7 @@ import time
 
 import numpy as np
 import pytest
+from graph_helpers import stop_process
 
 URDF = "humanSubject02"  # resolved by model.reference (node parameter and core alike)
 PAYLOAD_POINT = (0.0, 0.0, -0.05)
@@ -97,9 +98,5 @@ def test_torque_estimator_node_matches_core():
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        stop_process(proc)
     assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"

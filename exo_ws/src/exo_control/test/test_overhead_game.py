@@ -1,5 +1,4 @@
 """The overhead pointing task protocol (seed 003 §III)."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 from collections import Counter
 
 import numpy as np
@@ -9,6 +8,7 @@ import pytest
 from exo_control.errors import GameConfigError
 from exo_control.game import overhead_geometry as G
 from exo_control.game.overhead import EventKind, OverheadGame, OverheadProtocol, Phase, Result
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(2))
 TARGET = np.array([0.3, -0.2, 2.0])

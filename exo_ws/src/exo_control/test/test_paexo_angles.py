@@ -1,5 +1,4 @@
 """ZXY re-parametrization of the URDF shoulder rotation (seed 003 eq. 13-16)."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import glob
 
 import numpy as np
@@ -9,6 +8,7 @@ from scipy.spatial.transform import Rotation
 
 from exo_control.errors import StateError
 from exo_control.paexo import angles as A
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDFS = sorted(glob.glob(str(reference_dir() / "*.urdf")))
 

@@ -1,5 +1,4 @@
 """PAEXO forces on RightUpperArm, LeftUpperArm, Pelvis (seed 003 §IV-B) and the link poses."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -10,6 +9,7 @@ from exo_control.paexo import kinematics as K
 from exo_control.paexo.forces import PaexoConfig, paexo_forces
 from exo_control.paexo.support_model import DefaultSupportModel
 from exo_control.paexo.support_table import parse_force_table
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(2))
 

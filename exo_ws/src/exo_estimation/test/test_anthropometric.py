@@ -1,7 +1,6 @@
 """The anthropometric 48-DoF URDF generator against the IIT reference models, Winter's table
 (values typed here from Winter 2009 Table 4.1, not imported), solid-body formulas and seed
 000's shoulder gravity torque (§1.1.2 eq. 1.8: 10.01 / 16.45 / 22.90 N m, 1.70 m / 70 kg)."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import math
 import os
 import xml.etree.ElementTree as ET
@@ -15,11 +14,9 @@ from exo_estimation.model import HumanModel
 from exo_estimation.model.anthropometric import (box_inertia, body_spec, cylinder_inertia,
                                                  generate_human_model, generate_urdf,
                                                  sphere_inertia, write_urdf)
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 REF_DIR = str(reference_dir())
-_here = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "..", "shared",
-                                     "reference", "human-gazebo"))
-REF_DIR = _here if os.path.isdir(_here) else REF_DIR
 REF01 = os.path.join(REF_DIR, "humanSubject01_48dof.urdf")
 G = 9.81
 

@@ -1,5 +1,4 @@
 """Message conversions of the ingest nodes: array -> message -> (rclpy serialization) -> arrays."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import numpy as np
 import pytest
 from rclpy.serialization import serialize_message
@@ -8,6 +7,7 @@ from exo_estimation.ingest import fake_mvn
 from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn
 from exo_estimation.model.human_model import HumanModel
 from exo_estimation.nodes import convert
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 
 @pytest.fixture(scope="module")

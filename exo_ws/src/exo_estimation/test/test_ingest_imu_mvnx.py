@@ -1,5 +1,4 @@
 """IMU frame from MVN (sign of gravity), stamps, MVNX write/read round trip."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 
 import numpy as np
@@ -11,6 +10,7 @@ from exo_estimation.ingest import fake_mvn
 from exo_estimation.ingest.imu_from_mvn import StampMapper, imu_frame_from_mvn, proper_acceleration
 from exo_estimation.ingest.mvnx import read_mvnx, write_mvnx
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(3))
 

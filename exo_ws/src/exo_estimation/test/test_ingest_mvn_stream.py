@@ -1,5 +1,4 @@
 """MXTP parser/encoder, reassembly, frame assembly (../shared/notes/xsens-mvn-formats.md §1)."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import struct
 
 import numpy as np
@@ -8,6 +7,7 @@ import pytest
 from exo_estimation.errors import ParseError
 from exo_estimation.ingest import mvn_stream as mx
 from exo_estimation.ingest.mvn_assembler import FrameAssembler, counter_delta
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 IDS = np.arange(1, 24)
 

@@ -1,5 +1,4 @@
 """IK, gyro-consistent joint rates and the acceleration filters, against the model's forward kinematics."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -12,6 +11,7 @@ from exo_estimation.kinematics.ik import SegmentIK
 from exo_estimation.kinematics.link_frames import log3_batch
 from exo_estimation.kinematics.state_tracker import HumanStateTracker
 from exo_estimation.model.human_model import HumanModel
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 URDF = str(reference_urdf(5))
 

@@ -1,7 +1,6 @@
 """`to_mujoco_spec`: generated and reference URDFs in MuJoCo match their Pinocchio models
 (48 hinges with the same names, axes, anchors and limits; total mass within 1e-6 relative;
 IMU sites at the URDF sensor poses) and the free pelvis falls freely (no self-contacts)."""
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import os
 
 import mujoco
@@ -13,6 +12,7 @@ from exo_estimation.errors import ModelError
 from exo_estimation.model import HumanModel
 from exo_estimation.model.anthropometric import generate_urdf
 from exo_estimation.model.mujoco_compat import FREE_JOINT, to_mujoco_model, to_mujoco_spec
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 _here = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "..", "shared",
                                      "reference", "human-gazebo"))

@@ -20,7 +20,6 @@ Command: `fake_mvn_sender --port 9763 --rate 240 --duration 10 [--urdf F] [--hos
 """
 from __future__ import annotations
 
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 import argparse
 import socket
 import sys
@@ -34,6 +33,7 @@ from exo_estimation.ingest import mvn_stream as mx
 from exo_estimation.ingest.imu_from_mvn import GRAVITY
 from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import N_SEGMENTS, SEGMENT_NAMES, segment_id
+from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 ALL_TYPES = ("02", "21", "22", "23", "24", "25")
 MAGNETIC_FIELD = np.array([0.4, 0.0, -0.9])
