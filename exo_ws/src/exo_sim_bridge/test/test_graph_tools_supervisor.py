@@ -98,3 +98,25 @@ def test_request_stop_from_another_thread_forwards_sigterm():
 
 def test_describe_exit():
     assert describe_exit(3) == "exit code 3" and describe_exit(-11) == "signal SIGSEGV"
+
+
+def test_signal_handler_takes_no_lock_so_ctrl_c_cannot_deadlock():
+    """The CI failure: SIGINT landing while the run loop's main thread held its Event lock
+    (inside wait/clear) deadlocked the handler's Event.set; the launcher ignored Ctrl-C.
+    Here the lock is held by this thread and the handler runs in another: it must return."""
+    sup = Supervisor([plan("a", SLEEPER)], out=io.StringIO())
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        sup.install_signal_handlers()
+        handler = signal.getsignal(signal.SIGINT)
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+    with sup._wake._cond:  # what the main thread holds inside Event.wait / Event.clear
+        t = threading.Thread(target=handler, args=(signal.SIGTERM, None), daemon=True)
+        t.start()
+        t.join(timeout=1.0)
+        blocked = t.is_alive()
+    assert not blocked, "the signal handler waited for the run loop's lock"
+    result = sup.run()  # the recorded signal stops the run as soon as it starts
+    assert result.exit_code == 0

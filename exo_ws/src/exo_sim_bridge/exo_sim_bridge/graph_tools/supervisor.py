@@ -100,9 +100,20 @@ class Supervisor:
         self._wake.set()
 
     def install_signal_handlers(self) -> None:
-        """Forward SIGINT and SIGTERM received by this process to the nodes (main thread only)."""
+        """Forward SIGINT and SIGTERM received by this process to the nodes (main thread only).
+
+        The handler only records the signal: it must not take a lock. A Python handler runs in
+        the main thread between two bytecodes, possibly while that thread holds the run loop's
+        ``Event`` lock (inside ``wait``/``clear``); ``Event.set`` from the handler would then
+        deadlock on the non-reentrant lock, and the launcher would ignore Ctrl-C (seen in CI:
+        the launch had to be SIGKILLed). The run loop polls the flag every 50 ms.
+        """
         for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda s, _f: self.request_stop(s))
+            signal.signal(sig, self._on_signal)
+
+    def _on_signal(self, sig: int, _frame) -> None:
+        if self._stop_signal is None:
+            self._stop_signal = sig
 
     def log(self, text: str) -> None:
         """Print a supervisor message, prefixed with the supervisor's label."""
