@@ -32,6 +32,30 @@ def test_log3_batch_matches_pinocchio():
     assert np.allclose(log3_batch(R), [pin.log3(r) for r in R], atol=1e-9)
 
 
+def test_log3_batch_uniform_stacks_match_pinocchio():
+    """All-small and all-large stacks take the batch's uniform branches."""
+    rng = np.random.default_rng(1)
+    for scale in (1e-8, 1.0):
+        R = np.array([pin.exp3(rng.normal(size=3) * scale) for _ in range(6)])
+        assert np.allclose(log3_batch(R), [pin.log3(r) for r in R], atol=1e-12)
+
+
+def test_rotation_matrices_match_pinocchio_and_normalize():
+    from exo_estimation.ingest.imu_from_mvn import rotation_matrices, world_angular_velocities
+    from exo_estimation.ingest.imu_from_mvn import ImuFrameData
+    rng = np.random.default_rng(2)
+    q = rng.normal(size=(7, 4))
+    unit = q / np.linalg.norm(q, axis=1)[:, None]
+    ref = np.array([pin.Quaternion(u[3], u[0], u[1], u[2]).toRotationMatrix() for u in unit])
+    assert np.allclose(rotation_matrices(unit), ref, atol=1e-15)
+    assert np.allclose(rotation_matrices(3.0 * q, normalize=True), ref, atol=1e-14)
+    w = rng.normal(size=(7, 3))
+    f = ImuFrameData(0, tuple("abcdefg"), tuple("ABCDEFG"), unit, w, np.zeros((7, 3)))
+    got = world_angular_velocities(f)
+    assert list(got) == list("ABCDEFG")
+    assert np.allclose(np.array(list(got.values())), np.einsum("kij,kj->ki", ref, w), atol=1e-14)
+
+
 def test_ik_recovers_the_joint_angles_from_cold_start(model, motion):
     _, q, v, a = motion[10]
     f = fake_mvn.frame_from_model(model, q, v, a)

@@ -221,8 +221,8 @@ def _messages(bag):
 
 
 def test_parallel_jobs_bit_equal_to_sequential(sim_bag, tmp_path):
-    """--jobs 2 (one worker process + this one, small chunks so that both solve frames) writes the
-    bag of --jobs 1 byte for byte, in the same order."""
+    """--jobs 2 (two worker processes, small chunks so that both solve frames and they finish out
+    of order) writes the bag of --jobs 1 byte for byte, in the same order."""
     d, n, out, _ = sim_bag
     a, b = tmp_path / "j1", tmp_path / "j2"
     sa = reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None, jobs=1, chunk=8)

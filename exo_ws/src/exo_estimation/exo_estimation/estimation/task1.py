@@ -19,17 +19,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.linalg import _umath_linalg as _ula
 
 from exo_estimation.errors import NotIdentifiable
 from exo_estimation.estimation.kinematics_terms import skew
+from exo_estimation.linalg import solve1 as _solve1
 
 _EYE6 = np.eye(6)
-if hasattr(_ula, "solve1"):
-    def _solve1(a, b):
-        return _ula.solve1(a, b, signature="dd->d")
-else:  # pragma: no cover - a numpy without the private gufuncs
-    _solve1 = np.linalg.solve
 
 
 @dataclass

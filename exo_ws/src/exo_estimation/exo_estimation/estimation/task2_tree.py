@@ -30,23 +30,12 @@ the torque variances `S_c^T Sigma[f_c] S_c` follow. No dense 924 x 924 matrix is
 from __future__ import annotations
 
 import numpy as np
-from numpy.linalg import _umath_linalg as _ula
-
 from exo_estimation.estimation.kinematics_terms import FrameKinematics, skew
 from exo_estimation.estimation.task2 import Task2Result, Task2Solver
+from exo_estimation.linalg import inv as _inv
+from exo_estimation.linalg import solve as _solve
 
 A0, C0 = 0, 6  # offsets in a group: alpha, children's f
-
-
-if hasattr(_ula, "inv") and hasattr(_ula, "solve"):
-    def _inv(a: np.ndarray) -> np.ndarray:
-        """Batched inverse (numpy's gufunc without the np.linalg wrapper: the blocks are SPD)."""
-        return _ula.inv(a, signature="d->d")
-
-    def _solve(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        return _ula.solve(a, b, signature="dd->d")
-else:  # pragma: no cover - a numpy without the private gufuncs
-    _inv, _solve = np.linalg.inv, np.linalg.solve
 
 
 # a x b = (a b^T).ravel() @ _EPS (Levi-Civita as a (9,3) matrix: one product, no per-column work)

@@ -44,15 +44,34 @@ class ImuFrameData:
     proper_acceleration: np.ndarray   # (N, 3) m/s^2, sensor frame, +9.81 up at rest
 
 
-def rotation_matrices(q_xyzw: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) rotation matrices of unit quaternions (x, y, z, w)."""
+# R = (q q^T).ravel() @ _QUAT_TO_R: each entry of R is a quadratic form of the unit quaternion
+# (1 = x^2 + y^2 + z^2 + w^2 makes the diagonal homogeneous), so the whole stack is one outer
+# product and one matrix product (the per-entry formulas cost ~30 us in numpy calls per frame).
+_QUAT_TO_R = np.zeros((16, 9))
+for _r, _terms in enumerate((
+        {(3, 3): 1, (0, 0): 1, (1, 1): -1, (2, 2): -1}, {(0, 1): 2, (2, 3): -2}, {(0, 2): 2, (1, 3): 2},
+        {(0, 1): 2, (2, 3): 2}, {(3, 3): 1, (0, 0): -1, (1, 1): 1, (2, 2): -1}, {(1, 2): 2, (0, 3): -2},
+        {(0, 2): 2, (1, 3): -2}, {(1, 2): 2, (0, 3): 2}, {(3, 3): 1, (0, 0): -1, (1, 1): -1, (2, 2): 1})):
+    for (_i, _j), _c in _terms.items():
+        _QUAT_TO_R[4 * _i + _j, _r] = _c
+
+
+def rotation_matrices(q_xyzw: np.ndarray, normalize: bool = False) -> np.ndarray:
+    """(N, 3, 3) rotation matrices of quaternions (x, y, z, w), unit ones (`normalize`: divided
+    by their squared norm first, i.e. the rotation of any non-zero quaternion)."""
     q = np.asarray(q_xyzw, dtype=float).reshape(-1, 4)
-    x, y, z, w = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
+    qq = (q[:, :, None] * q[:, None, :]).reshape(-1, 16)
+    R = (qq @ _QUAT_TO_R).reshape(-1, 3, 3)
+    if normalize:
+        R /= qq[:, ::5].sum(axis=1)[:, None, None]
+    return R
+
+
+def world_angular_velocities(frame: "ImuFrameData") -> dict[str, np.ndarray]:
+    """{link name: gyro rate rotated to world (3,) rad/s} of an IMU frame (what human_state's
+    velocity solver takes for the instrumented links)."""
+    w = (rotation_matrices(frame.orientation_xyzw) @ np.asarray(frame.angular_velocity, dtype=float)[:, :, None])[:, :, 0]
+    return dict(zip(frame.link_names, w))
 
 
 def proper_acceleration(orientation_xyzw: np.ndarray, free_acceleration: np.ndarray,

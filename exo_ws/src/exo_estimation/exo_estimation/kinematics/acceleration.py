@@ -36,6 +36,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.linalg import solve1
 from exo_estimation.kinematics.link_frames import LinkFrames
 
 
@@ -60,6 +61,7 @@ class SegmentAccelerationSolver:
         self.frames = LinkFrames(model, [self.segments[k] for k in self.others])
         w = np.array([float((weights or {}).get(self.segments[k], 1.0)) for k in self.others])
         self.sw = np.sqrt(w)[:, None]
+        self._damping_eye = self.damping * np.eye(self.pm.nv - 6)
 
     def solve(self, q: np.ndarray, nu: np.ndarray, base_acceleration_w: np.ndarray,
               alphas_w: np.ndarray) -> np.ndarray:
@@ -88,5 +90,5 @@ class SegmentAccelerationSolver:
         rhs = al[self.others] - J[:, :, :6] @ a[:6] - bias
         A = (J[:, :, 6:] * self.sw[:, :, None]).reshape(-1, pm.nv - 6)
         b = (rhs * self.sw).ravel()
-        a[6:] = np.linalg.solve(A.T @ A + self.damping * np.eye(A.shape[1]), A.T @ b)
+        a[6:] = solve1(A.T @ A + self._damping_eye, A.T @ b)  # SPD: damped normal equations
         return a

@@ -30,6 +30,8 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.linalg import solve1
+from exo_estimation.ingest.imu_from_mvn import rotation_matrices
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_estimation.kinematics.link_frames import LinkFrames, log3_batch
 
@@ -43,8 +45,8 @@ class IkResult:
 
 
 def quat_xyzw_to_matrix(q: Sequence[float]) -> np.ndarray:
-    x, y, z, w = q
-    return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
+    """The rotation of a (not necessarily unit) quaternion (x, y, z, w)."""
+    return rotation_matrices(np.asarray(q, dtype=float), normalize=True)[0]
 
 
 class SegmentIK:
@@ -63,7 +65,9 @@ class SegmentIK:
         self.base_index = self.segments.index(model.base_link)
         self.frames = [model.link_frame_id(s) for s in self.segments]  # raises UnknownNameError
         self.others = [k for k in range(len(self.segments)) if k != self.base_index]
-        self.seg_R_link = [np.asarray((segment_R_link or {}).get(s, np.eye(3)), dtype=float) for s in self.segments]
+        self.seg_R_link = np.array([np.asarray((segment_R_link or {}).get(s, np.eye(3)), dtype=float)
+                                    for s in self.segments])
+        self._calibrated = not np.array_equal(self.seg_R_link, np.broadcast_to(np.eye(3), self.seg_R_link.shape))
         self.w = np.array([float((weights or {}).get(self.segments[k], 1.0)) for k in self.others])
         self.damping, self.max_iter, self.tol = float(damping), int(max_iter), float(tol)
         self.step_tol = float(step_tol)
@@ -72,9 +76,10 @@ class SegmentIK:
         if self.pm.frames[self.frames[self.base_index]].parentJoint != 1:
             raise MeasurementError("segments", f"link '{model.base_link}' is not carried by the free flyer")
         self.link_frames = LinkFrames(model, [self.segments[k] for k in self.others])
+        self._lam = self.damping * np.eye(model.n_joints)
         self._q_prev: np.ndarray | None = None
 
-    def link_rotations(self, orientations_xyzw: np.ndarray) -> list[np.ndarray]:
+    def link_rotations(self, orientations_xyzw: np.ndarray) -> np.ndarray:
         """Measured link orientations `W_R_seg @ seg_R_link` (MeasurementError on bad quaternions)."""
         q = np.asarray(orientations_xyzw, dtype=float)
         if q.shape != (len(self.segments), 4) or not np.all(np.isfinite(q)):
@@ -82,7 +87,8 @@ class SegmentIK:
         n = np.linalg.norm(q, axis=1)
         if np.any(n < 0.5):
             raise MeasurementError("orientations", f"segment '{self.segments[int(np.argmin(n))]}' quaternion norm {n.min():.3g}")
-        return [quat_xyzw_to_matrix(q[k]) @ self.seg_R_link[k] for k in range(len(self.segments))]
+        R = rotation_matrices(q, normalize=True)  # (S, 3, 3)
+        return R @ self.seg_R_link if self._calibrated else R
 
     def solve(self, pelvis_position: Sequence[float], orientations_xyzw: np.ndarray,
               q_init: np.ndarray | None = None) -> IkResult:
@@ -97,8 +103,8 @@ class SegmentIK:
                      dtype=float)
         q[:3] = W_H_base.translation
         q[3:7] = pin.Quaternion(W_H_base.rotation).coeffs()
-        lam = self.damping * np.eye(self.model.n_joints)
-        targets = np.array([Rt[k] for k in self.others])
+        lam = self._lam
+        targets = Rt[self.others]
         sw = np.sqrt(self.w)[:, None]
         converged = False
         it = 0
@@ -115,7 +121,7 @@ class SegmentIK:
             if np.max(np.abs(e)) < self.tol:
                 converged = True
                 break
-            ds = np.linalg.solve(A.T @ A + lam, A.T @ b)
+            ds = solve1(A.T @ A + lam, A.T @ b)  # SPD: damped normal equations (finite inputs)
             q[7:] = np.clip(q[7:] + ds, self.lower, self.upper)
             step = np.max(np.abs(ds))
             if step < self.tol or (step < self.step_tol and res < self.step_tol):

@@ -21,18 +21,24 @@ import pinocchio as pin
 
 def log3_batch(R: np.ndarray) -> np.ndarray:
     """(k, 3) rotation vectors of (k, 3, 3) rotation matrices."""
-    R = np.asarray(R, dtype=float)
-    tr = np.clip((np.trace(R, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
-    theta = np.arccos(tr)
-    w = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], axis=1)
-    s = np.sin(theta)
-    small = theta < 1e-6
-    near_pi = theta > np.pi - 1e-4
-    factor = np.where(small, 0.5 + theta**2 / 12.0, theta / (2.0 * np.where(small, 1.0, s)))
+    R9 = np.asarray(R, dtype=float).reshape(-1, 9)
+    theta = np.arccos(np.clip((R9[:, 0] + R9[:, 4] + R9[:, 8] - 1.0) * 0.5, -1.0, 1.0))
+    w = R9[:, _LOG_PLUS] - R9[:, _LOG_MINUS]  # (R21 - R12, R02 - R20, R10 - R01)
+    if theta.max() < 1e-6 or theta.min() >= 1e-6:
+        small = theta.max() < 1e-6
+        factor = 0.5 + theta * theta / 12.0 if small else theta / (2.0 * np.sin(theta))
+    else:
+        small = theta < 1e-6
+        factor = np.where(small, 0.5 + theta**2 / 12.0, theta / (2.0 * np.where(small, 1.0, np.sin(theta))))
     out = w * factor[:, None]
-    for k in np.flatnonzero(near_pi):  # rare: fall back on Pinocchio's robust log3
-        out[k] = pin.log3(R[k])
+    if theta.max() > np.pi - 1e-4:
+        for k in np.flatnonzero(theta > np.pi - 1e-4):  # rare: fall back on Pinocchio's robust log3
+            out[k] = pin.log3(R9[k].reshape(3, 3))
     return out
+
+
+_LOG_PLUS = np.array([7, 2, 3])
+_LOG_MINUS = np.array([5, 6, 1])
 
 
 class LinkFrames:

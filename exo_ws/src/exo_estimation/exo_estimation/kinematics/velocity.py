@@ -24,6 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.linalg import solve1
 from exo_estimation.kinematics.link_frames import LinkFrames
 
 
@@ -42,6 +43,7 @@ class JointVelocitySolver:
         links = tuple(links) if links is not None else tuple(model.link_names)
         self.frames = LinkFrames(model, links)
         self.row = {l: k for k, l in enumerate(links)}
+        self._eye = np.eye(self.pm.nv - 6)
 
     def solve(self, q: np.ndarray, base_link_velocity_w: np.ndarray,
               omegas_w: Mapping[str, np.ndarray], damping: float | None = None) -> np.ndarray:
@@ -75,5 +77,5 @@ class JointVelocitySolver:
         A = (J[:, :, 6:] * w[:, :, None]).reshape(-1, pm.nv - 6)
         b = ((om - J[:, :, :6] @ nu[:6]) * w).ravel()
         mu = self.damping if damping is None else float(damping)
-        nu[6:] = np.linalg.solve(A.T @ A + mu * np.eye(A.shape[1]), A.T @ b)
+        nu[6:] = solve1(A.T @ A + mu * self._eye, A.T @ b)  # SPD: damped normal equations
         return nu

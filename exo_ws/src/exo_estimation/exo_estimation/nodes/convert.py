@@ -209,6 +209,26 @@ def link_wrench_arrays_from_msg(msg: LinkWrenches) -> tuple[tuple[str, ...], np.
     return names, W, frames
 
 
+def contact_fields(names: tuple, W: np.ndarray, frames: tuple) -> dict:
+    """The EstimatorFrame fields of the shoes' link wrenches (names, (k,6) [f; tau], frames)."""
+    from exo_estimation.errors import MeasurementError
+    if len(set(frames)) > 1:
+        raise MeasurementError("shoes.wrenches.frame", f"mixed frames {sorted(set(frames))}")
+    return dict(contact_links=names, contact_wrenches=W,
+                contact_wrench_frame="mixed" if frames and frames[0] == "world" else "link")
+
+
+def exo_fields(exo_wrenches: list) -> dict:
+    """The EstimatorFrame fields of exo_msgs/PaexoForces.wrenches (LinkWrench list)."""
+    from exo_estimation.errors import MeasurementError
+    names = tuple(w.link_name for w in exo_wrenches)
+    W = np.array([np.r_[_a3(w.wrench.force), _a3(w.wrench.torque)] for w in exo_wrenches]).reshape(-1, 6)
+    frames = {w.frame or "link" for w in exo_wrenches}
+    if len(frames) > 1:
+        raise MeasurementError("paexo.wrenches.frame", f"mixed frames {sorted(frames)}")
+    return dict(exo_links=names, exo_wrenches=W, exo_force_frame=frames.pop())
+
+
 def estimator_frame_from_msgs(state: HumanState, imu: ImuFrame | None, shoes: LinkWrenches | None,
                               exo_wrenches: list | None):
     """Synchronized messages -> `estimation.frame.EstimatorFrame` (a missing group: None).
@@ -228,18 +248,9 @@ def estimator_frame_from_msgs(state: HumanState, imu: ImuFrame | None, shoes: Li
         if len(kw["imu_links"]) != len(kw["imu_acc"]):
             raise MeasurementError("imu_frame.link_names", f"{len(kw['imu_links'])} names for {len(kw['imu_acc'])} IMUs")
     if shoes is not None:
-        names, W, frames = link_wrench_arrays_from_msg(shoes)
-        if len(set(frames)) > 1:
-            raise MeasurementError("shoes.wrenches.frame", f"mixed frames {sorted(set(frames))}")
-        kw.update(contact_links=names, contact_wrenches=W,
-                  contact_wrench_frame="mixed" if frames and frames[0] == "world" else "link")
+        kw.update(contact_fields(*link_wrench_arrays_from_msg(shoes)))
     if exo_wrenches:
-        names = tuple(w.link_name for w in exo_wrenches)
-        W = np.array([np.r_[_a3(w.wrench.force), _a3(w.wrench.torque)] for w in exo_wrenches]).reshape(-1, 6)
-        frames = {w.frame or "link" for w in exo_wrenches}
-        if len(frames) > 1:
-            raise MeasurementError("paexo.wrenches.frame", f"mixed frames {sorted(frames)}")
-        kw.update(exo_links=names, exo_wrenches=W, exo_force_frame=frames.pop())
+        kw.update(exo_fields(exo_wrenches))
     return EstimatorFrame(base_pos=s["base_position"], base_quat_xyzw=s["base_orientation_xyzw"],
                           base_twist=s["base_twist"], base_acc=s["base_acceleration"], s=s["position"],
                           ds=s["velocity"], dds=s["acceleration"], joint_names=s["joint_names"], t=s["t"], **kw)

@@ -47,7 +47,7 @@ from sensor_msgs.msg import JointState
 
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
-from exo_estimation.ingest.imu_from_mvn import rotation_matrices
+from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_estimation.kinematics.state_tracker import HumanStateTracker
 from exo_estimation.model.human_model import HumanModel
@@ -113,8 +113,7 @@ class HumanStateNode(Node):
             self.errors += 1
             self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
             return
-        R = rotation_matrices(data.orientation_xyzw)
-        self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        self._imu[data.sample_counter] = world_angular_velocities(data)
         self._imu_seen = True
         while len(self._imu) > 50:
             self._imu.popitem(last=False)

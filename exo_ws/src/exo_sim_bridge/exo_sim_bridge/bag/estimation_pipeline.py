@@ -260,6 +260,60 @@ def link_wrenches_view(raw: bytes):
     return _NS(header=_NS(stamp=_time(sec, nsec), frame_id=frame_id), source=source, wrenches=ws)
 
 
+def _link_wrench_arrays_cdr(raw: bytes) -> tuple:
+    """``convert.link_wrench_arrays_from_msg`` of a serialized LinkWrenches (XCDR1 LE)."""
+    from exo_estimation.nodes.convert import _Cdr
+    c = _Cdr(raw)
+    c.i32(), c.u32(), c.string(), c.string()
+    names, rows, frames = [], [], []
+    for _ in range(c.u32()):
+        link, frame = c.string(), c.string()
+        rows.append(c.doubles(3 + 6 + 36)[3:9])
+        names.append(link)
+        frames.append(frame or "link")
+    return tuple(names), np.array(rows).reshape(-1, 6), tuple(frames)
+
+
+def estimator_frame_from_cdr(state: bytes, imu: bytes | None, shoes: bytes | None, exo: bytes | None):
+    """``convert.estimator_frame_from_msgs`` of the serialized messages (None: group missing),
+    decoded straight into the frame's arrays (no message objects: a quarter of the worker's time
+    went into the views and back); the same doubles bit for bit (test_reestimate.py compares the
+    outputs with the rclpy path). Any encapsulation but XCDR1 LE goes through the views."""
+    from exo_estimation.estimation.frame import EstimatorFrame
+    from exo_estimation.nodes import convert
+    exo_w = None
+    if exo is not None:
+        from exo_msgs.msg import PaexoForces
+        from rclpy.serialization import deserialize_message
+        exo_w = deserialize_message(exo, PaexoForces).wrenches
+    if not (_le(state) and (imu is None or _le(imu)) and (shoes is None or _le(shoes))):
+        return convert.estimator_frame_from_msgs(human_state_view(state), None if imu is None else imu_frame_view(imu),
+                                                 None if shoes is None else link_wrenches_view(shoes), exo_w)
+    c = convert._Cdr(state)
+    sec, nsec = c.i32(), c.u32()
+    c.string(), c.string()
+    b = c.doubles(19)
+    names = _cached_strings(c, "human_state.joint_names")
+    pos = c.doubles(c.u32())
+    vel = c.doubles(c.u32())
+    acc = c.doubles(c.u32())
+    kw = {}
+    if imu is not None:
+        _, d = imu_frame_decoded(imu)
+        a = d.proper_acceleration
+        links = d.link_names if len(d.link_names) == len(a) else d.sensor_names
+        if len(links) != len(a):
+            from exo_estimation.errors import MeasurementError
+            raise MeasurementError("imu_frame.link_names", f"{len(links)} names for {len(a)} IMUs")
+        kw["imu_links"], kw["imu_acc"] = tuple(links), a
+    if shoes is not None:
+        kw.update(convert.contact_fields(*_link_wrench_arrays_cdr(shoes)))
+    if exo_w:
+        kw.update(convert.exo_fields(exo_w))
+    return EstimatorFrame(base_pos=b[0:3], base_quat_xyzw=b[3:7], base_twist=b[7:13], base_acc=b[13:19],
+                          s=pos, ds=vel, dds=acc, joint_names=names, t=sec + nsec * 1e-9, **kw)
+
+
 def link_wrenches_cdr(wrenches: dict, source: str, stamp) -> bytes:
     """Serialized exo_msgs/LinkWrenches of the node's ``link_wrenches_to_msg(wrenches, source, t)``
     with ``header.stamp = stamp`` (builtin_interfaces/Time), as rclpy serializes it."""
@@ -314,7 +368,7 @@ class HumanStatePipeline:
         self.last_error = ""
 
     def on_imu(self, raw: bytes) -> list:
-        from exo_estimation.ingest.imu_from_mvn import rotation_matrices
+        from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
 
         out: list = []
         if not self.use_gyros:
@@ -325,8 +379,7 @@ class HumanStatePipeline:
             self.errors += 1
             self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
             return out
-        R = rotation_matrices(data.orientation_xyzw)
-        self._imu[data.sample_counter] = {link: R[k] @ data.angular_velocity[k] for k, link in enumerate(data.link_names)}
+        self._imu[data.sample_counter] = world_angular_velocities(data)
         self._imu_seen = True
         while len(self._imu) > 50:
             self._imu.popitem(last=False)
@@ -806,17 +859,9 @@ class EstimatorCore:
     @staticmethod
     def frame(payloads):
         """The node's frame assembly from the serialized messages (an EstimatorFrame passes)."""
-        from exo_estimation.nodes import convert
         if not isinstance(payloads, tuple):
             return payloads
-        state, imu, shoes, exo = payloads
-        exo_w = None
-        if exo is not None:
-            from exo_msgs.msg import PaexoForces
-            from rclpy.serialization import deserialize_message
-            exo_w = deserialize_message(exo, PaexoForces).wrenches
-        return convert.estimator_frame_from_msgs(human_state_view(state), None if imu is None else imu_frame_view(imu),
-                                                 None if shoes is None else link_wrenches_view(shoes), exo_w)
+        return estimator_frame_from_cdr(*payloads)
 
     def run(self, jobs) -> list:
         return [self.solve(j) for j in jobs]
@@ -846,11 +891,16 @@ def _worker_run(jobs: list) -> list:
 
 
 class EstimatorDispatcher:
-    """Solves :class:`EstimatorJob` s in chunks: ``jobs - 1`` worker processes (multiprocessing,
-    'forkserver' context, each with its own Estimator built once) plus this process, which solves a
-    chunk itself when the workers have enough queued. The other bag writes go through
-    :meth:`write` and are kept in sequence with the jobs, so the output bag is written in exactly
-    the order of the sequential path (``jobs=1``), whatever the workers' timing: same bytes."""
+    """Solves :class:`EstimatorJob` s in chunks. ``jobs=1``: in this process, as they come.
+    ``jobs=N>1``: ``N`` worker processes (multiprocessing 'forkserver' context, each with its own
+    Estimator built once); this process keeps the sequential stages (reading, human_state,
+    synchronization, writing) and never solves a chunk itself: on 2 cores, 2 workers + this one
+    measured 9.2x real time where 1 worker + this one solving when the worker lagged gave 7.5x
+    (this process, saturated by human_state, became the bottleneck). At most ``3 N`` chunks are
+    in flight; beyond that this process waits for the oldest (bounded memory). The other bag
+    writes go through :meth:`write` and are kept in sequence with the jobs, so the output bag is
+    written in exactly the order of the sequential path (``jobs=1``), whatever the workers'
+    timing: same bytes."""
 
     def __init__(self, pipeline: "EstimatorPipeline", emit, write, jobs: int = 1, chunk: int = 48,
                  context: str = "forkserver"):
@@ -858,7 +908,7 @@ class EstimatorDispatcher:
 
         self.pipeline, self.emit, self.raw_write, self.chunk_size = pipeline, emit, write, max(int(chunk), 1)
         self.core = EstimatorCore(pipeline.model, pipeline.est, pipeline.want_var, pipeline.topics)
-        self.workers = max(int(jobs), 1) - 1
+        self.workers = int(jobs) if int(jobs) > 1 else 0
         self.pool = None
         if self.workers:
             import multiprocessing as mp
@@ -891,7 +941,7 @@ class EstimatorDispatcher:
         jobs = [it[1] for it in items if it[0] is None]
         if not jobs:
             res: object = []
-        elif self.pool is not None and self.in_pool < 2 * self.workers:
+        elif self.pool is not None:
             res = self.pool.apply_async(_worker_run, (jobs,))
             self.in_pool += 1
             self.pool_chunks += 1
@@ -900,24 +950,31 @@ class EstimatorDispatcher:
             self.local_chunks += 1
         self.queue.append((items, res))
         self._drain(block=False)
+        while self.in_pool > 3 * self.workers:  # back-pressure: wait for the oldest chunk
+            self._drain_one()
 
     def _drain(self, block: bool) -> None:
+        """Emit the finished chunks at the head of the queue (all of them with ``block``)."""
         while self.queue:
-            items, res = self.queue[0]
-            if not isinstance(res, list):
-                if not (block or res.ready()):
-                    return
-                res = res.get()
-                self.in_pool -= 1
-            self.queue.popleft()
-            results = iter(res)
-            for it in items:
-                if it[0] is None:
-                    out = self.pipeline.collect(it[1], next(results))
-                    if out is not None:
-                        self.emit(out, it[2])
-                else:
-                    self.raw_write(*it)
+            res = self.queue[0][1]
+            if not (block or isinstance(res, list) or res.ready()):
+                return
+            self._drain_one()
+
+    def _drain_one(self) -> None:
+        """Emit the oldest chunk, waiting for its worker if needed."""
+        items, res = self.queue.popleft()
+        if not isinstance(res, list):
+            res = res.get()
+            self.in_pool -= 1
+        results = iter(res)
+        for it in items:
+            if it[0] is None:
+                out = self.pipeline.collect(it[1], next(results))
+                if out is not None:
+                    self.emit(out, it[2])
+            else:
+                self.raw_write(*it)
 
     def finish(self) -> None:
         """Solve what is left and emit everything, in order."""

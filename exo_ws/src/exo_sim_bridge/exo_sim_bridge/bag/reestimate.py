@@ -20,8 +20,8 @@ message that completed it, in the order of the sequential run. Progress (frames,
 Parallel (``--jobs N``, default the number of cores): human_state stays sequential in this process
 (warm-started IK, causal filters) together with the reading, the synchronization and the writing;
 the estimator's frames are independent given their synchronized inputs, so they are solved in
-chunks by ``N - 1`` worker processes (multiprocessing 'forkserver', one Estimator each, built once)
-and by this process when the workers are busy (``EstimatorDispatcher``), fed with compact jobs
+chunks by ``N`` worker processes (multiprocessing 'forkserver', one Estimator each, built once;
+``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with compact jobs
 (the chosen serialized payloads, no rclpy message), results written in stamp order: the output bag
 is byte-identical for every N (test_reestimate.py). The bag is written under a temporary name and
 renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
@@ -135,8 +135,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                chunk: int = 48) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
 
-    ``jobs`` > 1: the estimator stage runs in ``jobs - 1`` worker processes plus this one
-    (``EstimatorDispatcher``; human_state stays sequential here), results written in stamp order,
+    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``;
+    human_state, reading and writing stay sequential here), results written in stamp order,
     bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
     at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
     and left as ``<out>.partial`` (said on stderr), ``out`` is not created.
@@ -367,7 +367,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--greedy-sync", action="store_true", help="the live node's first-arrived sync rule")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     ap.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1,
-                    help="processes for the estimator stage (this one + jobs-1 workers; default: the cores)")
+                    help="estimator worker processes (1: everything in this process; default: the cores)")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error("--jobs must be >= 1")
