@@ -46,7 +46,8 @@ if [ ! -f "$VENV/.exo-cmake-fixed" ] || [ "$VENV/.exo-deps" -nt "$VENV/.exo-cmak
   step "cmake-paths: rewriting /opt/python/... include paths to this venv"
   inc="$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_path("include"))')" || fail "cmake-paths: python include"
   npinc="$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')" || fail "cmake-paths: numpy include"
-  grep -rlE '/opt/python/cp[0-9]+-cp[0-9]+' "$VENV/share" --include='*.cmake' 2>/dev/null | while read -r f; do
+  # (no match = already rewritten: a re-run after a dependency change must not fail here)
+  { grep -rlE '/opt/python/cp[0-9]+-cp[0-9]+' "$VENV/share" --include='*.cmake' 2>/dev/null || true; } | while read -r f; do
     sed -i -E "s#/opt/python/cp[0-9]+-cp[0-9]+/lib/python3\.[0-9]+/site-packages/numpy/_core/include#${npinc}#g; s#/opt/python/cp[0-9]+-cp[0-9]+/include/python3\.[0-9]+#${inc}#g" "$f"
   done || fail "cmake-paths: sed"
   touch "$VENV/.exo-cmake-fixed"
@@ -66,5 +67,18 @@ if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
       > "$WS/colcon-build.log" 2>&1
   ) || { tail -40 "$WS/colcon-build.log" >&2; fail "colcon: build (log: exo_ws/colcon-build.log)"; }
   echo "$src_hash" > "$WS/install/.exo-src"
+fi
+
+# 5. compile the estimator's Numba kernels into their on-disk cache (so no node compiles at start-up)
+kern="$WS/src/exo_estimation/exo_estimation/estimation/task2_kernels.py"
+kern_hash="$( (sha256sum "$kern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
+if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
+  step "kernels: compiling the Numba kernels of the estimator (cached on disk)"
+  (
+    # shellcheck disable=SC1091
+    set +u; . "$top/tools/env.sh"
+    python -c 'from exo_estimation.estimation.task2_kernels import warm_up; warm_up()'
+  ) || fail "kernels: numba compilation"
+  echo "$kern_hash" > "$WS/install/.exo-kernels"
 fi
 step "ready (source tools/env.sh to use it)"

@@ -89,3 +89,61 @@ def test_tree_solver_follows_imu_pattern_changes(hm):
     kin.update(q, v)
     alpha = rng.normal(size=(nb, 6))
     np.testing.assert_allclose(tree.predicted_imu(kin, alpha), sparse.predicted_imu(kin, alpha), atol=1e-12)
+
+
+@pytest.mark.parametrize("want_var", [True, False])
+def test_compiled_tree_loops_equal_numpy_loops_and_sparse_reference(hm, want_var):
+    """The Numba elimination/back-substitution (task2_kernels) against the batched numpy loops
+    and the assembled sparse solver, on a frame with a missing IMU and an unmeasured link."""
+    from exo_estimation.estimation import task2_kernels
+    if not task2_kernels.available():
+        pytest.skip("numba disabled (EXO_NO_NUMBA)")
+    imus = hm.imus
+    args = ([i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],
+            [i.joint_H_sensor.translation for i in imus], EstimatorParams())
+    sparse, tree = Task2Solver(hm, *args), TreeTask2Solver(hm, *args)
+    assert tree.use_kernels
+    m = hm.model
+    rng = np.random.default_rng(5)
+    nb, K = m.njoints - 1, len(imus)
+    kin = FrameKinematics(hm)
+    q, v, a = _random_state(m, rng)
+    kin.update(q, v)
+    acc = rng.normal(size=(K, 3)) + [0, 0, 9.81]
+    w = np.r_[0.0, np.ones(K - 1)]
+    Y = rng.normal(size=(nb, 6))
+    V = np.full((nb, 6), 1e-6)
+    V[5] = np.inf
+    compiled = tree.solve(kin, v[6:], a[6:], acc, w, Y, V, want_var=want_var)
+    tree.use_kernels = False
+    batched = tree.solve(kin, v[6:], a[6:], acc, w, Y, V, want_var=want_var)
+    ref = sparse.solve(kin, v[6:], a[6:], acc, w, Y, V)
+    scale = np.abs(ref.d).max()
+    np.testing.assert_allclose(compiled.d, batched.d, atol=1e-12 * scale)
+    np.testing.assert_allclose(compiled.d, ref.d, atol=1e-9 * scale)
+    if want_var:
+        np.testing.assert_allclose(compiled.tau_var, batched.tau_var, rtol=1e-9)
+        np.testing.assert_allclose(compiled.tau_var, ref.tau_var, rtol=1e-8)
+    else:
+        assert compiled.tau_var is None and batched.tau_var is None
+
+
+def test_compiled_tree_loops_report_an_indefinite_system(hm):
+    """Negative accelerometer weights make the information blocks indefinite: the Cholesky of
+    the compiled loops fails and the solver raises instead of returning a number."""
+    from exo_estimation.errors import MeasurementError
+    from exo_estimation.estimation import task2_kernels
+    if not task2_kernels.available():
+        pytest.skip("numba disabled (EXO_NO_NUMBA)")
+    imus = hm.imus
+    tree = TreeTask2Solver(hm, [i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],
+                           [i.joint_H_sensor.translation for i in imus], EstimatorParams())
+    m = hm.model
+    rng = np.random.default_rng(7)
+    kin = FrameKinematics(hm)
+    q, v, a = _random_state(m, rng)
+    kin.update(q, v)
+    nb, K = m.njoints - 1, len(imus)
+    with pytest.raises(MeasurementError, match="not positive definite"):
+        tree.solve(kin, v[6:], a[6:], rng.normal(size=(K, 3)), np.full(K, -1e6), rng.normal(size=(nb, 6)),
+                   np.full((nb, 6), 1e-6))

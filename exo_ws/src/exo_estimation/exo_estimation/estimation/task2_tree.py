@@ -30,6 +30,9 @@ the torque variances `S_c^T Sigma[f_c] S_c` follow. No dense 924 x 924 matrix is
 from __future__ import annotations
 
 import numpy as np
+
+from exo_estimation.errors import MeasurementError
+from exo_estimation.estimation import task2_kernels
 from exo_estimation.estimation.kinematics_terms import FrameKinematics, skew
 from exo_estimation.estimation.task2 import Task2Result, Task2Solver
 from exo_estimation.linalg import inv as _inv
@@ -100,6 +103,20 @@ class TreeTask2Solver(Task2Solver):
             need_sig = bool(np.any(gsize[B] > C0))  # leaves' covariances are never used
             self._plan.append((B, B - 1, P, ml, pidx, unique, flat, xflat, (sxflat, need_sig)))
         self._zsize = nb * m * m + n * m * 13 + m
+        # per-body tables of the compiled loops (task2_kernels): the same plan, body by body
+        self._gsize = np.ascontiguousarray(gsize, dtype=np.int64)
+        self._order = np.ascontiguousarray(np.concatenate(self.levels), dtype=np.int64)
+        self._upd_flat = np.zeros((n, 12, 13), dtype=np.int64)
+        self._sx_flat = np.zeros((n, 12, 13), dtype=np.int64)
+        self._x_flat = np.zeros((n, 12), dtype=np.int64)
+        for B, k, _, _, _, _, flat, xflat, (sxflat, _) in self._plan:
+            self._upd_flat[k] = flat.reshape(len(B), 12, 13)
+            self._sx_flat[k] = sxflat
+            self._x_flat[k] = xflat
+        self._need_sig = self._gsize > C0
+        self._Li_all = np.zeros((nb, m, m))
+        self._sol_all = np.zeros((nb, m, 13))
+        self.use_kernels = task2_kernels.available()
         P = params
         wm = 1.0 / P.model_cov
         wp = 1.0 / P.prior_cov
@@ -280,6 +297,50 @@ class TreeTask2Solver(Task2Solver):
         Lbp[:, :, 12] = eta[1:]
         eta_root = Z[nb * m * m + n * m * 13:]
         eta_root[:] = eta[0]
+        if self.use_kernels:
+            x, f, tau_var = self._eliminate_compiled(Z, L, eta_root, want_var)
+        else:
+            x, f, tau_var = self._eliminate_numpy(Z, L, Lbp, eta_root, want_var)
+        if not np.isfinite(x).all():  # a block that is not positive definite (e.g. a zero covariance)
+            raise MeasurementError("task2", "the MAP information matrix is not positive definite "
+                                            "(a zero or negative covariance?): no estimate for this frame")
+        tau = np.add.reduce(f * self.S, axis=1)
+        alpha = x[:, A0:A0 + 6]
+        # --- the marginalized variables at the posterior mean
+        u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
+        u[1:] += f
+        fext = (amf - wm * u) / (wm + af)
+        g = alpha[1:] - (X @ alpha[par][:, :, None])[:, :, 0] - cp
+        sdd = m_s + wm * np.add.reduce(self.S * g, axis=1) / self._den_s
+        d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
+        return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
+
+    def _eliminate_compiled(self, Z, L, eta_root, want_var):
+        """Elimination and back-substitution body by body (task2_kernels): (x, f, tau_var)."""
+        nb, n, m = self.nb, self.n, self.m
+        task2_kernels.eliminate(Z, 0, nb * m * m, m, self._order, self._gsize, self._upd_flat, self._need_sig,
+                                self._Li_all, self._sol_all, want_var)
+        if want_var:
+            SX = np.zeros((nb, m, m + 1))
+            SXf = SX.reshape(-1)
+            S0 = _inv(L[0])
+            SX[0, :, :m] = S0
+            SX[0, :, m] = S0 @ eta_root
+            task2_kernels.back_substitute_var(SXf, m, self._order, self._gsize, self._sx_flat, self._need_sig,
+                                              self._Li_all, self._sol_all)
+            x = SX[:, :, m]
+            f = SXf[self._fx_flat].reshape(n, 6)
+            tau_var = (self._S_row @ SXf[self._fvar_sx] @ self._S_col).reshape(n)
+            return x, f, tau_var
+        x = np.zeros((nb, m))
+        xf = x.reshape(-1)
+        x[0] = _solve(L[0], eta_root[:, None])[:, 0]
+        task2_kernels.back_substitute_mean(xf, m, self._order, self._gsize, self._x_flat, self._sol_all)
+        return x, xf[self._f_flat].reshape(n, 6), None
+
+    def _eliminate_numpy(self, Z, L, Lbp, eta_root, want_var):
+        """The same, level by level with batched numpy (no Numba): (x, f, tau_var)."""
+        nb, n, m = self.nb, self.n, self.m
         saved = []
         for B, k, P, ml, pidx, unique, flat, _, _ in self._plan:
             rhs = Lbp[k, :ml]
@@ -320,13 +381,4 @@ class TreeTask2Solver(Task2Solver):
             for (B, k, P, ml, pidx, _, _, xflat, _), sol in zip(self._plan[::-1], saved[::-1]):
                 x[B, :ml] = sol[:, :, 12] - (sol[:, :, :12] @ xf[xflat][:, :, None])[:, :, 0]
             f = xf[self._f_flat].reshape(n, 6)  # (n,6) joint wrenches from the parents' groups
-        tau = np.add.reduce(f * self.S, axis=1)
-        alpha = x[:, A0:A0 + 6]
-        # --- the marginalized variables at the posterior mean
-        u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
-        u[1:] += f
-        fext = (amf - wm * u) / (wm + af)
-        g = alpha[1:] - (X @ alpha[par][:, :, None])[:, :, 0] - cp
-        sdd = m_s + wm * np.add.reduce(self.S * g, axis=1) / self._den_s
-        d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
-        return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
+        return x, f, tau_var
