@@ -10,6 +10,7 @@ sim_human:
     seed: 0                      # same seed in NE and WE: the same trials in the same order
     n_trials: 120                # built-in sequence (no game in the demo)
     duration: 0.0                # s, 0 = until stopped (exo demo sets it)
+    start_delay_s: 3.0           # s of silence first: every node's endpoints matched before the data flows
     tool_mass: 0.66
     tool_length: 0.166
     noise: true

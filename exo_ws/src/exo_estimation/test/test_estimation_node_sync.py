@@ -1,5 +1,6 @@
 """torque_estimator's synchronization in-process (no spinning): stamp matching within the
-tolerance, a group that stops arriving is removed (never reused stale) and flagged."""
+tolerance, a group that stops arriving is removed (never reused stale) and flagged, a group not
+received yet is waited for up to the start-up timeout."""
 from __future__ import annotations
 
 import numpy as np
@@ -18,7 +19,7 @@ def node():
     from exo_estimation.nodes.torque_estimator import TorqueEstimatorNode
 
     rclpy.init(args=["--ros-args", "-p", f"urdf_path:={URDF}", "-p", "mode:=task2", "-p", "session:=WE",
-                     "-p", "stale_timeout_s:=0.0", "-p", "sync_tolerance_s:=0.002",
+                     "-p", "stale_timeout_s:=0.0", "-p", "sync_tolerance_s:=0.002", "-p", "startup_timeout_s:=0.3",
                      "-p", "diagnostic_period_s:=0.0", "-p", "payload_point:=[0.0, 0.0, -0.05]"])
     n = TorqueEstimatorNode()
     n.out = []
@@ -59,3 +60,39 @@ def test_stale_group_removed_and_flagged(node):
     node.on_state(st3)
     assert node.dropped == 1 and len(node.out) == 2
     assert "imu_acc" in node.diag[-1].status[0].message
+
+
+def test_group_not_received_yet_is_waited_for_until_the_startup_timeout(node):
+    """The exo group has never arrived (paexo_injection still starting): with stale_timeout 0 the
+    frame would go without it at once; it waits up to startup_timeout_s, and is estimated with the
+    exo forces when they come in time."""
+    import time
+
+    from exo_estimation.nodes.convert import case_frame_to_msgs as _messages
+
+    hm = model("02")
+    case = generate_case(hm, 3, payload_point=(0.0, 0.0, -0.05), left_hand_support=False)
+    st, imu, shoes, px = _messages(hm, case, 0, 10.0)
+    node.on_group("imu", imu)
+    node.on_group("shoes", shoes)
+    node.on_state(st)
+    assert node.out == [] and len(node.pending) == 1  # waiting for the first exo message
+    node.on_group("exo", px)
+    assert len(node.out) == 1 and node.degraded == 0
+    # once the group has been received, the stale rule (0 s here) applies again: no waiting
+    st2, imu2, shoes2, _ = _messages(hm, case, 1, 11.0)
+    node.on_group("imu", imu2)
+    node.on_group("shoes", shoes2)
+    node.on_state(st2)
+    assert len(node.out) == 2 and node.degraded == 1
+    # a fresh node whose exo group never comes: the frame goes without it after the start-up timeout
+    node.groups["exo"].received = 0
+    node.groups["exo"].items.clear()
+    st3, imu3, shoes3, _ = _messages(hm, case, 2, 12.0)
+    node.on_group("imu", imu3)
+    node.on_group("shoes", shoes3)
+    node.on_state(st3)
+    assert len(node.out) == 2
+    time.sleep(0.35)
+    node.process()
+    assert len(node.out) == 3 and node.degraded == 2

@@ -119,3 +119,44 @@ def test_sim_human_over_udp_through_the_real_ingest_nodes():
     samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
     got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
     np.testing.assert_allclose(got, samples[-1].imu_acc, atol=1e-5)  # MXTP carries float32
+
+
+def test_sim_human_clock_start_delay_and_catch_up(monkeypatch):
+    """In process, on a fake wall clock: silent during start_delay_s; then one sample per timer call;
+    after a late call (rcl skips the missed periods of a late timer) up to MAX_CATCH_UP samples at
+    once, so the stream keeps the wall-clock rate; still behind after that counts as late."""
+    import rclpy
+
+    from exo_sim_bridge.nodes import sim_human as sh
+
+    clock = {"t": 100.0}
+    monkeypatch.setattr(sh.time, "monotonic", lambda: clock["t"])
+    rclpy.init(args=["--ros-args", "-p", "seed:=1", "-p", "start_delay_s:=2.0", "-p", "noise:=false"])
+    try:
+        node = sh.SimHuman()
+        sent = []
+        monkeypatch.setattr(node, "_publish_direct", lambda sample, stamp: sent.append(sample.index))
+        monkeypatch.setattr(node, "_publish_truth", lambda sample, stamp: None)
+        period = 1.0 / node.rate
+        node.tick()
+        clock["t"] += 1.9
+        node.tick()
+        assert sent == []                       # still in the start delay
+        clock["t"] += 0.2
+        t0 = clock["t"]
+        node.tick()
+        assert sent == [0]                      # the clock starts with the first sample
+        clock["t"] = t0 + 1.5 * period
+        node.tick()
+        assert sent == [0, 1] and node.late == 0
+        clock["t"] = t0 + 6.5 * period          # a late timer call: samples 2..6 due
+        node.tick()
+        assert sent == list(range(2 + sh.MAX_CATCH_UP)) and node.late == 0
+        node.tick()                             # the next call catches up the rest
+        assert sent == list(range(7))
+        clock["t"] = t0 + 30.5 * period         # far behind: catching up, counted late
+        node.tick()
+        assert len(sent) == 7 + sh.MAX_CATCH_UP and node.late == 1
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()

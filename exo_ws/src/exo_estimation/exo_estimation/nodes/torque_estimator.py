@@ -8,7 +8,10 @@ Subscribes `human_state` (exo_msgs/HumanState, drives the estimation), `xsens/im
 with the messages of each group whose stamp is within `sync_tolerance_s` of t; a group with no
 such message once its newer messages have passed t, or after `stale_timeout_s` (wall time) of
 waiting, is removed from that frame's estimate and the frame is flagged degraded (a stale message
-is never reused). Publishes `joint_torques` (exo_msgs/JointTorques), `joint_torques/joint_states`
+is never reused). A group that has not delivered any message yet (its node still starting, e.g.
+paexo_injection loading its model while the suit already streams) is waited for up to
+`startup_timeout_s` (default 5 s) instead: the first frames of a WE session are then estimated
+with the exoskeleton forces, not without them (up to `max_pending` states are held). Publishes `joint_torques` (exo_msgs/JointTorques), `joint_torques/joint_states`
 (sensor_msgs/JointState, effort), `estimator/wrenches` (exo_msgs/LinkWrenches, source
 "estimate", link frames), `effort` (exo_msgs/EffortSummary), `/diagnostics` (rate, solve time,
 frames, dropped, degraded, last error). A frame that cannot be estimated (NaN, wrong size,
@@ -19,6 +22,7 @@ Parameters: urdf_path, mode (sot|task2), session (NE|WE), params_file ("" = the 
 below), prior_mean, prior_cov, model_cov, accelerometer_cov, joint_acc_cov,
 unmeasured_wrench_cov, foot_ft_cov (6), exo_force_cov, exo_torque_cov, payload_link,
 payload_mass (kg, 0 = none), payload_point (3, m, link frame), sync_tolerance_s, stale_timeout_s,
+startup_timeout_s, max_pending,
 compute_variance, topic names (state_topic, imu_topic, shoes_topic, paexo_topic, torques_topic,
 torque_states_topic, wrenches_topic, effort_topic), diagnostic_period_s.
 """
@@ -100,6 +104,7 @@ class TorqueEstimatorNode(Node):
         self.session = str(P("session", "WE"))
         self.tol = float(P("sync_tolerance_s", 0.005))
         self.stale = float(P("stale_timeout_s", 0.5))
+        self.startup_timeout = float(P("startup_timeout_s", 5.0))
         self.want_var = bool(P("compute_variance", True))
         params = params_from_node(P)
         self.model = HumanModel.from_urdf(resolve_urdf(urdf))
@@ -113,7 +118,7 @@ class TorqueEstimatorNode(Node):
         self.groups = {"imu": _Buffer(), "shoes": _Buffer()}
         if self.session == "WE":
             self.groups["exo"] = _Buffer()
-        self.pending: deque = deque(maxlen=400)  # (t, HumanState, wall arrival)
+        self.pending: deque = deque(maxlen=int(P("max_pending", 2000)))  # (t, HumanState, wall arrival)
         self.create_subscription(HumanState, str(P("state_topic", "human_state")), self.on_state, qos)
         self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")),
                                  lambda m: self.on_group("imu", m), qos)
@@ -155,7 +160,8 @@ class TorqueEstimatorNode(Node):
                     chosen[name] = m
                     continue
                 latest = buf.latest()
-                if (latest is not None and latest > t + self.tol) or waited >= self.stale:
+                timeout = self.stale if buf.received else self.startup_timeout
+                if (latest is not None and latest > t + self.tol) or waited >= timeout:
                     missing.append(name)  # passed or stale: removed from this frame
                 else:
                     return  # wait for it

@@ -20,6 +20,10 @@ simulated subject (game_targets ``screen_center`` = the target logged at start-u
 The clock is the node's own: sample k is stamped ``t0 + k / rate``; slow
 consumers do not slow it (publishing never blocks); if the simulation itself falls behind the
 wall clock, the late samples are counted in the diagnostics.
+``start_delay_s`` (default 0) keeps the subject silent for that long after start-up: DDS matches
+the graph's endpoints pair by pair, which takes 1-3 s between some nodes, and a stream started
+before paexo_injection's ``paexo/forces`` reached torque_estimator gives WE frames estimated
+without the exoskeleton (flagged degraded); the overhead profiles use 3 s.
 Parameters are validated at start-up: a bad one stops the node with a message naming it.
 """
 from __future__ import annotations
@@ -45,6 +49,9 @@ from exo_sim_bridge.sim.truth import FEET, HAND_LINKS
 OUTPUTS = ("direct", "udp")
 
 
+MAX_CATCH_UP = 3  # samples emitted at most per timer call when behind the wall clock
+
+
 class SimHuman(Node):
     def __init__(self):
         super().__init__("sim_human")
@@ -56,6 +63,7 @@ class SimHuman(Node):
         d("seed", 0)
         d("n_trials", 120)  # one session of seed 003 §III (5 x 24, without the breaks); then holds
         d("duration", 0.0)  # s, 0 = run until stopped
+        d("start_delay_s", 0.0)  # s of silence before the first sample (the graph's DDS discovery)
         d("tool_mass", 0.66)
         d("tool_length", 0.20)
         d("left_hand_force", [0.0, 0.0, 15.0])
@@ -85,6 +93,10 @@ class SimHuman(Node):
         self.duration = float(p("duration"))
         if not np.isfinite(self.duration) or self.duration < 0:
             raise SimParameterError("duration", f"must be >= 0 s, got {self.duration}")
+        self.start_delay = float(p("start_delay_s"))
+        if not np.isfinite(self.start_delay) or self.start_delay < 0:
+            raise SimParameterError("start_delay_s", f"must be >= 0 s, got {self.start_delay}")
+        self.t_created = time.monotonic()
         exo = None
         if p("paexo"):
             from exo_estimation.model import HumanModel
@@ -162,16 +174,28 @@ class SimHuman(Node):
 
     # ----------------------------------------------------------------- output
     def tick(self) -> None:
-        if self.done:
+        """Emit the samples due by now: normally one; after a late timer call (rcl skips the missed
+        periods of a late timer) up to ``MAX_CATCH_UP``, so the stream keeps the wall-clock rate on
+        average. A sample still more than 2 periods behind after that is counted late."""
+        if self.sent == 0 and time.monotonic() - self.t_created < self.start_delay:
             return
+        if self.sent == 0:  # the clock starts with the first sample (not at construction)
+            self.t0_wall = time.monotonic()
+            self.t0_ros = self.get_clock().now().nanoseconds * 1e-9
+        due = int((time.monotonic() - self.t0_wall) * self.rate) + 1
+        for _ in range(min(max(due - self.sent, 1), MAX_CATCH_UP)):
+            if self.done:
+                return
+            self._emit_sample()
+        if due - self.sent > 2:
+            self.late += 1
+
+    def _emit_sample(self) -> None:
         k = self.sent
         if self.duration and k / self.rate > self.duration:
             self.done = True
             self.get_logger().info(f"sim_human: duration {self.duration:g} s reached ({k} samples)")
             return
-        due = int((time.monotonic() - self.t0_wall) * self.rate)
-        if due - k > 2:
-            self.late += 1
         try:
             sample = self.sim.next_sample()
         except SimError as exc:
@@ -198,37 +222,39 @@ class SimHuman(Node):
                             for s, w in zip(sensors, readings))
             self.shoe_sock.sendto(lines.encode("ascii"), self.shoe_addr)
 
+    # Published serialized (the CDR encoders of exo_estimation.nodes.convert, checked field-equal
+    # to the message path in test_ingest_convert.py): building the Python messages cost ~8 ms of the
+    # 16.7 ms period at 60 Hz, which made the simulation fall behind the wall clock (56 Hz).
     def _publish_direct(self, sample, stamp: float) -> None:
         from exo_estimation.ingest.imu_from_mvn import ImuFrameData
-        from exo_estimation.nodes.convert import imu_frame_to_msg, link_wrenches_to_msg, segment_kinematics_to_msg
+        from exo_estimation.nodes.convert import imu_frame_to_cdr, link_wrenches_to_cdr, segment_kinematics_to_cdr
         from exo_sim_bridge.sim.streamer import mvn_frame
         s = self.sim.subject
         data = ImuFrameData(sample.index, s.imu_names, s.imu_links, sample.imu_quat_xyzw,
                             sample.imu_gyro, sample.imu_acc)
-        self.pub_imu.publish(imu_frame_to_msg(data, stamp))
-        self.pub_seg.publish(segment_kinematics_to_msg(mvn_frame(sample, s), stamp))
+        self.pub_imu.publish(imu_frame_to_cdr(data, stamp))
+        self.pub_seg.publish(segment_kinematics_to_cdr(mvn_frame(sample, s), stamp))
         feet = sample.foot_wrenches_measured(s.shoe_sensors)
-        self.pub_shoes.publish(link_wrenches_to_msg({f: feet[k] for k, f in enumerate(FEET)}, "shoes", stamp))
+        self.pub_shoes.publish(link_wrenches_to_cdr({f: feet[k] for k, f in enumerate(FEET)}, "shoes", stamp))
 
     def _publish_truth(self, sample, stamp: float) -> None:
-        from exo_estimation.nodes.convert import link_wrenches_to_msg, stamp_to_msg
+        from types import SimpleNamespace
+
+        from exo_estimation.nodes.convert import link_wrenches_to_cdr, stamp_to_msg
+        from exo_sim_bridge.bag.estimation_pipeline import joint_torques_cdr
         tr = sample.truth
-        msg = JointTorques()
-        msg.header.stamp = stamp_to_msg(stamp)
-        msg.joint_names = list(self.sim.subject.joint_names)
-        msg.torque = [float(x) for x in tr.tau]
-        msg.variance = [0.0] * len(msg.torque)
-        msg.body_area = self.body_area
-        msg.mode = "truth"
-        msg.session = self.session
-        self.pub_tau.publish(msg)
+        st = stamp_to_msg(stamp)
+        truth = SimpleNamespace(joint_names=self.sim.subject.joint_names, tau=np.asarray(tr.tau, dtype=float),
+                                tau_var=np.zeros(len(tr.tau)), body_area=self.body_area, mode="truth",
+                                session=self.session)
+        self.pub_tau.publish(joint_torques_cdr(truth, st.sec, st.nanosec))
         wr = {f: tr.foot_wrenches[k] for k, f in enumerate(FEET)}
         wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
         if self.session == "WE":
             pts = self.sim.config.exo(sample.frame.t, sample.frame.q)[1]
             wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k]) + tr.exo_moments_link[k]]
                        for k, e in enumerate(EXO_LINKS)})
-        self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
+        self.pub_wr.publish(link_wrenches_to_cdr(wr, "ground_truth", stamp))
 
     def publish_diagnostics(self) -> None:
         st = DiagnosticStatus(name="sim_human", hardware_id="sim_human")
