@@ -315,23 +315,30 @@ class TreeTask2Solver(Task2Solver):
         d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
         return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
 
+    def _root_block(self, L, eta_root):
+        """[Sigma_0 | x_0] of the root group in a zeroed (nb, m, m+1) array (and its flat view)."""
+        nb, m = self.nb, self.m
+        SX = np.zeros((nb, m, m + 1))
+        S0 = _inv(L[0])
+        SX[0, :, :m] = S0
+        SX[0, :, m] = S0 @ eta_root
+        return SX, SX.reshape(-1)
+
+    def _variance_outputs(self, SXf):
+        """(f, tau_var) from the filled [Sigma | x] blocks."""
+        f = SXf[self._fx_flat].reshape(self.n, 6)
+        return f, (self._S_row @ SXf[self._fvar_sx] @ self._S_col).reshape(self.n)
+
     def _eliminate_compiled(self, Z, L, eta_root, want_var):
         """Elimination and back-substitution body by body (task2_kernels): (x, f, tau_var)."""
         nb, n, m = self.nb, self.n, self.m
         task2_kernels.eliminate(Z, 0, nb * m * m, m, self._order, self._gsize, self._upd_flat, self._need_sig,
                                 self._Li_all, self._sol_all, want_var)
         if want_var:
-            SX = np.zeros((nb, m, m + 1))
-            SXf = SX.reshape(-1)
-            S0 = _inv(L[0])
-            SX[0, :, :m] = S0
-            SX[0, :, m] = S0 @ eta_root
+            SX, SXf = self._root_block(L, eta_root)
             task2_kernels.back_substitute_var(SXf, m, self._order, self._gsize, self._sx_flat, self._need_sig,
                                               self._Li_all, self._sol_all)
-            x = SX[:, :, m]
-            f = SXf[self._fx_flat].reshape(n, 6)
-            tau_var = (self._S_row @ SXf[self._fvar_sx] @ self._S_col).reshape(n)
-            return x, f, tau_var
+            return (SX[:, :, m],) + self._variance_outputs(SXf)
         x = np.zeros((nb, m))
         xf = x.reshape(-1)
         x[0] = _solve(L[0], eta_root[:, None])[:, 0]
@@ -360,11 +367,7 @@ class TreeTask2Solver(Task2Solver):
         if want_var:
             # back-substitution of the mean and the covariance recursion in one product per
             # level: G [Sigma_p | x_p] (SX holds [Sigma_b | x_b] per group)
-            SX = np.zeros((nb, m, m + 1))
-            SXf = SX.reshape(-1)
-            S0 = _inv(L[0])
-            SX[0, :, :m] = S0
-            SX[0, :, m] = S0 @ eta_root
+            SX, SXf = self._root_block(L, eta_root)
             for (B, k, P, ml, pidx, _, _, _, (sxflat, need_sig)), (Li, sol) in zip(self._plan[::-1], saved[::-1]):
                 G = sol[:, :, :12]
                 GS = G @ SXf[sxflat]
@@ -372,8 +375,7 @@ class TreeTask2Solver(Task2Solver):
                 if need_sig:
                     SX[B, :ml, :ml] = Li + GS[:, :, :12] @ G.transpose(0, 2, 1)
             x = SX[:, :, m]
-            f = SXf[self._fx_flat].reshape(n, 6)
-            tau_var = (self._S_row @ SXf[self._fvar_sx] @ self._S_col).reshape(n)
+            f, tau_var = self._variance_outputs(SXf)
         else:
             x = np.zeros((nb, m))
             xf = x.reshape(-1)
