@@ -86,8 +86,8 @@ def test_group_not_received_yet_is_waited_for_until_the_startup_timeout(node):
     node.on_state(st2)
     assert len(node.out) == 2 and node.degraded == 1
     # a fresh node whose exo group never comes: the frame goes without it after the start-up timeout
-    node.groups["exo"].received = 0
-    node.groups["exo"].items.clear()
+    from exo_estimation.estimation.frame_sync import StampBuffer
+    node.groups["exo"] = StampBuffer()
     st3, imu3, shoes3, _ = _messages(hm, case, 2, 12.0)
     node.on_group("imu", imu3)
     node.on_group("shoes", shoes3)

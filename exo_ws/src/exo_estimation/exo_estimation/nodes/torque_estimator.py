@@ -8,7 +8,7 @@ Subscribes `human_state` (exo_msgs/HumanState, drives the estimation), `xsens/im
 with the messages of each group whose stamp is within `sync_tolerance_s` of t; a group with no
 such message once its newer messages have passed t, or after `stale_timeout_s` (wall time) of
 waiting, is removed from that frame's estimate and the frame is flagged degraded (a stale message
-is never reused). A group that has not delivered any message yet (its node still starting, e.g.
+is never reused; the rule is `estimation.frame_sync`, shared with `exo reestimate`). A group that has not delivered any message yet (its node still starting, e.g.
 paexo_injection loading its model while the suit already streams) is waited for up to
 `startup_timeout_s` (default 5 s) instead: the first frames of a WE session are then estimated
 with the exoskeleton forces, not without them (up to `max_pending` states are held). Publishes `joint_torques` (exo_msgs/JointTorques), `joint_torques/joint_states`
@@ -43,6 +43,7 @@ from sensor_msgs.msg import JointState
 
 from exo_estimation.errors import ExoEstimationError, MeasurementError
 from exo_estimation.estimation.estimator import Estimator
+from exo_estimation.estimation.frame_sync import WAIT, StampBuffer, group_choice
 from exo_estimation.estimation.params import EstimatorParams, Payload
 from exo_estimation.model.human_model import HumanModel
 from exo_estimation.model.reference import resolve_urdf
@@ -69,32 +70,6 @@ def params_from_node(P) -> EstimatorParams:
     return d.replace(foot_ft_cov=ft, payloads=payloads, **vals)
 
 
-class _Buffer:
-    """Recent messages of one sensor group by stamp (s)."""
-
-    def __init__(self, maxlen: int = 400):
-        self.items: deque = deque(maxlen=maxlen)
-        self.received = 0
-
-    def push(self, t: float, msg) -> None:
-        self.items.append((t, msg))
-        self.received += 1
-
-    def nearest(self, t: float, tol: float):
-        best = None
-        for ti, m in self.items:
-            if abs(ti - t) <= tol and (best is None or abs(ti - t) < abs(best[0] - t)):
-                best = (ti, m)
-        return None if best is None else best[1]
-
-    def latest(self) -> float | None:
-        return self.items[-1][0] if self.items else None
-
-    def drop_before(self, t: float) -> None:
-        while self.items and self.items[0][0] < t:
-            self.items.popleft()
-
-
 class TorqueEstimatorNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
@@ -115,9 +90,9 @@ class TorqueEstimatorNode(Node):
         self.pub_w = self.create_publisher(LinkWrenches, str(P("wrenches_topic", "estimator/wrenches")), qos)
         self.pub_eff = self.create_publisher(EffortSummary, str(P("effort_topic", "effort")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.groups = {"imu": _Buffer(), "shoes": _Buffer()}
+        self.groups = {"imu": StampBuffer(), "shoes": StampBuffer()}
         if self.session == "WE":
-            self.groups["exo"] = _Buffer()
+            self.groups["exo"] = StampBuffer()
         self.pending: deque = deque(maxlen=int(P("max_pending", 2000)))  # (t, HumanState, wall arrival)
         self.create_subscription(HumanState, str(P("state_topic", "human_state")), self.on_state, qos)
         self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")),
@@ -154,17 +129,15 @@ class TorqueEstimatorNode(Node):
             t, state, arrived = self.pending[0]
             waited = time.monotonic() - arrived
             chosen, missing = {}, []
-            for name, buf in self.groups.items():
-                m = buf.nearest(t, self.tol)
-                if m is not None:
-                    chosen[name] = m
-                    continue
-                latest = buf.latest()
+            for name, buf in self.groups.items():  # the rule of estimation/frame_sync.py
                 timeout = self.stale if buf.received else self.startup_timeout
-                if (latest is not None and latest > t + self.tol) or waited >= timeout:
+                i = group_choice(buf, t, self.tol, complete=False, give_up=waited >= timeout)
+                if i is WAIT:
+                    return  # wait for it
+                if i is None:
                     missing.append(name)  # passed or stale: removed from this frame
                 else:
-                    return  # wait for it
+                    chosen[name] = buf.items[i]
             self.pending.popleft()
             self.estimate(t, state, chosen, missing)
             for buf in self.groups.values():

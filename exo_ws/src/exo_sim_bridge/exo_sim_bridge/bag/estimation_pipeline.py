@@ -14,7 +14,8 @@ raw CDR payloads from a bag instead of subscriptions:
   ``convert.estimator_frame_from_msgs`` from the rclpy messages the node would receive (payloads
   are deserialized only when chosen for a frame), and the outputs are the node's messages.
 
-Synchronization (seed 003 §II-D; torque_estimator docstring): a human state at stamp t takes, per
+Synchronization (seed 003 §II-D; torque_estimator docstring), one rule for the node and this
+pipeline: ``exo_estimation.estimation.frame_sync`` (buffers in stamp order, ``group_choice``). A human state at stamp t takes, per
 sensor group, the message whose stamp is nearest t within ``sync_tolerance_s``; a group that has
 none once its newer messages passed t is missing from that frame (degraded). Offline, two
 differences from the live node, both because a bag has no wall clock:
@@ -28,16 +29,17 @@ differences from the live node, both because a bag has no wall clock:
    when the groups share the state's stamps (the simulated suit, xsens_ingest + insole_ingest at
    the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
 
-The node should call these classes too (one implementation of the rule); until then
-tests/test_reestimate_graph.py checks both against each other on a live recording.
+The IMU/segment pairing of human_state is still written twice (the node's and
+:class:`HumanStatePipeline`); tests/test_reestimate_graph.py checks both paths against each other
+on a live recording.
 """
 from __future__ import annotations
 
 import struct
-from bisect import bisect_left
 from typing import Mapping
 
 import numpy as np
+from exo_estimation.estimation.frame_sync import WAIT, StampBuffer, group_choice
 
 from ..errors import BagError
 
@@ -451,60 +453,25 @@ class HumanStatePipeline:
 
 
 # ============================================================================ torque_estimator
-class _Buffer:
-    """Messages of one sensor group by stamp, kept in stamp order (raw CDR, decoded when chosen).
-
-    ``nearest`` returns what the node's linear scan returns: the message with the smallest
-    |stamp - t| within tol, the earliest one on a tie."""
+class _Buffer(StampBuffer):
+    """`frame_sync.StampBuffer` of raw CDR payloads, decoded when chosen (rclpy path)."""
 
     def __init__(self, msgtype, maxlen: int = 400, view=None):
+        super().__init__(maxlen)
         self.msgtype = msgtype
         self.view = view
-        self.maxlen = maxlen
-        self.t: list[float] = []
-        self.raw: list = []
-        self.received = 0
 
-    def push(self, t: float, raw) -> None:
-        if self.t and t < self.t[-1]:
-            k = bisect_left(self.t, t)  # out of order: insert in place
-            while k < len(self.t) and self.t[k] == t:
-                k += 1
-            self.t.insert(k, t)
-            self.raw.insert(k, raw)
-        else:
-            self.t.append(t)
-            self.raw.append(raw)
-        self.received += 1
-        if len(self.t) > self.maxlen:  # the node's deque(maxlen=400)
-            del self.t[0], self.raw[0]
-
-    def nearest_index(self, t: float, tol: float) -> int | None:
-        k = bisect_left(self.t, t - tol)
-        best = None
-        for i in range(k, len(self.t)):
-            d = abs(self.t[i] - t)
-            if self.t[i] - t > tol:
-                break
-            if d <= tol and (best is None or d < abs(self.t[best] - t)):
-                best = i
-        return best
+    @property
+    def raw(self) -> list:
+        return self.items
 
     def message(self, i: int):
         from rclpy.serialization import deserialize_message
 
-        m = self.raw[i]
+        m = self.items[i]
         if isinstance(m, (bytes, bytearray, memoryview)):
-            m = self.raw[i] = self.view(m) if self.view else deserialize_message(bytes(m), self.msgtype)
+            m = self.items[i] = self.view(m) if self.view else deserialize_message(bytes(m), self.msgtype)
         return m
-
-    def latest(self) -> float | None:
-        return self.t[-1] if self.t else None
-
-    def drop_before(self, t: float) -> None:
-        k = bisect_left(self.t, t)
-        if k:
-            del self.t[:k], self.raw[:k]
 
 
 class EstimatorPipeline:
@@ -581,17 +548,14 @@ class EstimatorPipeline:
         while self.pending:
             t, state = self.pending[0]
             chosen, missing = {}, []
-            for name, buf in self.groups.items():
-                i = buf.nearest_index(t, self.tol)
-                latest = buf.latest()
-                passed = latest is not None and latest > t + self.tol
-                if i is not None and (not self.complete or passed or final or buf.t[i] == t):
-                    chosen[name] = bytes(buf.raw[i]) if self.fast else buf.message(i)
-                    continue
-                if i is None and (passed or final):
+            for name, buf in self.groups.items():  # the node's rule (exo_estimation frame_sync)
+                i = group_choice(buf, t, self.tol, complete=self.complete, give_up=final)
+                if i is WAIT:
+                    return out  # wait for it
+                if i is None:
                     missing.append(name)  # passed (or the bag ended): removed from this frame
-                    continue
-                return out  # wait for it
+                else:
+                    chosen[name] = bytes(buf.items[i]) if self.fast else buf.message(i)
             self.pending.pop(0)
             r = self.estimate(t, state, chosen, missing)
             if r is not None:
