@@ -1,6 +1,7 @@
 """human_state: `xsens/segments` (+ `xsens/imu_frame` gyros) -> `human_state`, `joint_states`.
 
-Core: `exo_estimation.kinematics.state_tracker.HumanStateTracker` (IK of the 23 segment
+Core: `exo_estimation.kinematics.state_assembler.HumanStateAssembler` (the pairing below, shared
+with `exo reestimate`) around `exo_estimation.kinematics.state_tracker.HumanStateTracker` (IK of the 23 segment
 orientations + pelvis position, gyro-consistent joint rates, causal acceleration filter with
 delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 
@@ -33,11 +34,8 @@ executor (single | events: rclpy experimental EventsExecutor), diagnostic_period
 from __future__ import annotations
 
 import sys
-import time
-from collections import OrderedDict, deque
 
 import numpy as np
-import pinocchio as pin
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
@@ -46,12 +44,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from exo_estimation.errors import ExoEstimationError
-from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
-from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
-from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
-from exo_estimation.kinematics.state_tracker import HumanStateTracker
-from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.kinematics.state_assembler import HumanStateAssembler
 from exo_estimation.nodes import convert
 
 NODE_NAME = "human_state"
@@ -61,27 +54,10 @@ class HumanStateNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
-        urdf = str(P("urdf_path", DEFAULT_URDF))
-        self.use_gyros = bool(P("use_gyros", True))
-        self.velocity_source = str(P("velocity_source", "gyros"))
-        if self.velocity_source not in ("segments", "gyros"):
-            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{self.velocity_source}'")
-        acc_source = str(P("acceleration_source", "segments"))
-        self.max_wait = int(P("max_wait_frames", 10))
         P("executor", "single")
-        rate = float(P("rate_hz", 240.0))
-        window = int(P("accel_window", 5))
-        calib = list(P("segment_calibration_rpy", [0.0]))
-        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
-            raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
-        seg_R_link = None
-        if len(calib) > 1:
-            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
-            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
-        self.model = HumanModel.from_urdf(resolve_urdf(urdf))  # a path or a reference model name
-        self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
-                                         acc_source)  # MeasurementError (an ExoEstimationError) names it
+        # the pairing rule and the tracker (kinematics/state_assembler.py, shared with exo reestimate)
+        self.asm = HumanStateAssembler.from_parameters(P)  # ExoEstimationError names a bad parameter
+        self.model, self.tracker, urdf = self.asm.model, self.asm.tracker, self.asm.urdf
         qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
         self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
@@ -93,103 +69,50 @@ class HumanStateNode(Node):
         period = float(P("diagnostic_period_s", 1.0))
         if period > 0:
             self.create_timer(period, self.publish_diagnostics)
-        self._imu: OrderedDict[int, dict] = OrderedDict()
-        self._waiting: OrderedDict[int, dict] = OrderedDict()
-        self._imu_seen = False
-        self.frames = self.errors = self.with_gyros = 0
-        self.acc_frames = {"segments": 0, "filter": 0}
-        self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
-        self.last_error = ""
         self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), velocities from "
-                               f"{self.velocity_source}, accelerations from {acc_source} (filter delay "
+                               f"{self.asm.velocity_source}, accelerations from {self.tracker.acceleration_source} (filter delay "
                                f"{self.tracker.diff.delay * 1e3:.2f} ms when used)")
 
     def on_imu(self, raw: bytes) -> None:
-        if not self.use_gyros:
+        if not self.asm.use_gyros:
             return
         try:
             _, data = convert.imu_frame_from_cdr(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
-            self.errors += 1
-            self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
+            self.asm.decode_error("xsens/imu_frame", exc)
             return
-        self._imu[data.sample_counter] = world_angular_velocities(data)
-        self._imu_seen = True
-        while len(self._imu) > 50:
-            self._imu.popitem(last=False)
-        self._drain()
+        self._publish(self.asm.add_imu(data))
 
     def on_segments(self, raw: bytes) -> None:
         try:
             seg = convert.segment_kinematics_from_cdr(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
-            self.errors += 1
-            self.last_error = f"xsens/segments: undecodable message: {exc}"
+            self.asm.decode_error("xsens/segments", exc)
             return
-        self._waiting[seg["sample_counter"]] = seg
-        self._drain()
+        self._publish(self.asm.add_segments(seg))
 
-    def _drain(self) -> None:
-        """Process the waiting segment frames in arrival order; the oldest waits for its ImuFrame
-        (other topic, may be behind) unless more than `max_wait_frames` are queued."""
-        while self._waiting:
-            counter, seg = next(iter(self._waiting.items()))
-            if (self._wants_gyros(seg) and self._imu_seen and counter not in self._imu
-                    and len(self._waiting) <= self.max_wait):
-                return
-            del self._waiting[counter]
-            self._process(seg)
-
-    def _wants_gyros(self, seg: dict) -> bool:
-        return self.use_gyros and (self.velocity_source == "gyros" or seg["angular_velocity"] is None)
-
-    def _process(self, seg: dict) -> None:
-        try:
-            index = {n: k for k, n in enumerate(seg["names"])}
-            missing = [s for s in SEGMENT_NAMES if s not in index]
-            if missing:
-                raise ExoEstimationError(f"segment_names: missing {missing[:3]}")
-            rows = [index[s] for s in SEGMENT_NAMES]
-            omegas = {}
-            if seg["angular_velocity"] is not None:
-                omegas = {s: seg["angular_velocity"][index[s]] for s in SEGMENT_NAMES}
-            gyros = self._imu.pop(seg["sample_counter"], None)
-            if gyros and self._wants_gyros(seg):
-                omegas.update(gyros)
-                self.with_gyros += 1
-            base = index[self.model.base_link]
-            vbase = seg["velocity"][base] if seg["velocity"] is not None else None
-            abase = alphas = None
-            if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
-                abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
-            t0 = time.perf_counter()
-            st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
-                                     omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
-            self.ik_time.append(time.perf_counter() - t0)
-            self.acc_frames[st.acceleration_source] += 1
-        except ExoEstimationError as exc:
-            self.errors += 1
-            self.last_error = str(exc)
-            return
-        self.pub_state.publish(convert.human_state_to_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]))
-        self.pub_js.publish(convert.joint_state_to_cdr(self.model.joint_names, st.position, st.velocity, seg["t"]))
-        self.frames += 1
+    def _publish(self, states) -> None:
+        names, base = self.model.joint_names, self.model.base_link
+        for seg, st in states:
+            self.pub_state.publish(convert.human_state_to_cdr(st, names, base, seg["t"]))
+            self.pub_js.publish(convert.joint_state_to_cdr(names, st.position, st.velocity, seg["t"]))
 
     def timing(self) -> tuple[float, float]:
-        t = np.asarray(self.ik_time) * 1e3
+        t = np.asarray(self.asm.ik_time) * 1e3
         return (float(t.mean()), float(t.max())) if len(t) else (0.0, 0.0)
 
     def publish_diagnostics(self) -> None:
         mean, mx = self.timing()
         st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
-        st.level = DiagnosticStatus.OK if self.errors == 0 else DiagnosticStatus.WARN
-        st.message = "tracking" if self.frames else "waiting for xsens/segments"
+        a = self.asm
+        st.level = DiagnosticStatus.OK if a.errors == 0 else DiagnosticStatus.WARN
+        st.message = "tracking" if a.frames else "waiting for xsens/segments"
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("frames", self.frames), ("errors", self.errors), ("frames_with_gyros", self.with_gyros),
+            ("frames", a.frames), ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
-            ("velocity_source", self.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
-            ("frames_acc_segments", self.acc_frames["segments"]), ("frames_acc_filter", self.acc_frames["filter"]),
-            ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", self.last_error))]
+            ("velocity_source", a.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
+            ("frames_acc_segments", a.acc_frames["segments"]), ("frames_acc_filter", a.acc_frames["filter"]),
+            ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", a.last_error))]
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = self.get_clock().now().to_msg()
         self.pub_diag.publish(arr)
@@ -229,9 +152,10 @@ def main(args=None) -> int:
         # a stop signal shut the context down while a callback was publishing: a clean stop
     finally:
         mean, mx = node.timing()
-        print(f"human_state: {node.frames} frames, {node.errors} errors, {node.with_gyros} with gyros, "
+        a = node.asm
+        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, "
               f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
-              f"{node.acc_frames['segments']} / filter {node.acc_frames['filter']} frames", flush=True)
+              f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0

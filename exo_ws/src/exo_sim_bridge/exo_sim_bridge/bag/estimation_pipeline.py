@@ -29,9 +29,10 @@ differences from the live node, both because a bag has no wall clock:
    when the groups share the state's stamps (the simulated suit, xsens_ingest + insole_ingest at
    the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
 
-The IMU/segment pairing of human_state is still written twice (the node's and
-:class:`HumanStatePipeline`); tests/test_reestimate_graph.py checks both paths against each other
-on a live recording.
+Both rules (human_state's IMU/segment pairing, the estimator's group synchronization) exist once,
+in exo_estimation (``kinematics.state_assembler``, ``estimation.frame_sync``); only the decoding
+and the output serialization are this module's. tests/test_reestimate_graph.py checks the two
+paths against each other on a live recording.
 """
 from __future__ import annotations
 
@@ -328,128 +329,59 @@ def link_wrenches_cdr(wrenches: dict, source: str, stamp) -> bytes:
 # ============================================================================ human_state
 class HumanStatePipeline:
     """``HumanStateNode`` without rclpy: feed raw CDR with :meth:`on_imu` / :meth:`on_segments`;
-    each returns the frames completed by that message as ``(t, human_state_cdr, joint_states_cdr)``."""
+    each returns the frames completed by that message as ``(t, human_state_cdr, joint_states_cdr)``.
+    The pairing and the tracker are the node's own (``kinematics.state_assembler``), built from the
+    same parameters; only the decoding differs (the memoized fast ImuFrame decoder)."""
 
     def __init__(self, params: Mapping | None = None):
-        import pinocchio as pin
-
-        from exo_estimation.errors import ExoEstimationError
-        from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
-        from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
-        from exo_estimation.kinematics.state_tracker import HumanStateTracker
-        from exo_estimation.model.human_model import HumanModel
+        from exo_estimation.kinematics.state_assembler import HumanStateAssembler
 
         P = _getter(params or {})
-        self.urdf = str(P("urdf_path", DEFAULT_URDF))
-        self.use_gyros = bool(P("use_gyros", True))
-        self.velocity_source = str(P("velocity_source", "gyros"))
-        if self.velocity_source not in ("segments", "gyros"):
-            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{self.velocity_source}'")
-        acc_source = str(P("acceleration_source", "segments"))
-        self.max_wait = int(P("max_wait_frames", 10))
-        rate = float(P("rate_hz", 240.0))
-        window = int(P("accel_window", 5))
-        calib = list(P("segment_calibration_rpy", [0.0]))
-        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
-            raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
-        seg_R_link = None
-        if len(calib) > 1:
-            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
-            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
-        self.segment_names = SEGMENT_NAMES
-        self.model = HumanModel.from_urdf(self.urdf)
-        self.tracker = HumanStateTracker(self.model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                         float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)), acc_source)
+        self.asm = HumanStateAssembler.from_parameters(P)
+        self.model, self.tracker, self.urdf = self.asm.model, self.asm.tracker, self.asm.urdf
         self.topics = {k: str(P(k, v)) for k, v in HUMAN_STATE_TOPICS.items()}
-        self._Error = ExoEstimationError
-        from collections import OrderedDict
-        self._imu: OrderedDict = OrderedDict()
-        self._waiting: dict[int, dict] = {}
-        self._imu_seen = False
-        self.frames = self.errors = self.with_gyros = 0
-        self.last_error = ""
 
     def on_imu(self, raw: bytes) -> list:
-        from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
-
-        out: list = []
-        if not self.use_gyros:
-            return out
+        if not self.asm.use_gyros:
+            return []
         try:
             _, data = imu_frame_decoded(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
-            self.errors += 1
-            self.last_error = f"xsens/imu_frame: undecodable message: {exc}"
-            return out
-        self._imu[data.sample_counter] = world_angular_velocities(data)
-        self._imu_seen = True
-        while len(self._imu) > 50:
-            self._imu.popitem(last=False)
-        self._drain(out)
-        return out
+            self.asm.decode_error("xsens/imu_frame", exc)
+            return []
+        return self._serialized(self.asm.add_imu(data))
 
     def on_segments(self, raw: bytes) -> list:
         from exo_estimation.nodes import convert
 
-        out: list = []
         try:
             seg = convert.segment_kinematics_from_cdr(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
-            self.errors += 1
-            self.last_error = f"xsens/segments: undecodable message: {exc}"
-            return out
-        self._waiting[seg["sample_counter"]] = seg
-        self._drain(out)
-        return out
+            self.asm.decode_error("xsens/segments", exc)
+            return []
+        return self._serialized(self.asm.add_segments(seg))
 
-    def _drain(self, out: list) -> None:
-        """The node's ``_drain``: waiting segment frames in arrival order; the oldest waits for its
-        ImuFrame unless more than ``max_wait_frames`` are queued."""
-        while self._waiting:
-            counter, seg = next(iter(self._waiting.items()))
-            if (self._wants_gyros(seg) and self._imu_seen and counter not in self._imu
-                    and len(self._waiting) <= self.max_wait):
-                return
-            del self._waiting[counter]
-            self._process(seg, out)
+    def _serialized(self, states) -> list:
+        names, base = self.model.joint_names, self.model.base_link
+        return [(seg["t"], human_state_cdr(st, names, base, seg["t"]),
+                 joint_state_cdr(names, st.position, st.velocity, seg["t"])) for seg, st in states]
 
-    def _wants_gyros(self, seg: dict) -> bool:
-        return self.use_gyros and (self.velocity_source == "gyros" or seg["angular_velocity"] is None)
+    @property
+    def errors(self) -> int:
+        return self.asm.errors
 
-    def _process(self, seg: dict, out: list) -> None:
-        SEG = self.segment_names
-        try:
-            index = {n: k for k, n in enumerate(seg["names"])}
-            missing = [s for s in SEG if s not in index]
-            if missing:
-                raise self._Error(f"segment_names: missing {missing[:3]}")
-            rows = [index[s] for s in SEG]
-            omegas = {}
-            if seg["angular_velocity"] is not None:
-                omegas = {s: seg["angular_velocity"][index[s]] for s in SEG}
-            gyros = self._imu.pop(seg["sample_counter"], None)
-            if gyros and self._wants_gyros(seg):
-                omegas.update(gyros)
-                self.with_gyros += 1
-            base = index[self.model.base_link]
-            vbase = seg["velocity"][base] if seg["velocity"] is not None else None
-            abase = alphas = None
-            if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
-                abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
-            st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
-                                     omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
-        except self._Error as exc:
-            self.errors += 1
-            self.last_error = str(exc)
-            return
-        out.append((seg["t"], human_state_cdr(st, self.model.joint_names, self.model.base_link, seg["t"]),
-                    joint_state_cdr(self.model.joint_names, st.position, st.velocity, seg["t"])))
-        self.frames += 1
+    @property
+    def last_error(self) -> str:
+        return self.asm.last_error
+
+    @property
+    def frames(self) -> int:
+        return self.asm.frames
 
     @property
     def pending(self) -> int:
         """Segment frames still waiting for their ImuFrame (the node would keep them waiting too)."""
-        return len(self._waiting)
+        return self.asm.pending
 
 
 # ============================================================================ torque_estimator

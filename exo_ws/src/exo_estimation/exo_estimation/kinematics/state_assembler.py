@@ -1,0 +1,164 @@
+"""The suit's two streams paired into human states: the human_state node's logic, without ROS.
+
+Shared by the `human_state` node (live subscriptions) and `exo reestimate`
+(``exo_sim_bridge.bag.estimation_pipeline.HumanStatePipeline``, a bag): both decode the messages
+(``nodes.convert``) and hand the decoded frames to one `HumanStateAssembler`, so the pairing
+rule exists once.
+
+Rule (seed 003 §III-A; node docstring): a SegmentKinematics frame is paired with the ImuFrame of
+the same MVN sample counter, whose gyros (rotated to world) give the angular velocities of the
+instrumented links when `velocity_source` is "gyros" (or the frame has no segment twists) and
+`use_gyros`. Whenever the gyros are wanted and IMU frames flow, segment frames wait in arrival
+order for their ImuFrame, at most `max_wait` of them; beyond, the oldest goes without gyros.
+The base velocity and accelerations come from the Pelvis twist and the segment accelerations
+(`HumanStateTracker`).
+"""
+from __future__ import annotations
+
+import time
+from collections import OrderedDict, deque
+from typing import Callable
+
+import numpy as np
+
+from exo_estimation.errors import ExoEstimationError
+from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
+from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
+
+VELOCITY_SOURCES = ("segments", "gyros")
+KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
+
+
+class HumanStateAssembler:
+    """Feed decoded frames with `add_imu` / `add_segments`; each returns the states it completed
+    as ``(segment frame dict, HumanStateData)`` in order. Counters for the diagnostics."""
+
+    def __init__(self, model, tracker: HumanStateTracker, use_gyros: bool = True,
+                 velocity_source: str = "gyros", max_wait: int = 10):
+        if velocity_source not in VELOCITY_SOURCES:
+            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{velocity_source}'")
+        self.model, self.tracker = model, tracker
+        self.use_gyros, self.velocity_source, self.max_wait = bool(use_gyros), velocity_source, int(max_wait)
+        self._imu: OrderedDict[int, dict] = OrderedDict()
+        self._waiting: OrderedDict[int, dict] = OrderedDict()
+        self._imu_seen = False
+        self.frames = self.errors = self.with_gyros = 0
+        self.acc_frames = {"segments": 0, "filter": 0}
+        self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
+        self.last_error = ""
+
+    @classmethod
+    def from_parameters(cls, P: Callable, resolve: Callable[[str], str] | None = None) -> "HumanStateAssembler":
+        """Built from the human_state node's parameters: ``P(name, default)`` returns a value
+        (the node's ``declare_parameter``, or a parameter-file getter); `resolve` maps
+        ``urdf_path`` to a file (default: `model.reference.resolve_urdf`, which also takes a
+        reference subject name). Raises ExoEstimationError naming a bad parameter."""
+        import pinocchio as pin
+
+        from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
+        from exo_estimation.model.human_model import HumanModel
+        from exo_estimation.model.reference import resolve_urdf
+
+        urdf = str(P("urdf_path", DEFAULT_URDF))
+        use_gyros = bool(P("use_gyros", True))
+        velocity_source = str(P("velocity_source", "gyros"))
+        if velocity_source not in VELOCITY_SOURCES:
+            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{velocity_source}'")
+        acc_source = str(P("acceleration_source", "segments"))
+        max_wait = int(P("max_wait_frames", 10))
+        rate = float(P("rate_hz", 240.0))
+        window = int(P("accel_window", 5))
+        calib = list(P("segment_calibration_rpy", [0.0]))
+        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
+            raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
+        seg_R_link = None
+        if len(calib) > 1:
+            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
+            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
+        model = HumanModel.from_urdf((resolve or resolve_urdf)(urdf))
+        tracker = HumanStateTracker(model, SEGMENT_NAMES, rate, window, seg_R_link,
+                                    float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
+                                    acc_source)  # MeasurementError (an ExoEstimationError) names it
+        asm = cls(model, tracker, use_gyros, velocity_source, max_wait)
+        asm.urdf = urdf
+        return asm
+
+    # ---------------------------------------------------------------- input
+    def decode_error(self, topic: str, exc: Exception) -> None:
+        """Count an undecodable message (the caller's decoder raised `exc`)."""
+        self.errors += 1
+        self.last_error = f"{topic}: undecodable message: {exc}"
+
+    def add_imu(self, frame) -> list[tuple[dict, HumanStateData]]:
+        """An ImuFrameData (ingest.imu_from_mvn): its gyros, kept for the segment frame of the
+        same sample counter (ignored without `use_gyros`)."""
+        out: list = []
+        if not self.use_gyros:
+            return out
+        self._imu[frame.sample_counter] = world_angular_velocities(frame)
+        self._imu_seen = True
+        while len(self._imu) > KEPT_IMU_FRAMES:
+            self._imu.popitem(last=False)
+        self._drain(out)
+        return out
+
+    def add_segments(self, seg: dict) -> list[tuple[dict, HumanStateData]]:
+        """A decoded SegmentKinematics (``convert.segment_kinematics_from_cdr``)."""
+        out: list = []
+        self._waiting[seg["sample_counter"]] = seg
+        self._drain(out)
+        return out
+
+    @property
+    def pending(self) -> int:
+        """Segment frames still waiting for their ImuFrame."""
+        return len(self._waiting)
+
+    # ---------------------------------------------------------------- pairing
+    def _drain(self, out: list) -> None:
+        """The waiting segment frames in arrival order; the oldest waits for its ImuFrame (other
+        topic, may be behind) unless more than `max_wait` are queued."""
+        while self._waiting:
+            counter, seg = next(iter(self._waiting.items()))
+            if (self._wants_gyros(seg) and self._imu_seen and counter not in self._imu
+                    and len(self._waiting) <= self.max_wait):
+                return
+            del self._waiting[counter]
+            st = self._process(seg)
+            if st is not None:
+                out.append((seg, st))
+
+    def _wants_gyros(self, seg: dict) -> bool:
+        return self.use_gyros and (self.velocity_source == "gyros" or seg["angular_velocity"] is None)
+
+    def _process(self, seg: dict) -> HumanStateData | None:
+        try:
+            index = {n: k for k, n in enumerate(seg["names"])}
+            missing = [s for s in SEGMENT_NAMES if s not in index]
+            if missing:
+                raise ExoEstimationError(f"segment_names: missing {missing[:3]}")
+            rows = [index[s] for s in SEGMENT_NAMES]
+            omegas = {}
+            if seg["angular_velocity"] is not None:
+                omegas = {s: seg["angular_velocity"][index[s]] for s in SEGMENT_NAMES}
+            gyros = self._imu.pop(seg["sample_counter"], None)
+            if gyros and self._wants_gyros(seg):
+                omegas.update(gyros)
+                self.with_gyros += 1
+            base = index[self.model.base_link]
+            vbase = seg["velocity"][base] if seg["velocity"] is not None else None
+            abase = alphas = None
+            if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
+                abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
+            t0 = time.perf_counter()
+            st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
+                                     omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
+            self.ik_time.append(time.perf_counter() - t0)
+            self.acc_frames[st.acceleration_source] += 1
+        except ExoEstimationError as exc:
+            self.errors += 1
+            self.last_error = str(exc)
+            return None
+        self.frames += 1
+        return st

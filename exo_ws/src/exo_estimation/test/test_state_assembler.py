@@ -1,0 +1,68 @@
+"""human_state's pairing rule (kinematics/state_assembler.py), shared by the node and exo reestimate:
+segment frames wait for the ImuFrame of their sample counter, at most max_wait of them, and the
+joint angles come out of the tracker as from the model's forward kinematics."""
+import numpy as np
+import pytest
+
+pytest.importorskip("rclpy")  # the decoders of nodes.convert use the exo_msgs types
+
+from exo_estimation.errors import ExoEstimationError  # noqa: E402
+from exo_estimation.ingest import fake_mvn  # noqa: E402
+from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn  # noqa: E402
+from exo_estimation.kinematics.state_assembler import HumanStateAssembler  # noqa: E402
+from exo_estimation.model.reference import reference_urdf  # noqa: E402
+from exo_estimation.nodes import convert  # noqa: E402
+
+URDF = str(reference_urdf(5))
+
+
+def _getter(values):
+    return lambda name, default: values.get(name, default)
+
+
+@pytest.fixture(scope="module")
+def stream():
+    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0}))
+    motion = list(fake_mvn.builtin_motion(asm.model, 120.0, 0.2))
+    frames = list(fake_mvn.model_frames(asm.model, motion))
+    segs = [convert.segment_kinematics_from_cdr(convert.segment_kinematics_to_cdr(f, t))
+            for f, (t, *_) in zip(frames, motion)]
+    return motion, segs, [imu_frame_from_mvn(f) for f in frames]
+
+
+def test_segments_wait_for_their_imu_frame_then_pair(stream):
+    motion, segs, imus = stream
+    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0, "max_wait_frames": 3}))
+    assert asm.add_imu(imus[0]) == []                  # gyros kept, nothing to pair yet
+    out = asm.add_segments(segs[0])
+    assert [s["sample_counter"] for s, _ in out] == [0] and asm.with_gyros == 1
+    # segments 1..4 before their ImuFrames: 1..3 wait; the 4th in the queue releases the oldest
+    assert asm.add_segments(segs[1]) == [] and asm.add_segments(segs[2]) == [] and asm.add_segments(segs[3]) == []
+    out = asm.add_segments(segs[4])
+    assert [s["sample_counter"] for s, _ in out] == [1] and asm.with_gyros == 1  # went without gyros
+    out = asm.add_imu(imus[2])
+    assert [s["sample_counter"] for s, _ in out] == [2] and asm.with_gyros == 2
+    assert asm.pending == 2
+    # the states: the model's joint angles (exact segment orientations)
+    _, st = out[0]
+    np.testing.assert_allclose(st.position, motion[2][1][7:], atol=1e-6)
+
+
+def test_without_gyros_every_segment_frame_goes_at_once(stream):
+    _, segs, imus = stream
+    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0, "use_gyros": False}))
+    assert asm.add_imu(imus[0]) == []
+    assert [len(asm.add_segments(s)) for s in segs[:3]] == [1, 1, 1] and asm.with_gyros == 0
+
+
+def test_bad_parameters_and_inputs_are_named(stream):
+    _, segs, _ = stream
+    with pytest.raises(ExoEstimationError, match="velocity_source"):
+        HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "velocity_source": "magic"}))
+    with pytest.raises(ExoEstimationError, match="segment_calibration_rpy"):
+        HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "segment_calibration_rpy": [0.1, 0.2]}))
+    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "use_gyros": False}))
+    bad = dict(segs[0], names=list(segs[0]["names"])[1:])
+    assert asm.add_segments(bad) == [] and asm.errors == 1 and "segment_names" in asm.last_error
+    asm.decode_error("xsens/segments", ValueError("short"))
+    assert asm.errors == 2 and asm.last_error == "xsens/segments: undecodable message: short"
