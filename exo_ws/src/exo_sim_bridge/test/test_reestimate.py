@@ -264,8 +264,8 @@ def test_interrupt_stops_workers_and_names_partial_bag(sim_bag, tmp_path, monkey
 
 
 def test_array_encoders_equal_convert():
-    """The cached-block / template encoders give convert's bytes (human_state, joint_states,
-    estimator/wrenches)."""
+    """The cached-block / template encoders give the message path's content (human_state,
+    joint_states: deserialized equal to the rclpy messages; estimator/wrenches: convert's bytes)."""
     from types import SimpleNamespace
 
     from builtin_interfaces.msg import Time
@@ -278,10 +278,14 @@ def test_array_encoders_equal_convert():
                          base_twist=rng.normal(size=6), base_acceleration=rng.normal(size=6),
                          position=rng.normal(size=7), velocity=rng.normal(size=7), acceleration=rng.normal(size=7),
                          filter_delay=0.01)
-    for _ in range(2):  # second call: from the cache
-        assert ep.human_state_cdr(st, names, "Pelvis", 12.5) == convert.human_state_to_cdr(st, names, "Pelvis", 12.5)
-        assert ep.joint_state_cdr(names, st.position, st.velocity, 3.25) == \
-            convert.joint_state_to_cdr(names, st.position, st.velocity, 3.25)
+    from exo_msgs.msg import HumanState
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+    for _ in range(2):  # second call: the name blocks from convert's cache
+        assert deserialize_message(convert.human_state_to_cdr(st, names, "Pelvis", 12.5), HumanState) == \
+            convert.human_state_to_msg(st, names, "Pelvis", 12.5)
+        assert deserialize_message(convert.joint_state_to_cdr(names, st.position, st.velocity, 3.25), JointState) == \
+            convert.joint_state_to_msg(names, st.position, st.velocity, 3.25)
         links = ["Pelvis", "L5", "RightUpperArm", "Head"]
         W = rng.normal(size=(4, 6))
         assert ep.link_wrenches_fast_cdr(links, W, "estimate", 7, 123) == \

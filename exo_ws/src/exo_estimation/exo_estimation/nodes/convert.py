@@ -389,6 +389,9 @@ def imu_frame_from_cdr(raw: bytes):
     return t, ImuFrameData(counter, sensors, links, q, w, a)
 
 
+_STRING_BLOCKS: dict = {}
+
+
 class _CdrWriter:
     """XCDR1 little-endian writer (the inverse of `_Cdr`), for `Publisher.publish(bytes)`."""
 
@@ -410,9 +413,28 @@ class _CdrWriter:
         self.b += raw
 
     def strings(self, items) -> None:
-        self.u32(len(items))
-        for s in items:
-            self.string(s)
+        """A string[]; the encoded block of a name list is cached (it only needs 4-byte alignment,
+        so its bytes do not depend on where it starts: the joint / link / area lists repeat every
+        frame)."""
+        key = tuple(items)
+        block = _STRING_BLOCKS.get(key)
+        if block is None:
+            b = bytearray(int(len(key)).to_bytes(4, "little"))
+            for s in key:
+                raw = s.encode("utf-8") + b"\x00"
+                b += bytes((-len(b)) % 4) + len(raw).to_bytes(4, "little") + raw
+            block = bytes(b)
+            if len(_STRING_BLOCKS) > 256:
+                _STRING_BLOCKS.clear()
+            _STRING_BLOCKS[key] = block
+        self.align(4)
+        self.b += block
+
+    def header(self, sec: int, nsec: int, frame_id: str = "") -> None:
+        """A std_msgs/Header from an integer stamp."""
+        self.u32(sec)
+        self.u32(nsec)
+        self.string(frame_id)
 
     def doubles(self, v) -> None:
         self.align(8)
@@ -509,7 +531,7 @@ def human_state_to_cdr(state, joint_names, base_link: str, t: float) -> bytes:
     w.string(base_link)
     w.doubles(np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
                               state.base_acceleration]))
-    w.strings(list(joint_names))
+    w.strings(joint_names)
     _double_seq(w, state.position)
     _double_seq(w, state.velocity)
     _double_seq(w, state.acceleration)
@@ -522,10 +544,46 @@ def joint_state_to_cdr(joint_names, position, velocity, t: float) -> bytes:
     w = _CdrWriter()
     w.stamp(t)
     w.string("")
-    w.strings(list(joint_names))
+    w.strings(joint_names)
     _double_seq(w, position)
     _double_seq(w, velocity)
     w.u32(0)
+    return bytes(w.b)
+
+
+def joint_torques_to_cdr(est, sec: int, nsec: int) -> bytes:
+    """Serialized exo_msgs/JointTorques of `joint_torques_to_msg(est)` stamped (sec, nsec)."""
+    w = _CdrWriter()
+    w.header(sec, nsec)
+    w.strings(est.joint_names)
+    _double_seq(w, est.tau)
+    _double_seq(w, est.tau_var if est.tau_var is not None else np.zeros(len(est.tau)))
+    w.strings(est.body_area)
+    w.string(est.mode)
+    w.string(est.session)
+    return bytes(w.b)
+
+
+def joint_torque_state_to_cdr(est, position, velocity, sec: int, nsec: int) -> bytes:
+    """Serialized sensor_msgs/JointState of `joint_torque_state_to_msg` (effort = tau)."""
+    w = _CdrWriter()
+    w.header(sec, nsec)
+    w.strings(est.joint_names)
+    _double_seq(w, position)
+    _double_seq(w, velocity)
+    _double_seq(w, est.tau)
+    return bytes(w.b)
+
+
+def effort_to_cdr(est, sec: int, nsec: int) -> bytes:
+    """Serialized exo_msgs/EffortSummary of `effort_to_msg`."""
+    w = _CdrWriter()
+    w.header(sec, nsec)
+    w.doubles([float(est.effort_whole_body)])
+    w.strings(est.effort_area)
+    _double_seq(w, [float(v) for v in est.effort_area.values()])
+    w.strings(est.relative_error)
+    _double_seq(w, [float(v) for v in est.relative_error.values()])
     return bytes(w.b)
 
 

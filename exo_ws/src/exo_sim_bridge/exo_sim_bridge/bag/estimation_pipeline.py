@@ -41,6 +41,7 @@ from typing import Mapping
 
 import numpy as np
 from exo_estimation.estimation.frame_sync import WAIT, StampBuffer, group_choice
+from exo_estimation.nodes import convert
 
 from ..errors import BagError
 
@@ -283,7 +284,6 @@ def estimator_frame_from_cdr(state: bytes, imu: bytes | None, shoes: bytes | Non
     went into the views and back); the same doubles bit for bit (test_reestimate.py compares the
     outputs with the rclpy path). Any encapsulation but XCDR1 LE goes through the views."""
     from exo_estimation.estimation.frame import EstimatorFrame
-    from exo_estimation.nodes import convert
     exo_w = None
     if exo is not None:
         from exo_msgs.msg import PaexoForces
@@ -352,8 +352,6 @@ class HumanStatePipeline:
         return self._serialized(self.asm.add_imu(data))
 
     def on_segments(self, raw: bytes) -> list:
-        from exo_estimation.nodes import convert
-
         try:
             seg = convert.segment_kinematics_from_cdr(raw)
         except (ValueError, IndexError, UnicodeDecodeError) as exc:
@@ -363,8 +361,8 @@ class HumanStatePipeline:
 
     def _serialized(self, states) -> list:
         names, base = self.model.joint_names, self.model.base_link
-        return [(seg["t"], human_state_cdr(st, names, base, seg["t"]),
-                 joint_state_cdr(names, st.position, st.velocity, seg["t"])) for seg, st in states]
+        return [(seg["t"], convert.human_state_to_cdr(st, names, base, seg["t"]),
+                 convert.joint_state_to_cdr(names, st.position, st.velocity, seg["t"])) for seg, st in states]
 
     @property
     def errors(self) -> int:
@@ -451,8 +449,6 @@ class EstimatorPipeline:
         from exo_msgs.msg import HumanState
         from rclpy.serialization import deserialize_message
 
-        from exo_estimation.nodes import convert
-
         if self.fast:  # the payload goes to the job as is, decoded where it is solved
             if not isinstance(state, (bytes, bytearray, memoryview)):
                 from rclpy.serialization import serialize_message
@@ -502,8 +498,6 @@ class EstimatorPipeline:
         :class:`EstimatorJob` (solved by :class:`EstimatorCore`, here or in a worker, and counted by
         :meth:`collect`); otherwise the node's rclpy path: the four output messages (None: dropped)."""
         from exo_estimation.errors import ExoEstimationError
-        from exo_estimation.nodes import convert
-
         if self.fast:
             raw, sec, nsec = state
             return EstimatorJob(t, sec, nsec, (raw, chosen.get("imu"), chosen.get("shoes"), chosen.get("exo")),
@@ -577,110 +571,6 @@ class EstimatorJob:
         self.t, self.sec, self.nsec, self.frame, self.missing = s
 
 
-_BLOCKS: dict = {}
-
-
-def _strings(w, items) -> None:
-    """``w.strings(items)``, the encoded block cached (a string[] only needs 4-byte alignment, so its
-    bytes do not depend on where it starts once aligned): the joint / link name lists repeat."""
-    key = tuple(items)
-    block = _BLOCKS.get(key)
-    if block is None:
-        from exo_estimation.nodes.convert import _CdrWriter
-        b = _CdrWriter()
-        b.strings(list(key))
-        block = bytes(b.b[4:])
-        if len(_BLOCKS) > 256:
-            _BLOCKS.clear()
-        _BLOCKS[key] = block
-    w.align(4)
-    w.b += block
-
-
-def _header(w, sec: int, nsec: int, frame_id: str = "") -> None:
-    w.u32(sec)
-    w.u32(nsec)
-    w.string(frame_id)
-
-
-def _dseq(w, v) -> None:
-    v = np.asarray(v, dtype=float)
-    w.u32(len(v))
-    if len(v):
-        w.doubles(v)
-
-
-def _writer():
-    from exo_estimation.nodes.convert import _CdrWriter
-    return _CdrWriter()
-
-
-def joint_torques_cdr(r, sec: int, nsec: int) -> bytes:
-    """Serialized exo_msgs/JointTorques of ``convert.joint_torques_to_msg(r)`` stamped (sec, nsec)."""
-    w = _writer()
-    _header(w, sec, nsec)
-    _strings(w, r.joint_names)
-    _dseq(w, r.tau)
-    _dseq(w, r.tau_var if r.tau_var is not None else np.zeros(len(r.tau)))
-    _strings(w, r.body_area)
-    w.string(r.mode)
-    w.string(r.session)
-    return bytes(w.b)
-
-
-def joint_torque_state_cdr(r, position, velocity, sec: int, nsec: int) -> bytes:
-    """Serialized sensor_msgs/JointState of ``convert.joint_torque_state_to_msg`` (effort = tau)."""
-    w = _writer()
-    _header(w, sec, nsec)
-    _strings(w, r.joint_names)
-    _dseq(w, position)
-    _dseq(w, velocity)
-    _dseq(w, r.tau)
-    return bytes(w.b)
-
-
-def effort_cdr(r, sec: int, nsec: int) -> bytes:
-    """Serialized exo_msgs/EffortSummary of ``convert.effort_to_msg``."""
-    w = _writer()
-    _header(w, sec, nsec)
-    w.doubles([float(r.effort_whole_body)])
-    _strings(w, r.effort_area)
-    _dseq(w, [float(v) for v in r.effort_area.values()])
-    _strings(w, r.relative_error)
-    _dseq(w, [float(v) for v in r.relative_error.values()])
-    return bytes(w.b)
-
-
-def human_state_cdr(state, joint_names, base_link: str, t: float) -> bytes:
-    """``convert.human_state_to_cdr`` with the joint-name block cached (same bytes)."""
-    from exo_estimation.nodes.convert import _double_seq
-    w = _writer()
-    w.stamp(t)
-    w.string("world")
-    w.string(base_link)
-    w.doubles(np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
-                              state.base_acceleration]))
-    _strings(w, joint_names)
-    _double_seq(w, state.position)
-    _double_seq(w, state.velocity)
-    _double_seq(w, state.acceleration)
-    w.doubles([state.filter_delay])
-    return bytes(w.b)
-
-
-def joint_state_cdr(joint_names, position, velocity, t: float) -> bytes:
-    """``convert.joint_state_to_cdr`` with the name block cached (same bytes)."""
-    from exo_estimation.nodes.convert import _double_seq
-    w = _writer()
-    w.stamp(t)
-    w.string("")
-    _strings(w, joint_names)
-    _double_seq(w, position)
-    _double_seq(w, velocity)
-    w.u32(0)
-    return bytes(w.b)
-
-
 _WRENCH_TEMPLATES: dict = {}
 
 
@@ -693,7 +583,7 @@ def link_wrenches_fast_cdr(links, W, source: str, sec: int, nsec: int) -> bytes:
         return link_wrenches_cdr(dict(zip(links, W)), source, _NS(sec=sec, nanosec=nsec))
     tp = _WRENCH_TEMPLATES.get(key)
     if tp is None:
-        w = _writer()
+        w = convert._CdrWriter()
         w.stamp(0.0)
         w.string("")
         w.string(source)
@@ -748,9 +638,9 @@ class EstimatorCore:
             return str(exc)
         sec, nsec, T = job.sec, job.nsec, self.topics
         w = link_wrenches_fast_cdr(r.ext_wrench_links, r.ext_wrenches, "estimate", sec, nsec)
-        return ({T["torques_topic"]: joint_torques_cdr(r, sec, nsec),
-                 T["torque_states_topic"]: joint_torque_state_cdr(r, pos, vel, sec, nsec),
-                 T["wrenches_topic"]: w, T["effort_topic"]: effort_cdr(r, sec, nsec)}, tuple(r.degraded))
+        return ({T["torques_topic"]: convert.joint_torques_to_cdr(r, sec, nsec),
+                 T["torque_states_topic"]: convert.joint_torque_state_to_cdr(r, pos, vel, sec, nsec),
+                 T["wrenches_topic"]: w, T["effort_topic"]: convert.effort_to_cdr(r, sec, nsec)}, tuple(r.degraded))
 
     @staticmethod
     def frame(payloads):

@@ -240,14 +240,13 @@ class SimHuman(Node):
     def _publish_truth(self, sample, stamp: float) -> None:
         from types import SimpleNamespace
 
-        from exo_estimation.nodes.convert import link_wrenches_to_cdr, stamp_to_msg
-        from exo_sim_bridge.bag.estimation_pipeline import joint_torques_cdr
+        from exo_estimation.nodes.convert import joint_torques_to_cdr, link_wrenches_to_cdr, stamp_to_msg
         tr = sample.truth
         st = stamp_to_msg(stamp)
         truth = SimpleNamespace(joint_names=self.sim.subject.joint_names, tau=np.asarray(tr.tau, dtype=float),
                                 tau_var=np.zeros(len(tr.tau)), body_area=self.body_area, mode="truth",
                                 session=self.session)
-        self.pub_tau.publish(joint_torques_cdr(truth, st.sec, st.nanosec))
+        self.pub_tau.publish(joint_torques_to_cdr(truth, st.sec, st.nanosec))
         wr = {f: tr.foot_wrenches[k] for k, f in enumerate(FEET)}
         wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
         if self.session == "WE":
