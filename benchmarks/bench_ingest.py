@@ -25,29 +25,9 @@ import time
 import numpy as np
 import psutil
 from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_sim_bridge.graph_tools.domain import reserve_domain_id
 
 DEFAULT_URDF = str(reference_urdf(1))
-
-
-_LOCK = None
-
-
-def reserve_domain_id() -> int:
-    """A ROS domain id of our own (same lock files as the top conftest.py), so that no other
-    session's publishers are counted."""
-    import fcntl
-    import tempfile
-    global _LOCK
-    for domain in range(11, 101):
-        fh = open(os.path.join(tempfile.gettempdir(), f"exo-ros-domain-{domain}.lock"), "w")
-        try:
-            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            fh.close()
-            continue
-        _LOCK = fh
-        return domain
-    raise RuntimeError("no free ROS domain id between 11 and 100")
 
 
 def free_port() -> int:

@@ -291,6 +291,25 @@ def effort_to_msg(est, t: float):
     return msg
 
 
+def estimate_to_msgs(model, est, state: HumanState) -> tuple:
+    """The torque_estimator's four outputs of one estimate, stamped like the human state it came
+    from: (JointTorques, JointState of the torques with the state's joint positions/velocities in
+    the model's order, LinkWrenches "estimate", EffortSummary)."""
+    t = stamp_from_msg(state.header.stamp)
+    tau = joint_torques_to_msg(est, t)
+    s = human_state_from_msg(state)
+    n = model.n_joints
+    idx = model.joint_indices(s["joint_names"]) if s["joint_names"] else np.arange(n)
+    pos, vel = np.zeros(n), np.zeros(n)
+    pos[idx], vel[idx] = s["position"], s["velocity"]
+    js = joint_torque_state_to_msg(est, pos, vel, t)
+    w = link_wrenches_to_msg(dict(zip(est.ext_wrench_links, est.ext_wrenches)), "estimate", t)
+    eff = effort_to_msg(est, t)
+    for m in (tau, js, w, eff):
+        m.header.stamp = state.header.stamp
+    return tau, js, w, eff
+
+
 # ------------------------------------------------------------------ fast CDR decoding (ingest helper)
 # rclpy's Python message conversion costs ~1.7 ms for a SegmentKinematics and ~0.6 ms for an
 # ImuFrame; human_state subscribes with `raw=True` and decodes the serialized bytes directly.

@@ -163,24 +163,9 @@ class TorqueEstimatorNode(Node):
         if flags:
             self.degraded += 1
             self.missing_groups = set(flags)
-        stamp = state.header.stamp
-        tau_msg = convert.joint_torques_to_msg(r, t)
-        tau_msg.header.stamp = stamp
-        self.pub_tau.publish(tau_msg)
-        s = convert.human_state_from_msg(state)
-        idx = self.model.joint_indices(s["joint_names"]) if s["joint_names"] else np.arange(self.model.n_joints)
-        pos = np.zeros(self.model.n_joints)
-        vel = np.zeros(self.model.n_joints)
-        pos[idx], vel[idx] = s["position"], s["velocity"]
-        js = convert.joint_torque_state_to_msg(r, pos, vel, t)
-        js.header.stamp = stamp
-        self.pub_js.publish(js)
-        w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
-        w.header.stamp = stamp
-        self.pub_w.publish(w)
-        e = convert.effort_to_msg(r, t)
-        e.header.stamp = stamp
-        self.pub_eff.publish(e)
+        for pub, msg in zip((self.pub_tau, self.pub_js, self.pub_w, self.pub_eff),
+                            convert.estimate_to_msgs(self.model, r, state)):
+            pub.publish(msg)
 
     # ---------------------------------------------------------------- diagnostics
     def timing(self) -> tuple[float, float]:

@@ -511,20 +511,7 @@ class EstimatorPipeline:
             self.last_error = f"frame t={t:.6f}: {exc}"
             return None
         self._count(tuple(missing), r.degraded)
-        stamp = state.header.stamp
-        tau_msg = convert.joint_torques_to_msg(r, t)
-        tau_msg.header.stamp = stamp
-        s = convert.human_state_from_msg(state)
-        idx = self.model.joint_indices(s["joint_names"]) if s["joint_names"] else np.arange(self.model.n_joints)
-        pos = np.zeros(self.model.n_joints)
-        vel = np.zeros(self.model.n_joints)
-        pos[idx], vel[idx] = s["position"], s["velocity"]
-        js = convert.joint_torque_state_to_msg(r, pos, vel, t)
-        js.header.stamp = stamp
-        w = convert.link_wrenches_to_msg(dict(zip(r.ext_wrench_links, r.ext_wrenches)), "estimate", t)
-        w.header.stamp = stamp
-        e = convert.effort_to_msg(r, t)
-        e.header.stamp = stamp
+        tau_msg, js, w, e = convert.estimate_to_msgs(self.model, r, state)
         T = self.topics
         return {T["torques_topic"]: tau_msg, T["torque_states_topic"]: js, T["wrenches_topic"]: w,
                 T["effort_topic"]: e}

@@ -240,6 +240,17 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                     write_outputs(r, ts)
             write = writer.write
 
+        def states(results, ts):
+            """human_state's outputs: written, then fed to the estimator's synchronization."""
+            nonlocal n_states
+            for _, state_cdr, js_cdr in results:
+                n_states += 1
+                write(hs.topics["state_topic"], ts, state_cdr)
+                write(hs.topics["joint_states_topic"], ts, js_cdr)
+                emit(est.on_state(state_cdr), ts)
+                if prog:
+                    prog.step()
+
         ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
@@ -249,13 +260,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             if topic in inputs:
                 write(topic, ts, raw)
             if hs is not None and topic == imu_hs_t:
-                for t, state_cdr, js_cdr in hs.on_imu(raw):
-                    n_states += 1
-                    write(hs.topics["state_topic"], ts, state_cdr)
-                    write(hs.topics["joint_states_topic"], ts, js_cdr)
-                    emit(est.on_state(state_cdr), ts)
-                    if prog:
-                        prog.step()
+                states(hs.on_imu(raw), ts)
             if topic == imu_t:
                 emit(est.on_group("imu", raw), ts)
             elif topic == shoes_t:
@@ -267,13 +272,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             elif topic == paexo_t:
                 emit(est.on_group("exo", raw), ts)
             elif hs is not None and topic == seg_t:
-                for t, state_cdr, js_cdr in hs.on_segments(raw):
-                    n_states += 1
-                    write(hs.topics["state_topic"], ts, state_cdr)
-                    write(hs.topics["joint_states_topic"], ts, js_cdr)
-                    emit(est.on_state(state_cdr), ts)
-                    if prog:
-                        prog.step()
+                states(hs.on_segments(raw), ts)
             elif hs is None and topic == state_t:
                 n_states += 1
                 emit(est.on_state(raw), ts)
