@@ -1,4 +1,4 @@
-"""Benchmark: no message lost by bag_recorder (issue 7, "Reliability").
+"""Benchmark: no message lost by bag_recorder ("Reliability").
 
 Publishes, from one process, the study's recording load into a live bag_recorder process:
   /xsens/imu_frame   exo_msgs/ImuFrame with 17 sensor_msgs/Imu   240 Hz
@@ -90,7 +90,7 @@ def baseline_writer(seconds: float = 2.0) -> tuple[float, float]:
     """(messages/s, MB/s) of BagWriter alone on the same message mix (no DDS)."""
     from rclpy.serialization import serialize_message
 
-    from exo_sim_bridge.bag.writer import BagWriter
+    from exo_bag.writer import BagWriter
     data = {t: serialize_message(m) for t, m in make_messages().items()}
     mix = [t for t, r in RATES.items() for _ in range(int(r // 60))]
     with tempfile.TemporaryDirectory() as tmp:
@@ -121,13 +121,13 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     import psutil
 
-    from exo_sim_bridge.bag.reader import BagReader
+    from exo_bag.reader import BagReader
 
     tmp = tempfile.mkdtemp(prefix="bench_bag_")
     bag = Path(args.bag) if args.bag else Path(tmp) / "bench"
     env = dict(os.environ)
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    rec = subprocess.Popen([sys.executable, "-m", "exo_sim_bridge.nodes.bag_recorder", "--ros-args",
+    rec = subprocess.Popen([sys.executable, "-m", "exo_bag.nodes.bag_recorder", "--ros-args",
                             "-p", f"bag_path:={bag}", "-p", "topics:=[" + ",".join(RATES) + "]",
                             "-p", "discovery_period:=0.2", "-p", "subject:=bench",
                             "-p", f"queue_depth:={args.queue_depth}"],

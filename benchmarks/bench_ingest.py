@@ -1,5 +1,5 @@
 """Benchmark: sustained Xsens MVN at 240 Hz (23 segments, types 02/21/22/23/24/25) plus both
-ftShoes at 1 kHz through xsens_ingest, insole_ingest and human_state (issue 4).
+ftShoes at 1 kHz through xsens_ingest, insole_ingest and human_state.
 
 Run: python benchmarks/bench_ingest.py [--duration 60] [--rate 240] [--shoe-rate 1000]
      [--decimation 1] [--urdf F]
@@ -24,10 +24,9 @@ import time
 
 import numpy as np
 import psutil
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
-from exo_sim_bridge.graph_tools.domain import reserve_domain_id
+from exo_runtime.domain import reserve_domain_id
 
-DEFAULT_URDF = str(reference_urdf(1))
+DEFAULT_URDF = "exoSubject01"  # the project's default subject (exo_description)
 
 
 def free_port() -> int:
@@ -37,7 +36,7 @@ def free_port() -> int:
 
 
 def exe(name: str) -> str:
-    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
     return str(find_executable("exo_estimation", name, search_prefixes()))
 
 

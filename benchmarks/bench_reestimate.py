@@ -1,6 +1,6 @@
-"""Benchmark: `exo reestimate` on a 12-minute 60 Hz session (43 200 frames), issue 7.
+"""Benchmark: `exo reestimate` on a 12-minute 60 Hz session (43 200 frames).
 
-Generates the session bag once (the simulated subject, ``bag.reestimate.write_simulated_bag``:
+Generates the session bag once (the simulated subject, ``exo_sim_bridge.sim.bag_export.write_simulated_bag``:
 ``--block`` seconds simulated, then repeated with shifted stamps and sample counters). Then, in
 the same process run and interleaved so that the load of the shared machine hits all of them alike
 (``--rounds`` rounds, each: baseline, jobs=1, jobs=N):
@@ -38,7 +38,7 @@ def _frames(bag, out, n):
     from rclpy.serialization import deserialize_message
 
     from exo_estimation.nodes import convert
-    from exo_sim_bridge.bag.reader import BagReader
+    from exo_bag.reader import BagReader
     imu, shoes = {}, {}
     for m in BagReader(bag).messages(["xsens/imu_frame", "shoes/wrenches"]):
         if len(imu) > n + 10 and len(shoes) > n + 10:
@@ -57,7 +57,7 @@ def _frames(bag, out, n):
 
 
 def _same_bytes(a, b) -> bool:
-    from exo_sim_bridge.bag.reader import BagReader
+    from exo_bag.reader import BagReader
     ia, ib = BagReader(a).messages(), BagReader(b).messages()
     for x, y in zip(ia, ib):
         if (x.topic, x.timestamp, bytes(x.data)) != (y.topic, y.timestamp, bytes(y.data)):
@@ -76,8 +76,9 @@ def main(argv=None) -> int:
     ap.add_argument("--base-frames", type=int, default=3600, help="frames of the core-alone baseline")
     ap.add_argument("--keep", default="", help="directory to keep the bags in")
     args = ap.parse_args(argv)
-    from exo_sim_bridge.bag.estimation_pipeline import EstimatorPipeline
-    from exo_sim_bridge.bag.reestimate import reestimate, write_simulated_bag
+    from exo_bag.estimation_pipeline import EstimatorPipeline
+    from exo_bag.reestimate import reestimate
+    from exo_sim_bridge.sim.bag_export import write_simulated_bag
 
     root = Path(args.keep or tempfile.mkdtemp(prefix="bench_reest_"))
     root.mkdir(parents=True, exist_ok=True)

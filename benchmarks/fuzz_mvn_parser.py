@@ -1,4 +1,4 @@
-"""Fuzz the MXTP datagram parser (issue 4: never raises on arbitrary bytes, >= 100 000 inputs).
+"""Fuzz the MXTP datagram parser (never raises on arbitrary bytes, >= 100 000 inputs).
 
 Run: python benchmarks/fuzz_mvn_parser.py [--examples 100000] [--seed 0]
 

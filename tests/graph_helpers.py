@@ -12,7 +12,7 @@ Typical use::
 
     @pytest.mark.graph
     def test_something(graph):
-        pub = graph.start([executable("exo_sim_bridge", "fake_imu_publisher"),
+        pub = graph.start([executable("exo_bringup", "fake_imu_publisher"),
                            "--ros-args", "-p", "rate_hz:=20.0"], name="pub")
         pub.wait_for_line(r"publishing 17 IMUs", timeout=10)
         echo = graph.start(exo_command("echo", "/imu/frame", "--count", "1"), name="echo")
@@ -20,7 +20,7 @@ Typical use::
         assert "sample_counter" in echo.output
         assert pub.stop() == 0            # SIGINT, then the exit code (kills after a timeout)
 
-Only the standard library and pytest are used; `exo_sim_bridge.graph_tools.executables`
+Only the standard library and pytest are used; `exo_bringup.graph_tools.executables`
 finds executables the same way `exo launch` does.
 """
 from __future__ import annotations
@@ -37,10 +37,10 @@ from pathlib import Path
 
 import pytest
 
-from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+from exo_bringup.graph_tools.executables import find_executable, search_prefixes
 
 REPO = Path(__file__).resolve().parents[1]
-PROFILES = REPO / "profiles"
+PROFILES = REPO / "exo_ws" / "src" / "exo_bringup" / "profiles"  # the sources of the installed profiles
 
 
 def executable(package: str, name: str) -> str:
@@ -51,9 +51,9 @@ def executable(package: str, name: str) -> str:
 def exo_command(*args: str) -> list[str]:
     """argv running `exo ARGS...` (the installed console script, else `python -m ...cli`)."""
     try:
-        return [executable("exo_sim_bridge", "exo"), *args]
+        return [executable("exo_bringup", "exo"), *args]
     except Exception:
-        return [sys.executable, "-m", "exo_sim_bridge.cli", *args]
+        return [sys.executable, "-m", "exo_bringup.cli", *args]
 
 
 def python_command(script: str | Path, *args: str) -> list[str]:

@@ -23,7 +23,7 @@ THIS = Path(__file__).resolve()
 
 
 def all_types() -> list[str]:
-    from exo_sim_bridge.bag.typestore import exo_msgtypes
+    from exo_bag.typestore import exo_msgtypes
     return exo_msgtypes() + STANDARD
 
 
@@ -34,7 +34,7 @@ def topic_of(msgtype: str) -> str:
 def fill(msg, seed: int):
     """Deterministic non-default values in every field of an rclpy message."""
     import numpy as np
-    from exo_sim_bridge.nodes.bag_convert import message_class
+    from exo_bag.nodes.bag_convert import message_class
     for k, (name, typ) in enumerate(msg.get_fields_and_field_types().items()):
         v = seed * 7 + k + 1
         base = typ.split("<")[-1].rstrip(">") if typ.startswith("sequence<") else typ.split("[")[0]
@@ -71,7 +71,7 @@ def fill(msg, seed: int):
 
 
 def sample(msgtype: str, i: int):
-    from exo_sim_bridge.nodes.bag_convert import message_class
+    from exo_bag.nodes.bag_convert import message_class
     return fill(message_class(msgtype)(), i)
 
 
@@ -97,7 +97,7 @@ def assert_same(ros_msg, rb_obj, where: str) -> None:
 # -- helper processes ----------------------------------------------------------------------
 def run_publisher(types: list[str], n: int, period: float, wait_subs: int) -> None:
     import rclpy
-    from exo_sim_bridge.nodes.bag_convert import message_class
+    from exo_bag.nodes.bag_convert import message_class
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     rclpy.init()
     node = rclpy.create_node("bag_test_publisher")
@@ -119,7 +119,7 @@ def run_publisher(types: list[str], n: int, period: float, wait_subs: int) -> No
 
 def run_subscriber(spec: str, out: str, expected: int, timeout: float) -> None:
     import rclpy
-    from exo_sim_bridge.nodes.bag_convert import message_class
+    from exo_bag.nodes.bag_convert import message_class
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     rclpy.init()
     node = rclpy.create_node("bag_test_subscriber")
@@ -146,7 +146,7 @@ def spawn(args: list[str], log: Path) -> subprocess.Popen:
 
 
 def recorder(bag: Path, log: Path, topics: list[str] | None = None) -> subprocess.Popen:
-    args = ["-m", "exo_sim_bridge.nodes.bag_recorder", "--ros-args", "-p", f"bag_path:={bag}",
+    args = ["-m", "exo_bag.nodes.bag_recorder", "--ros-args", "-p", f"bag_path:={bag}",
             "-p", "subject:=S42", "-p", "session:=NE", "-p", "profile:=test", "-p", "discovery_period:=0.2"]
     if topics:
         args += ["-p", "topics:=[" + ",".join(topics) + "]"]
@@ -192,8 +192,8 @@ def test_live_round_trip_every_type_sigint(tmp_path):
     from mcap.reader import make_reader
     from rosbags.rosbag2 import Reader as RosbagsReader
 
-    from exo_sim_bridge.bag.reader import BagReader
-    from exo_sim_bridge.nodes.bag_convert import from_cdr, to_cdr
+    from exo_bag.reader import BagReader
+    from exo_bag.nodes.bag_convert import from_cdr, to_cdr
     types = all_types()
     bag = record_session(tmp_path, types, signal.SIGINT)
     r = BagReader(bag)
@@ -218,8 +218,8 @@ def test_live_round_trip_every_type_sigint(tmp_path):
 
 @pytest.mark.graph
 def test_sigterm_closes_bag_and_sigkill_recovers(tmp_path):
-    from exo_sim_bridge.bag.reader import BagReader, recover_bag
-    from exo_sim_bridge.errors import BagTruncatedError
+    from exo_bag.reader import BagReader, recover_bag
+    from exo_bag.errors import BagTruncatedError
     types = ["exo_msgs/msg/GameStatus", "sensor_msgs/msg/Imu"]
     bag = record_session(tmp_path, types, signal.SIGTERM, n=20, period=0.01)
     assert (bag / "metadata.yaml").exists()
@@ -253,8 +253,8 @@ def test_replay_sqlite3_bag_timing(tmp_path):
     """A rosbags SQLite3 bag (Imu + WrenchStamped) replays into a live subscriber, intervals kept."""
     from rosbags.rosbag2 import StoragePlugin, Writer
 
-    from exo_sim_bridge.bag.typestore import exo_typestore
-    from exo_sim_bridge.nodes.bag_convert import from_cdr, to_cdr
+    from exo_bag.typestore import exo_typestore
+    from exo_bag.nodes.bag_convert import from_cdr, to_cdr
     ts = exo_typestore()
     bag = tmp_path / "sqlite_bag"
     stamps = []
@@ -274,7 +274,7 @@ def test_replay_sqlite3_bag_timing(tmp_path):
     try:
         wait_for(lambda: "READY" in (tmp_path / "sub.log").read_text(), 20, "subscriber")
         jit = spawn([str(THIS), "jitter", str(tmp_path / "jitter.txt"), "500"], tmp_path / "jit.log")
-        rep = spawn(["-m", "exo_sim_bridge.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
+        rep = spawn(["-m", "exo_bag.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
                      "-p", "wait_for_subscribers:=1", "-p", "start_delay:=1.0", "-p", "publish_clock:=true"],
                     tmp_path / "rep.log")
         assert rep.wait(60) == 0, (tmp_path / "rep.log").read_text()   # exits by itself at the end
@@ -315,8 +315,8 @@ def sleep_jitter_p90(n: int = 100, period: float = 0.01) -> float:
 @pytest.mark.graph
 def test_replay_rate_offset_filter_and_clock(tmp_path):
     """An MCAP bag from BagWriter: rate 2, start offset 0.2 s, one topic of two, /clock."""
-    from exo_sim_bridge.bag.writer import BagWriter
-    from exo_sim_bridge.nodes.bag_convert import from_cdr, to_cdr
+    from exo_bag.writer import BagWriter
+    from exo_bag.nodes.bag_convert import from_cdr, to_cdr
     bag = tmp_path / "mcap_bag"
     t0 = 3 * 10**9
     with BagWriter(bag) as w:
@@ -332,7 +332,7 @@ def test_replay_rate_offset_filter_and_clock(tmp_path):
     rep = None
     try:
         wait_for(lambda: "READY" in (tmp_path / "sub.log").read_text(), 20, "subscriber")
-        rep = spawn(["-m", "exo_sim_bridge.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
+        rep = spawn(["-m", "exo_bag.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
                      "-p", "topics:=[a]", "-p", "rate:=2.0", "-p", "start_offset:=0.2",
                      "-p", "publish_clock:=true", "-p", "wait_for_subscribers:=1", "-p", "start_delay:=1.0"],
                     tmp_path / "rep.log")

@@ -6,16 +6,16 @@ import time
 import numpy as np
 import pytest
 from graph_helpers import stop_process
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
-URDF = str(reference_urdf(2))
+URDF = str(project_urdf("exoSubject02"))
 
 pytestmark = pytest.mark.graph
 
 
 def _executable(name):
     """The installed console script (install/exo_control/lib/exo_control/<name>), as `ros2 run`."""
-    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
 
     return str(find_executable("exo_control", name, search_prefixes()))
 

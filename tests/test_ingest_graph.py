@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from graph_helpers import executable, graph  # noqa: F401  (graph is a fixture)
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
 pytestmark = pytest.mark.graph
 
-URDF = str(reference_urdf(4))
+URDF = str(project_urdf("exoSubject04"))
 RATE = 120.0
 DURATION = 3.0
 FIRST = 2**32 - 150  # the counter wraps after 150 frames
@@ -114,7 +114,8 @@ def test_fake_sender_to_human_state_recovers_the_trajectory(graph):  # noqa: F81
         _, data = imu_frame_from_msg(m)
         acc_err.append(np.abs(data.proper_acceleration - truth[m.sample_counter][1].tracker_acceleration).max())
         by_stamp[round(stamp_from_msg(m.header.stamp), 6)] = m.sample_counter
-    assert max(acc_err) < 1e-6, f"IMU proper acceleration error {max(acc_err):.3g} m/s^2"
+    # MXTP carries float32 (relative rounding 6e-8 on ~10-20 m/s^2 values, orientations too)
+    assert max(acc_err) < 3e-6, f"IMU proper acceleration error {max(acc_err):.3g} m/s^2"
 
     assert len(col.state) >= 0.98 * n_sent, f"{len(col.state)} states of {n_sent}"
     errs = []

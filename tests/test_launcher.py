@@ -1,4 +1,4 @@
-"""`exo launch` end to end (issue 2): real nodes as processes on the session's ROS domain."""
+"""`exo launch` end to end: real nodes as processes on the session's ROS domain."""
 from __future__ import annotations
 
 import os
@@ -12,7 +12,7 @@ import yaml
 
 from graph_helpers import PROFILES, exo_command, graph  # noqa: F401  (graph is a fixture)
 
-from exo_sim_bridge.graph_tools.rate import RATE_LINE_PATTERN
+from exo_bringup.graph_tools.rate import RATE_LINE_PATTERN
 
 
 def write_profile(tmp_path: Path, nodes: list[dict], name: str = "profile.yaml") -> Path:
@@ -30,9 +30,9 @@ def test_two_nodes_with_a_params_file_exchange_data_and_stop_on_sigint(graph, tm
         "listener": {"ros__parameters": {"topic": "/t/imu/frame", "report_period_s": 1.0}},
     }))
     profile = write_profile(tmp_path, [
-        {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "talker",
+        {"package": "exo_bringup", "executable": "fake_imu_publisher", "name": "talker",
          "parameters": ["params.yaml"], "remappings": [{"from": "imu/frame", "to": "/t/imu/frame"}]},
-        {"package": "exo_sim_bridge", "executable": "rate_listener", "name": "listener",
+        {"package": "exo_bringup", "executable": "rate_listener", "name": "listener",
          "parameters": ["params.yaml"]},
     ])
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
@@ -57,9 +57,9 @@ def test_two_nodes_with_a_params_file_exchange_data_and_stop_on_sigint(graph, tm
 @pytest.mark.graph
 def test_crashing_node_makes_launch_fail_naming_it(graph, tmp_path):  # noqa: F811
     profile = write_profile(tmp_path, [
-        {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "doomed_imu",
+        {"package": "exo_bringup", "executable": "fake_imu_publisher", "name": "doomed_imu",
          "parameters": [{"rate_hz": 20.0, "crash_after_s": 2.0}]},
-        {"package": "exo_sim_bridge", "executable": "rate_listener", "name": "survivor"},
+        {"package": "exo_bringup", "executable": "rate_listener", "name": "survivor"},
     ])
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
     code = launch.wait(timeout=30)
@@ -79,7 +79,7 @@ def test_crashing_script_from_an_install_prefix(graph, tmp_path):  # noqa: F811
     exe.write_text("#!/bin/sh\necho \"crasher args: $*\"\nsleep 2\nexit 7\n")
     exe.chmod(0o755)
     profile = write_profile(tmp_path, [
-        {"package": "exo_sim_bridge", "executable": "rate_listener", "name": "listener"},
+        {"package": "exo_bringup", "executable": "rate_listener", "name": "listener"},
         {"package": "crashpkg", "executable": "crasher", "name": "crasher", "remappings": [{"from": "a", "to": "b"}]},
     ])
     env = {"AMENT_PREFIX_PATH": f"{tmp_path / 'prefix'}:{os.environ['AMENT_PREFIX_PATH']}"}
@@ -93,14 +93,14 @@ def test_crashing_script_from_an_install_prefix(graph, tmp_path):  # noqa: F811
 
 @pytest.mark.graph
 @pytest.mark.parametrize("node, expected", [
-    ({"package": "exo_sim_bridge", "executable": "no_such_node", "name": "ghost"},
-     "executable 'no_such_node' not found in package 'exo_sim_bridge'"),
-    ({"package": "exo_sim_bridge", "executable": "rate_listener", "name": "l", "parameters": ["params/missing.yaml"]},
+    ({"package": "exo_bringup", "executable": "no_such_node", "name": "ghost"},
+     "executable 'no_such_node' not found in package 'exo_bringup'"),
+    ({"package": "exo_bringup", "executable": "rate_listener", "name": "l", "parameters": ["params/missing.yaml"]},
      "nodes[1].parameters[0]: params file"),
 ])
 def test_bad_profile_fails_at_once_through_the_cli(graph, tmp_path, node, expected):  # noqa: F811
     profile = write_profile(tmp_path, [
-        {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "fine"}, node])
+        {"package": "exo_bringup", "executable": "fake_imu_publisher", "name": "fine"}, node])
     t0 = time.monotonic()
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
     assert launch.wait(timeout=15) == 2
@@ -114,7 +114,7 @@ def test_dry_run_prints_the_command_lines(graph, tmp_path):  # noqa: F811
     assert launch.wait(timeout=15) == 0
     params = PROFILES / "params" / "demo_dataflow.yaml"
     assert any(line.startswith("[fake_imu] ") and line.endswith(
-        f"/lib/exo_sim_bridge/fake_imu_publisher --ros-args -r __node:=fake_imu --params-file {params}"
+        f"/lib/exo_bringup/fake_imu_publisher --ros-args -r __node:=fake_imu --params-file {params}"
         " -r imu/frame:=/demo/imu/frame") for line in launch.lines), launch.output
 
 
@@ -129,7 +129,7 @@ def test_exo_demo_reports_the_rate_and_exits_zero(graph):  # noqa: F811
 @pytest.mark.graph
 def test_bad_parameter_value_fails_the_launch_with_a_clear_line(graph, tmp_path):  # noqa: F811
     profile = write_profile(tmp_path, [
-        {"package": "exo_sim_bridge", "executable": "fake_imu_publisher", "name": "bad_rate",
+        {"package": "exo_bringup", "executable": "fake_imu_publisher", "name": "bad_rate",
          "parameters": [{"rate_hz": -1.0}]}])
     launch = graph.start(exo_command("launch", str(profile)), name="exo launch")
     assert launch.wait(timeout=30) == 1, launch.tail()

@@ -1,4 +1,4 @@
-"""Every exo_msgs type survives a publish in one process and a receive in another (issue 2).
+"""Every exo_msgs type survives a publish in one process and a receive in another.
 
 A peer process (msg_roundtrip_peer.py) publishes each type, filled with seeded random
 non-default values by introspection (nested standard messages, sequences, fixed arrays,

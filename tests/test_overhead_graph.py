@@ -1,7 +1,7 @@
-"""In the graph: simulated NE and WE overhead sessions on the same subject (issues 5 and 6).
+"""In the graph: simulated NE and WE overhead sessions on the same subject.
 
 Runs profiles/overhead_ne.yaml then profiles/overhead_we.yaml through the launcher (as
-``exo demo`` does, same code: exo_sim_bridge.demo.run_session and exo_sim_bridge.demo_eval),
+``exo demo`` does, same code: exo_bringup.demo.run_session and exo_bringup.demo_eval),
 12 s of simulated time each, default noise, and checks against the MuJoCo truth of sim_human:
 - joint-torque RMSE <= 1 N m over all joints (NE; WE over the frames that had their
   paexo/forces message, the frames without it are counted and bounded separately);
@@ -22,7 +22,7 @@ import os
 import numpy as np
 import pytest
 
-from exo_sim_bridge import demo, demo_eval as de
+from exo_bringup import demo, demo_eval as de
 
 pytestmark = pytest.mark.graph
 DURATION = 12.0

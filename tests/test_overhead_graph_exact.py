@@ -1,9 +1,9 @@
-"""In the graph without noise: the estimate reproduces the MuJoCo truth (issue 5: <= 0.05 N m).
+"""In the graph without noise: the estimate reproduces the MuJoCo truth (<= 0.05 N m).
 
 profiles/overhead_ne.yaml (sim_human -> human_state -> torque_estimator, game_targets,
 bag_recorder) with sim_human's `noise: false`, run through the launcher as ``exo demo`` does
-(exo_sim_bridge.demo.run_session), the bag matched to the truth by stamp
-(exo_sim_bridge.demo_eval). human_state takes the accelerations from the streamed segment
+(exo_bringup.demo.run_session), the bag matched to the truth by stamp
+(exo_bringup.demo_eval). human_state takes the accelerations from the streamed segment
 kinematics (acceleration_source: segments, no filter delay): asserted from its diagnostics.
 Figures printed (run with -s).
 """
@@ -12,8 +12,7 @@ import os
 import pytest
 import yaml
 
-from exo_estimation.model.reference import resolve_urdf
-from exo_sim_bridge import demo, demo_eval as de
+from exo_bringup import demo, demo_eval as de
 
 pytestmark = pytest.mark.graph
 DURATION = 10.0
@@ -23,14 +22,15 @@ LIMIT_NM = 0.05
 @pytest.fixture(scope="module")
 def session(tmp_path_factory):
     out = tmp_path_factory.mktemp("overhead_exact")
-    src = demo.SESSION_PROFILES["NE"]
+    from exo_bringup.graph_tools.profile import find_profile
+
+    src = find_profile(demo.SESSION_PROFILES["NE"])
     data = yaml.safe_load(src.read_text(encoding="utf-8"))
     for node in data["nodes"]:
         node["parameters"] = [str((src.parent / p).resolve()) if isinstance(p, str) else p
                               for p in node.get("parameters", [])]
         if node["name"] == "sim_human":
-            # sim_human takes a path (it does not resolve reference names, unlike the other nodes)
-            node["parameters"].append({"noise": False, "urdf": str(resolve_urdf(demo.URDF))})
+            node["parameters"].append({"noise": False})
     profile = out / "overhead_ne_exact.yaml"
     profile.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     bag = demo.run_session("NE-exact", profile, out / "NE", DURATION, dict(os.environ), progress=print,

@@ -1,4 +1,4 @@
-"""`exo reestimate` on a live recorded session gives the live estimator's torques (issue 7 part 3).
+"""`exo reestimate` on a live recorded session gives the live estimator's torques.
 
 sim_human (direct mode, 60 Hz, 8 s) -> human_state -> torque_estimator (NE) -> bag_recorder, each
 its console script; then `exo reestimate` on the recorded bag, compared message by message
@@ -35,7 +35,7 @@ TOPICS = ["xsens/imu_frame", "xsens/segments", "shoes/wrenches", "human_state", 
 
 
 def _torques(bag) -> dict:
-    from exo_sim_bridge.bag.reader import BagReader
+    from exo_bag.reader import BagReader
     out = {}
     for m in BagReader(bag).messages(["joint_torques"]):
         d = m.decode()
@@ -48,7 +48,7 @@ def test_reestimate_equals_live_estimator(graph, tmp_path):
     params = tmp_path / "params.yaml"
     params.write_text(PARAMS)
     bag = tmp_path / "live"
-    rec = graph.start([executable("exo_sim_bridge", "bag_recorder"), "--ros-args", "-p", f"bag_path:={bag}",
+    rec = graph.start([executable("exo_bag", "bag_recorder"), "--ros-args", "-p", f"bag_path:={bag}",
                        "-p", f"topics:={TOPICS!r}".replace("'", '"'), "-p", "session:=NE", "-p", "subject:=sim0",
                        "-p", "discovery_period:=0.2"], name="rec")
     hs = graph.start([executable("exo_estimation", "human_state"), "--ros-args", "--params-file", str(params)],

@@ -1,4 +1,4 @@
-"""`exo topics` and `exo echo` against a running fake IMU publisher (issue 2)."""
+"""`exo topics` and `exo echo` against a running fake IMU publisher."""
 from __future__ import annotations
 
 import re
@@ -8,7 +8,7 @@ import yaml
 
 from graph_helpers import GraphSession, exo_command, executable
 
-from exo_sim_bridge.graph_tools.synthetic_imu import SUIT_LINKS
+from exo_bringup.graph_tools.synthetic_imu import SUIT_LINKS
 
 RATE_HZ = 20.0
 
@@ -18,7 +18,7 @@ def publisher():
     """A fake IMU publisher at rest (no motion: exact readings) on /echo_test/imu/frame."""
     with GraphSession() as session:
         pub = session.start([
-            executable("exo_sim_bridge", "fake_imu_publisher"), "--ros-args", "-r", "__node:=still_imu",
+            executable("exo_bringup", "fake_imu_publisher"), "--ros-args", "-r", "__node:=still_imu",
             "-p", f"rate_hz:={RATE_HZ}", "-p", "yaw_amplitude_rad:=0.0", "-p", "bob_amplitude_m:=0.0",
             "-r", "imu/frame:=/echo_test/imu/frame",
         ], name="pub")

@@ -13,14 +13,14 @@ import numpy as np
 import pytest
 from graph_helpers import stop_process
 
-URDF = "humanSubject02"  # resolved by model.reference (node parameter and core alike)
+URDF = "exoSubject02"  # resolved by model.resolve (node parameter and core alike)
 PAYLOAD_POINT = (0.0, 0.0, -0.05)
 
 pytestmark = pytest.mark.graph
 
 
 def _executable(name):
-    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
 
     return str(find_executable("exo_estimation", name, search_prefixes()))
 
@@ -39,7 +39,7 @@ def test_torque_estimator_node_matches_core():
     from exo_estimation.model.human_model import HumanModel
     from exo_estimation.nodes.convert import case_frame_to_msgs
 
-    from exo_estimation.model.reference import resolve_urdf
+    from exo_estimation.model.resolve import resolve_urdf
 
     hm = HumanModel.from_urdf(resolve_urdf(URDF))
     case = generate_case(hm, 3, payload_point=PAYLOAD_POINT)

@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-PARAMS = os.path.join(os.path.dirname(__file__), "..", "profiles", "params")
+PARAMS = os.path.join(os.path.dirname(__file__), "..", "exo_ws", "src", "exo_bringup", "profiles", "params")
 PARAM_FILES = ["wexos_sim.yaml", "wexos_assistance.yaml", "wexos_flight_game.yaml"]
 NODES = [("exo_sim_bridge", "sim_wexos"), ("exo_control", "wexos_assistance"), ("exo_control", "flight_game")]
 

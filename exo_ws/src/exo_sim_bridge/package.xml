@@ -3,7 +3,7 @@
 <package format="3">
   <name>exo_sim_bridge</name>
   <version>0.1.0</version>
-  <description>Simulated subject and exoskeletons with MuJoCo ground truth, bag recording and replay, offline re-estimation, the study analysis, and the exo command-line tools (launcher, topics, echo).</description>
+  <description>Simulated subject and exoskeletons with MuJoCo ground truth: the sim_human and sim_wexos nodes (fake Xsens, shoe and W-EXOS streams with the true joint torques and wrenches) and offline simulated sessions.</description>
   <maintainer email="exo-graph@example.com">exo graph team</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -11,7 +11,9 @@
   <exec_depend>exo_msgs</exec_depend>
   <exec_depend>exo_estimation</exec_depend>
   <exec_depend>exo_control</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>exo_runtime</exec_depend>
+  <exec_depend>exo_description</exec_depend>
+  <exec_depend>exo_bag</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

@@ -14,17 +14,12 @@ setup(
     zip_safe=True,
     maintainer="exo graph team",
     maintainer_email="exo-graph@example.com",
-    description="Simulated subject with MuJoCo ground truth, bags, analysis and the exo command-line tools.",
+    description="Simulated subject and exoskeletons with MuJoCo ground truth: the sim_human and sim_wexos nodes, offline simulated sessions.",
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [
-            "exo = exo_sim_bridge.cli:main",
             "sim_human = exo_sim_bridge.nodes.sim_human:main",
             "sim_wexos = exo_sim_bridge.nodes.sim_wexos:main",
-            "bag_recorder = exo_sim_bridge.nodes.bag_recorder:main",
-            "bag_replay = exo_sim_bridge.nodes.bag_replay:main",
-            "fake_imu_publisher = exo_sim_bridge.nodes.fake_imu_publisher:main",
-            "rate_listener = exo_sim_bridge.nodes.rate_listener:main",
         ],
     },
 )

@@ -8,9 +8,13 @@ import pytest
 from exo_control.errors import GameConfigError
 from exo_control.game import overhead_geometry as G
 from exo_control.game.overhead import EventKind, OverheadGame, OverheadProtocol, Phase, Result
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+import xml.etree.ElementTree as ET
 
-URDF = str(reference_urdf(2))
+from exo_estimation import optional_data
+from exo_estimation.model.resolve import project_urdf
+
+URDF = str(project_urdf("exoSubject02"))
+_IIT = optional_data.human_models_dir()
 TARGET = np.array([0.3, -0.2, 2.0])
 DT = 1.0 / 60.0  # Xsens rate of the study
 
@@ -163,13 +167,31 @@ def test_whole_session_blocks_breaks_and_done():
     assert g.status.phase == Phase.DONE and g.status.block == 5
 
 
-def test_screen_from_model_calibration_posture():
-    m = pin.buildModelFromUrdf(URDF, pin.JointModelFreeFlyer())
+def _urdf_arm(path):
+    """From the URDF text (no Pinocchio): the right shoulder joint in the Pelvis frame at the zero
+    posture (sum of the joint origins, all rpy zero), the upper-arm and forearm lengths."""
+    joints = {j.find("child").get("link"): (j.find("parent").get("link"),
+                                            np.array([float(x) for x in j.find("origin").get("xyz").split()]))
+              for j in ET.parse(path).getroot().findall("joint")}
+    link = joints["RightUpperArm_f1"][0]  # the shoulder joint's parent link
+    p = joints["RightUpperArm_f1"][1].copy()
+    while link != "Pelvis":
+        link, off = joints[link]
+        p += off
+    return p, abs(joints["RightForeArm_f1"][1][1]), abs(joints["RightHand_f1"][1][1])
+
+
+@pytest.mark.parametrize("urdf", [URDF, pytest.param(str(_IIT / "humanSubject02_48dof.urdf") if _IIT else "",
+                                                     marks=pytest.mark.iit_models, id="humanSubject02")])
+def test_screen_from_model_calibration_posture(urdf):
+    m = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
     off = G.tool_offset(0.25)
     c = G.screen_center(m, off, base_position=(0.0, 0.0, 1.0))
-    # humanSubject02: shoulder joint at (0, -0.174, 0.432) from the pelvis, upper arm 0.27379 m
-    # forward, forearm 0.22718 m up, then the 0.25 m tool along the forearm: analytic value
-    np.testing.assert_allclose(c, [0.27379, -0.1742, 1.0 + 0.4317 + 0.22718 + 0.25], atol=2e-3)
+    # the shoulder joint from the pelvis, the upper arm forward, the forearm up, then the 0.25 m
+    # tool along the forearm: analytic value from the URDF's joint origins
+    shoulder, upper_arm, forearm = _urdf_arm(urdf)
+    expected = [upper_arm, shoulder[1], 1.0 + shoulder[2] + forearm + 0.25]
+    np.testing.assert_allclose(c, expected, atol=2e-3)
     d = m.createData()
     q = G.calibration_configuration(m, (0.0, 0.0, 1.0))
     pin.framesForwardKinematics(m, d, q)
@@ -177,8 +199,9 @@ def test_screen_from_model_calibration_posture():
     fa = d.oMf[m.getBodyId("RightForeArm")]
     np.testing.assert_allclose(ua.rotation @ [0, -1, 0], [1, 0, 0], atol=1e-12)  # shoulder flexed 90 deg
     np.testing.assert_allclose(fa.rotation @ [0, -1, 0], [0, 0, 1], atol=1e-12)  # elbow flexed 90 deg
-    # wrist joint origin (0.000133, -0.22718, 0) in RightForeArm (URDF), hand frame aligned at q = 0
-    np.testing.assert_allclose(c, fa.translation + fa.rotation @ [0.000133, -0.22718 - 0.25, 0.0], atol=1e-12)
+    # wrist joint origin in RightForeArm (URDF), hand frame aligned at q = 0
+    wrist = m.jointPlacements[m.getJointId("jRightWrist_rotx")].translation
+    np.testing.assert_allclose(c, fa.translation + fa.rotation @ (wrist + [0.0, -0.25, 0.0]), atol=1e-12)
 
 
 def test_bad_configuration_is_named():

@@ -1,6 +1,4 @@
 """ZXY re-parametrization of the URDF shoulder rotation (seed 003 eq. 13-16)."""
-import glob
-
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -8,9 +6,13 @@ from scipy.spatial.transform import Rotation
 
 from exo_control.errors import StateError
 from exo_control.paexo import angles as A
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation import optional_data
+from exo_estimation.model.resolve import project_subjects, project_urdf
 
-URDFS = sorted(glob.glob(str(reference_dir() / "*.urdf")))
+_IIT = optional_data.human_models_dir()
+URDFS = [str(project_urdf(n)) for n in project_subjects()] + [
+    pytest.param(str(_IIT / f"humanSubject{k:02d}_48dof.urdf") if _IIT else "", marks=pytest.mark.iit_models,
+                 id=f"humanSubject{k:02d}") for k in range(1, 9)]
 
 
 def _random_rotations(n, seed=0):
@@ -67,7 +69,7 @@ def test_angle_round_trip_away_from_lock():
 
 @pytest.mark.parametrize("urdf", URDFS)
 def test_urdf_shoulder_chain_is_rx_ry_rz(urdf):
-    """Pinocchio on the reference model: UpperArm in Shoulder = Rx(u_x) Ry(u_y) Rz(u_z), eq. 13."""
+    """Pinocchio on the human models: UpperArm in Shoulder = Rx(u_x) Ry(u_y) Rz(u_z), eq. 13."""
     m = pin.buildModelFromUrdf(urdf, pin.JointModelFreeFlyer())
     d = m.createData()
     rng = np.random.default_rng(7)

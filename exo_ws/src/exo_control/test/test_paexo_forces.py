@@ -9,9 +9,9 @@ from exo_control.paexo import kinematics as K
 from exo_control.paexo.forces import PaexoConfig, paexo_forces
 from exo_control.paexo.support_model import DefaultSupportModel
 from exo_control.paexo.support_table import parse_force_table
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
-URDF = str(reference_urdf(2))
+URDF = str(project_urdf("exoSubject02"))
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""The anthropometric 48-DoF URDF generator against the IIT reference models, Winter's table
+"""The anthropometric 48-DoF URDF generator against the IIT reference models (optional data), Winter's table
 (values typed here from Winter 2009 Table 4.1, not imported), solid-body formulas and seed
 000's shoulder gravity torque (§1.1.2 eq. 1.8: 10.01 / 16.45 / 22.90 N m, 1.70 m / 70 kg)."""
 import math
@@ -14,11 +14,12 @@ from exo_estimation.model import HumanModel
 from exo_estimation.model.anthropometric import (box_inertia, body_spec, cylinder_inertia,
                                                  generate_human_model, generate_urdf,
                                                  sphere_inertia, write_urdf)
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation import optional_data
 
-REF_DIR = str(reference_dir())
-REF01 = os.path.join(REF_DIR, "humanSubject01_48dof.urdf")
+_IIT = optional_data.human_models_dir()
+REF01 = os.path.join(str(_IIT), "humanSubject01_48dof.urdf") if _IIT else ""
 G = 9.81
+SHOE_FRAMES = {f"{f}_{s}_ft" for f in ("LeftFoot", "RightFoot") for s in ("front", "rear")}
 
 
 @pytest.fixture(scope="module")
@@ -36,6 +37,7 @@ def _link_mass(h, link):
 
 
 # ------------------------------------------------------------------ structure = reference
+@pytest.mark.iit_models
 def test_joint_names_order_axes_limits_equal_reference(ref, gen170):
     assert gen170.n_joints == 48 and gen170.nv == 54
     assert gen170.joint_names == ref.joint_names
@@ -45,8 +47,9 @@ def test_joint_names_order_axes_limits_equal_reference(ref, gen170):
     np.testing.assert_allclose(gen170.joint_upper_limits(), ref.joint_upper_limits(), atol=1e-12)
 
 
+@pytest.mark.iit_models
 def test_links_frames_and_imus_equal_reference(ref, gen170):
-    assert set(gen170.link_names) - set(ref.link_names) == {"LeftFootSole", "RightFootSole"}
+    assert set(gen170.link_names) - set(ref.link_names) == {"LeftFootSole", "RightFootSole"} | SHOE_FRAMES
     assert set(ref.link_names) <= set(gen170.link_names)
     assert len(gen170.imus) == 17
     assert sorted(i.link for i in gen170.imus) == sorted(i.link for i in ref.imus)
@@ -57,7 +60,7 @@ def test_links_frames_and_imus_equal_reference(ref, gen170):
     ref_massless = {l.get("name") for l in ET.parse(REF01).getroot().findall("link")
                     if float(l.find("inertial/mass").get("value")) == 0.0}
     gen_massless = {l.get("name") for l in root.findall("link") if float(l.find("inertial/mass").get("value")) == 0.0}
-    assert gen_massless - ref_massless == {"LeftFootSole", "RightFootSole", "LeftHandCOM", "RightHandCOM"}
+    assert gen_massless - ref_massless == {"LeftFootSole", "RightFootSole", "LeftHandCOM", "RightHandCOM"} | SHOE_FRAMES
     assert ref_massless <= gen_massless
 
 
@@ -82,6 +85,25 @@ def test_standing_height_and_sole_plane(gen170):
     assert head_top - sole == pytest.approx(1.70, abs=1e-9)
     assert z("Pelvis") - sole == pytest.approx(0.530 * 1.70, abs=1e-9)  # hip height
     assert z("RightUpperArm") - sole == pytest.approx(0.818 * 1.70, abs=1e-9)  # shoulder height
+
+
+def test_shoe_sensor_frames_under_forefoot_and_heel():
+    """The four shoe F/T frames: in the shoe sole 0.02 m below the foot's sole plane, front under
+    the forefoot, rear under the heel, axes of the foot; ShoeGeometry.from_model reads them and,
+    for a 1.68 m subject, they are within 1 cm of the ingestion's default table (IIT feet)."""
+    from exo_estimation.ingest.shoes import DEFAULT_XYZ, ShoeGeometry
+
+    gen = generate_human_model(1.68, 62.2)
+    geo = ShoeGeometry.from_model(gen)
+    assert geo is not None and len(geo.poses) == 4
+    sole = gen.joint_H_link("LeftFootSole").translation[2] - gen.joint_H_link("LeftFoot").translation[2]
+    for (foot, sensor), pose in geo.poses.items():
+        np.testing.assert_allclose(pose.R, np.eye(3), atol=1e-15)
+        assert pose.p[2] == pytest.approx(sole - 0.02, abs=1e-12)
+        assert pose.p[1] == 0.0
+        np.testing.assert_allclose(pose.p, DEFAULT_XYZ[sensor], atol=0.01)
+    assert geo.pose("LeftFoot", "front").p[0] > 0.05 > 0.0 > geo.pose("LeftFoot", "rear").p[0]
+    assert ShoeGeometry.from_model(pin.buildSampleModelHumanoid()) is None
 
 
 # ------------------------------------------------------------------ masses and inertias
@@ -229,6 +251,7 @@ def test_shoulder_gravity_torque_seed000(gen170, hand_kg, seed):
 
 
 # ------------------------------------------------------------------ subject 01 vs reference
+@pytest.mark.iit_models
 def test_subject01_lengths_and_masses_close_to_reference(ref):
     gen = generate_human_model(1.68, 62.2)
     span = lambda h, j: np.linalg.norm(h.model.jointPlacements[h.model.getJointId(j)].translation)  # noqa: E731

@@ -1,4 +1,5 @@
-"""Task 1 + Task 2 against exact inverse dynamics (Pinocchio RNEA) on reference and generated models.
+"""Task 1 + Task 2 against exact inverse dynamics (Pinocchio RNEA) on the project's subjects, a
+freshly generated model and IIT's human-gazebo models (optional data).
 
 Truth: `case_generator` (RNEA with the external wrenches, feet fixed), independent of the MAP
 code; joint wrenches against Pinocchio `data.f`; static posture against `pin.rnea` with gravity.
@@ -21,17 +22,27 @@ from exo_estimation.estimation.kinematics_terms import FrameKinematics
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.task2 import Task2Solver
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import reference_dir
+from exo_estimation.model.resolve import project_urdf
+from exo_estimation import optional_data
 
-REF = str(reference_dir())
+IIT = optional_data.human_models_dir()
+
+
+def iit(subject: str):
+    """A parameter of IIT's humanSubject<subject> (skipped without the optional data)."""
+    return pytest.param(f"iit{subject}", marks=pytest.mark.iit_models, id=f"humanSubject{subject}")
 
 
 @functools.lru_cache(maxsize=None)
 def model(subject: str) -> HumanModel:
+    """'01'..'08': the project's exoSubjectNN; 'generated': a fresh 1.75 m / 72 kg model;
+    'iitNN': IIT's humanSubjectNN (optional data)."""
     if subject == "generated":
-        anth = pytest.importorskip("exo_estimation.model.anthropometric")
-        return anth.generate_human_model(1.75, 72.0)
-    return HumanModel.from_urdf(os.path.join(REF, f"humanSubject{subject}_48dof.urdf"))
+        from exo_estimation.model.anthropometric import generate_human_model
+        return generate_human_model(1.75, 72.0)
+    if subject.startswith("iit"):
+        return HumanModel.from_urdf(os.path.join(str(IIT), f"humanSubject{subject[3:]}_48dof.urdf"))
+    return HumanModel.from_urdf(project_urdf(f"exoSubject{subject}"))
 
 
 def estimate_case(hm, case, params=None, mode="sot", session="WE"):
@@ -46,7 +57,7 @@ def roundtrip(case, tmp_path):
     return read_case(str(p))
 
 
-@pytest.mark.parametrize("subject", ["01", "04", "07", "generated"])
+@pytest.mark.parametrize("subject", ["01", "04", "07", "generated", iit("01"), iit("04"), iit("07")])
 def test_exact_overhead_motion_with_exo_torque_rmse(subject, tmp_path):
     hm = model(subject)
     case = roundtrip(generate_case(hm, 12), tmp_path)

@@ -22,9 +22,9 @@ from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.task2 import Task2Solver
 from exo_estimation.estimation.task2_tree import TreeTask2Solver
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import reference_dir
+from exo_estimation.model.resolve import project_urdf
 
-URDF = os.path.join(str(reference_dir()), "humanSubject03_48dof.urdf")
+URDF = str(project_urdf("exoSubject03"))
 
 
 @pytest.fixture(scope="module")

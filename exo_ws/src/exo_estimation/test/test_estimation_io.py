@@ -12,7 +12,7 @@ from exo_estimation.estimation.case_generator import generate_case
 from exo_estimation.estimation.case_io import case_frames, read_case, read_result, write_case
 from exo_estimation.estimation.estimator import Estimator
 from exo_estimation.estimation.params import EstimatorParams
-from test_estimation_exact import REF, model
+from test_estimation_exact import model
 
 
 @pytest.fixture(scope="module")
@@ -101,7 +101,7 @@ def test_case_round_trip_and_missing_key(tmp_path):
 
 def test_cli_make_case_estimate_and_exit_codes(tmp_path, capsys):
     c, r = tmp_path / "c.npz", tmp_path / "r.npz"
-    urdf = f"{REF}/humanSubject01_48dof.urdf"
+    urdf = "exoSubject01"
     assert case_generator.main(["--urdf", urdf, "--frames", "5", "--out", str(c)]) == 0
     assert batch.main([str(c), "--out", str(r)]) == 0
     err = capsys.readouterr().err

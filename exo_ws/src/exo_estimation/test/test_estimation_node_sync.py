@@ -9,9 +9,9 @@ import pytest
 rclpy = pytest.importorskip("rclpy")
 
 from exo_estimation.estimation.case_generator import generate_case  # noqa: E402
-from test_estimation_exact import REF, model  # noqa: E402
+from test_estimation_exact import model  # noqa: E402
 
-URDF = f"{REF}/humanSubject02_48dof.urdf"
+URDF = "exoSubject02"
 
 
 @pytest.fixture()

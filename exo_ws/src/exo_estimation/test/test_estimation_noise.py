@@ -1,4 +1,4 @@
-"""Noisy data at the default covariances (PRODUCT.md §3): the MAP weighting matters.
+"""Noisy data at the default covariances (docs/models/estimator.md): the MAP weighting matters.
 
 Noise is drawn with the default variances (IMUs, joint accelerations, shoes, exo); the hands'
 wrenches are known (tool payload, no unmeasured support), so Task 1 has nothing to estimate and the

@@ -7,12 +7,12 @@ from exo_estimation.ingest import fake_mvn
 from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn
 from exo_estimation.model.human_model import HumanModel
 from exo_estimation.nodes import convert
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
 
 @pytest.fixture(scope="module")
 def frame():
-    model = HumanModel.from_urdf(str(reference_urdf(6)))
+    model = HumanModel.from_urdf(str(project_urdf("exoSubject06")))
     _, q, v, a = next(iter(fake_mvn.builtin_motion(model, 240.0, 0.1)))
     return fake_mvn.frame_from_model(model, q, v, a, sample_counter=4_000_000_000, time_code_ms=5)
 

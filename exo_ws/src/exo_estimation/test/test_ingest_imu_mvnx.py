@@ -10,9 +10,9 @@ from exo_estimation.ingest import fake_mvn
 from exo_estimation.ingest.imu_from_mvn import StampMapper, imu_frame_from_mvn, proper_acceleration
 from exo_estimation.ingest.mvnx import read_mvnx, write_mvnx
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
-URDF = str(reference_urdf(3))
+URDF = str(project_urdf("exoSubject03"))
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""MXTP parser/encoder, reassembly, frame assembly (../shared/notes/xsens-mvn-formats.md §1)."""
+"""MXTP parser/encoder, reassembly, frame assembly (docs/formats/mvn-stream.md)."""
 import struct
 
 import numpy as np
@@ -7,7 +7,7 @@ import pytest
 from exo_estimation.errors import ParseError
 from exo_estimation.ingest import mvn_stream as mx
 from exo_estimation.ingest.mvn_assembler import FrameAssembler, counter_delta
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
 IDS = np.arange(1, 24)
 
@@ -195,7 +195,7 @@ def test_frame_holds_all_types_of_one_sample():
 def test_periodic_stream_equals_the_model_frames_with_running_counters():
     from exo_estimation.ingest import fake_mvn
     from exo_estimation.model.human_model import HumanModel
-    model = HumanModel.from_urdf(str(reference_urdf(2)))
+    model = HumanModel.from_urdf(str(project_urdf("exoSubject02")))
     rate, period = 20.0, 4.0
     stream = list(fake_mvn.periodic_stream(model, rate, 2 * period, period, first_sample=2**32 - 10))
     direct = list(fake_mvn.model_frames(model, fake_mvn.builtin_motion(model, rate, 2 * period, period), 2**32 - 10))

@@ -1,5 +1,5 @@
 """Accelerations (and rates) from the streamed segment kinematics, against Pinocchio forward kinematics."""
-from exo_estimation.model.reference import reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -11,7 +11,7 @@ from exo_estimation.kinematics.acceleration import SegmentAccelerationSolver
 from exo_estimation.kinematics.state_tracker import HumanStateTracker
 from exo_estimation.model.human_model import HumanModel
 
-URDF = str(reference_urdf(5))
+URDF = str(project_urdf("exoSubject05"))
 
 
 @pytest.fixture(scope="module")

@@ -11,9 +11,9 @@ from exo_estimation.kinematics.ik import SegmentIK
 from exo_estimation.kinematics.link_frames import log3_batch
 from exo_estimation.kinematics.state_tracker import HumanStateTracker
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation.model.resolve import project_urdf
 
-URDF = str(reference_urdf(5))
+URDF = str(project_urdf("exoSubject05"))
 
 
 @pytest.fixture(scope="module")

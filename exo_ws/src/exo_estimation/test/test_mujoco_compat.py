@@ -12,20 +12,21 @@ from exo_estimation.errors import ModelError
 from exo_estimation.model import HumanModel
 from exo_estimation.model.anthropometric import generate_urdf
 from exo_estimation.model.mujoco_compat import FREE_JOINT, to_mujoco_model, to_mujoco_spec
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
+from exo_estimation import optional_data
+from exo_estimation.model.resolve import project_urdf
 
-_here = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "..", "shared",
-                                     "reference", "human-gazebo"))
-REF_DIR = _here if os.path.isdir(_here) else str(reference_dir())
+REF_DIR = str(optional_data.human_models_dir())
 CASES = {
     "generated_1.70_70": lambda: generate_urdf(1.70, 70.0),
     "generated_1.95_110": lambda: generate_urdf(1.95, 110.0),
-    "reference_01": lambda: open(os.path.join(REF_DIR, "humanSubject01_48dof.urdf")).read(),
-    "reference_06": lambda: open(os.path.join(REF_DIR, "humanSubject06_48dof.urdf")).read(),
+    "exoSubjectMean": lambda: project_urdf("exoSubjectMean").read_text(),
+    "iit_humanSubject01": lambda: open(os.path.join(REF_DIR, "humanSubject01_48dof.urdf")).read(),
+    "iit_humanSubject06": lambda: open(os.path.join(REF_DIR, "humanSubject06_48dof.urdf")).read(),
 }
 
 
-@pytest.fixture(scope="module", params=sorted(CASES))
+@pytest.fixture(scope="module", params=[pytest.param(k, marks=pytest.mark.iit_models) if k.startswith("iit") else k
+                                        for k in sorted(CASES)])
 def pair(request):
     text = CASES[request.param]()
     return HumanModel.from_urdf_string(text), to_mujoco_model(text)

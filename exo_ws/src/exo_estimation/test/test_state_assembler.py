@@ -10,10 +10,10 @@ from exo_estimation.errors import ExoEstimationError  # noqa: E402
 from exo_estimation.ingest import fake_mvn  # noqa: E402
 from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn  # noqa: E402
 from exo_estimation.kinematics.state_assembler import HumanStateAssembler  # noqa: E402
-from exo_estimation.model.reference import reference_urdf  # noqa: E402
+from exo_estimation.model.resolve import project_urdf
 from exo_estimation.nodes import convert  # noqa: E402
 
-URDF = str(reference_urdf(5))
+URDF = str(project_urdf("exoSubject05"))
 
 
 def _getter(values):

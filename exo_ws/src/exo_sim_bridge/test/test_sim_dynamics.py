@@ -1,4 +1,4 @@
-"""MuJoCo truth vs Pinocchio inverse dynamics on the same prescribed motion (issue 5 tests).
+"""MuJoCo truth vs Pinocchio inverse dynamics on the same prescribed motion.
 
 Independent truth: MuJoCo's mj_inverse (simulation) against Pinocchio's RNEA with the same
 external forces (feet, left-hand support, exo forces, the tool as a point mass -m (a_p - g)).

@@ -1,4 +1,4 @@
-"""The estimator (Pinocchio SoT MAP) on a case exported from the MuJoCo simulation (issue 5)."""
+"""The estimator (Pinocchio SoT MAP) on a case exported from the MuJoCo simulation."""
 import numpy as np
 import pytest
 

@@ -10,7 +10,7 @@ pytestmark = pytest.mark.graph
 
 
 def _executable(name):
-    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
 
     return str(find_executable("exo_sim_bridge", name, search_prefixes()))
 
@@ -77,7 +77,7 @@ def _free_udp_port():
 def test_sim_human_over_udp_through_the_real_ingest_nodes():
     import rclpy
     from exo_msgs.msg import ImuFrame, LinkWrenches
-    from exo_sim_bridge.graph_tools.executables import find_executable, search_prefixes
+    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
     from rclpy.qos import QoSProfile, ReliabilityPolicy
 
     from exo_sim_bridge.sim.session import SessionConfig
@@ -87,7 +87,8 @@ def test_sim_human_over_udp_through_the_real_ingest_nodes():
     ing = lambda n: str(find_executable("exo_estimation", n, search_prefixes()))  # noqa: E731
     procs = [subprocess.Popen([ing("xsens_ingest"), "--ros-args", "-p", f"port:={mvn_port}", "-p", "mvn_rate_hz:=60.0"],
                               env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL),
-             subprocess.Popen([ing("insole_ingest"), "--ros-args", "-p", f"port:={shoe_port}", "-p", "input_rate_hz:=60.0"],
+             subprocess.Popen([ing("insole_ingest"), "--ros-args", "-p", f"port:={shoe_port}", "-p", "input_rate_hz:=60.0",
+                               "-p", "urdf_path:=exoSubject01"],
                               env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     rclpy.init()
     node = rclpy.create_node("test_sim_human_udp")

@@ -1,4 +1,4 @@
-"""IMU and shoe readings from MuJoCo vs analytic kinematics from Pinocchio (issue 5 tests)."""
+"""IMU and shoe readings from MuJoCo vs analytic kinematics from Pinocchio."""
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -69,9 +69,9 @@ def test_shoe_readings_recombine_to_the_foot_wrenches(sim):
                                atol=1e-9)
     # each sensor carries part of the vertical load (CoP between front and rear)
     assert np.all(tr.shoe_wrenches[:, 2] > 0)
-    # agrees with the ingestion's combiner when it is there
-    shoes = pytest.importorskip("exo_estimation.ingest.shoes")
-    geo_in = shoes.ShoeGeometry()
+    # agrees with the ingestion's combiner on the same model's sensor frames
+    from exo_estimation.ingest import shoes
+    geo_in = shoes.ShoeGeometry.from_model(subject.human)
     by = {s.name: w for s, w in zip(subject.shoe_sensors, tr.shoe_wrenches)}
     for k, foot in enumerate(FEET):
         w = shoes.combine_foot_wrench(geo_in, foot, by[f"{foot}_front"], by[f"{foot}_rear"])

@@ -1,4 +1,4 @@
-"""Session recording, case export, noise reproducibility and bad parameters (issue 5 tests)."""
+"""Session recording, case export, noise reproducibility and bad parameters."""
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -115,18 +115,18 @@ def test_screen_height_is_the_90_90_posture(recording):
     np.testing.assert_allclose(r, geo.height / 6)
 
 
-@pytest.mark.parametrize("source", ["humanSubject05_48dof.urdf", "anthropometric"])
+@pytest.mark.parametrize("source", ["exoSubject05", "anthropometric",
+                                    pytest.param("humanSubject05", marks=pytest.mark.iit_models)])
 def test_other_subjects_load_and_move(source):
-    """A second reference subject and a generated one load in MuJoCo and perform a reach."""
+    """Another project subject, a freshly generated one and an IIT model (optional data) load in
+    MuJoCo and perform a reach."""
     from exo_sim_bridge.sim.overhead_motion import BuiltinSequence
-    from exo_sim_bridge.sim.subject import REFERENCE_DIR
     from exo_sim_bridge.sim.truth import AppliedLoads, TruthComputer
 
     if source == "anthropometric":
-        pytest.importorskip("exo_estimation.model.anthropometric")
         subject = SimSubject.from_anthropometrics(1.79, 72.7)
     else:
-        subject = SimSubject.from_urdf(REFERENCE_DIR / source)
+        subject = SimSubject.from_urdf(source)
     geo = build_task_geometry(subject)
     frames = OverheadMotion(subject, geo, BuiltinSequence(geo, n_trials=1)).run(60)
     tr = TruthComputer(subject).compute(frames[-1].q, frames[-1].v, frames[-1].a,

@@ -1,7 +1,7 @@
 """Flight Simulator serious game core (seed 001 §4.5.2.2-§4.5.2.4, Fig. 4.6). No ROS.
 
 Game plane: x east, y north, z up, 1 unit = 1 m of the virtual world (exo_msgs/AircraftState).
-Constants the seed leaves open (notes/seed-errata.md) are `FlightParams` fields:
+Constants the seed leaves open (docs/models/wexos.md, "Decisions") are `FlightParams` fields:
 
 * aircraft: constant speed `speed` = 10 units/s; roll = `roll_gain` * q_J1 (PS) clipped to
   +-`max_roll_deg` = 60 deg; pitch = `pitch_gain` * q_J2 (RUD) clipped to +-`max_pitch_deg`

@@ -12,7 +12,7 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import AircraftState, GameStatus, GameTarget, WexosState
 from rclpy.node import Node

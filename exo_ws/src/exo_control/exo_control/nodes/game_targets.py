@@ -20,14 +20,15 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, HumanState
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.errors import ModelError
+from exo_estimation.model.resolve import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
 from exo_control.game import overhead_geometry as G
 from exo_control.game.overhead import EventKind, OverheadGame, OverheadProtocol
@@ -83,8 +84,9 @@ class GameTargets(Node):
             raise ExoControlError("parameter urdf_path is empty: a 48-DoF human URDF is required")
         import pinocchio as pin
         try:
-            self._model = pin.buildModelFromUrdf(str(resolve_urdf(urdf)), pin.JointModelFreeFlyer())
-        except (ValueError, RuntimeError, OSError) as exc:
+            self._model = pin.buildModelFromUrdf(str(resolve_urdf(urdf, str(P("models_dir", "").value) or None)),
+                                                 pin.JointModelFreeFlyer())
+        except (ValueError, RuntimeError, OSError, ModelError) as exc:
             raise ExoControlError(f"urdf_path {urdf!r}: {exc}") from None
         self._data = self._model.createData()
         self._offset = G.tool_offset(float(P("tool_length", G.DEFAULT_TOOL_LENGTH).value),

@@ -30,13 +30,14 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, LinkWrench, PaexoForces
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.errors import ModelError
+from exo_estimation.model.resolve import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
 from exo_control.paexo import kinematics as K
 from exo_control.paexo.forces import (DEFAULT_BELT_POINT, DEFAULT_BRACELET, PaexoConfig,
@@ -52,7 +53,7 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
                  bracelet_right=DEFAULT_BRACELET["right"], bracelet_left=DEFAULT_BRACELET["left"],
                  belt_point=DEFAULT_BELT_POINT, arm_mass: float = DEFAULT_ARM_MASS,
                  arm_com_distance: float = DEFAULT_ARM_COM_DISTANCE, belt_couple: bool = True,
-                 belt_torque_variance: float | None = None):
+                 belt_torque_variance: float | None = None, models_dir: str | None = None):
     """(pin.Model, PaexoConfig) from the node's parameters (shared with the graph test)."""
     import pinocchio as pin
 
@@ -61,8 +62,8 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
     if not urdf_path:
         raise ControlModelError("parameter urdf_path is empty: a 48-DoF human URDF is required")
     try:
-        model = pin.buildModelFromUrdf(str(resolve_urdf(urdf_path)), pin.JointModelFreeFlyer())
-    except (ValueError, RuntimeError, OSError) as exc:
+        model = pin.buildModelFromUrdf(str(resolve_urdf(urdf_path, models_dir or None)), pin.JointModelFreeFlyer())
+    except (ValueError, RuntimeError, OSError, ModelError) as exc:
         raise ControlModelError(f"urdf_path {urdf_path!r}: {exc}") from None
     sources = {}
     for side, path, point in (("right", table_right, bracelet_right), ("left", table_left, bracelet_left)):
@@ -127,7 +128,8 @@ class PaexoInjection(Node):
             float(P("default_arm_mass", DEFAULT_ARM_MASS).value),
             float(P("default_arm_com_distance", DEFAULT_ARM_COM_DISTANCE).value),
             bool(P("belt_couple", True).value),
-            self._torque_variance(float(P("belt_torque_variance", -1.0).value)))
+            self._torque_variance(float(P("belt_torque_variance", -1.0).value)),
+            models_dir=str(P("models_dir", "").value))
         depth = int(P("queue_depth", 1000).value)
         period = float(P("diagnostic_period_s", 1.0).value)
         self._data = self._model.createData()

@@ -13,7 +13,7 @@ import numpy as np
 import sys
 
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import AircraftState, GameTarget, WexosCommand, WexosState
 from rclpy.node import Node

@@ -1,4 +1,4 @@
-"""PAEXO forces on the human model as pure forces (seed 003 §IV-B, Fig. 6a; PRODUCT.md §4).
+"""PAEXO forces on the human model as pure forces (seed 003 §IV-B, Fig. 6a).
 
 For each arm (side s in right/left), with the URDF shoulder angles u_s (eq. 13) converted to
 ZXY u'_s (eq. 16) and the elevation beta_s (see ``angles``):

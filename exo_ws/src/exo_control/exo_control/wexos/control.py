@@ -3,7 +3,7 @@
 Low layer: ripple look-up table tau_r(q) and friction compensation (eq. 4.8)
     tau_f,i = K_f1,i qdot_i if |qdot_i| <= V_ft,i else K_f2,i qdot_i,
     K_f1 = [0.3, 0.01, 0.01], K_f2 = [0.7, 0.01, 0.01] N m/(deg/s), V_ft = [0.7, 11, 11] deg/s
-    (units missing in the seed: deg/s and N m per deg/s per notes/seed-errata.md).
+    (units missing in the seed: deg/s and N m per deg/s, a decision: docs/models/wexos.md).
 Middle layer (eq. 4.9): tau_ML = g(q) + tau_f(qdot) + tau_r(q). The seed gives no values for
     g or the ripple table: both default to zero (parameters).
 High layer (eq. 4.10): tau_A,J1 = 0.016 N m/deg * e_J1, tau_A,J2 = 0.010 N m/unit * e_J2,

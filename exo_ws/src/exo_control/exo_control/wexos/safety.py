@@ -1,4 +1,4 @@
-"""Safety layer applied to every W-EXOS torque command (issue 8; seed 001 §4.4.2.2, §4.4.1).
+"""Safety layer applied to every W-EXOS torque command (seed 001 §4.4.2.2, §4.4.1).
 
 In order: non-finite input -> zero torque; joint at (or within `range_margin_deg` of) a
 range limit -> the torque component pushing further out is removed; per-joint clip to the

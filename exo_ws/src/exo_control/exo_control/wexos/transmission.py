@@ -3,7 +3,7 @@
 k_g = diag(k1, k2, k3) (eq. 4.2), k_r = diag(tau1, tau2, tau2) (eq. 4.3),
 k_t = [[1, 0, 0], [0, 1, 1], [0, tau3, -tau3]] (eq. 4.4), k_m = inv(k_g k_r k_t) (eq. 4.1).
 
-Direction (errata, `notes/seed-errata.md`): eq. 4.5 prints q_m = k_m q, but k_m has entries
+Direction (a seed misprint, docs/models/wexos.md): eq. 4.5 prints q_m = k_m q, but k_m has entries
 1 / (k1 tau1), so it maps MOTOR angles to JOINT angles: q = k_m q_m, q_m = inv(k_m) q.
 Torques follow from power balance tau_j . qdot = tau_m . qdot_m (lossless):
 tau_m = k_m^T tau_j, tau_j = inv(k_m)^T tau_m. Currents i = tau_m / K_I (K_I torque

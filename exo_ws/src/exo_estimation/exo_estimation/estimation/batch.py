@@ -1,7 +1,7 @@
 """`exo estimate CASE.npz --out RESULT.npz [--mode sot|task2] [--session NE|WE] [--params FILE]`.
 
 Runs the estimator (`estimator.Estimator`) frame by frame over a case file
-(../shared/notes/estimator-case-format.md) and writes the result file. A plain-text progress
+(docs/formats/estimator-case.md) and writes the result file. A plain-text progress
 line goes to stderr every 2 % (frames done, frames/s). Exit codes: 0 ok, 2 bad arguments or
 case/parameter key (the message names the key), 3 a frame that cannot be estimated (the message
 names the frame and field, e.g. Task 1 not identifiable).
@@ -21,7 +21,7 @@ from exo_estimation.estimation.case_io import case_frames, case_payloads, read_c
 from exo_estimation.estimation.estimator import Estimator
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.model.resolve import resolve_urdf
 
 
 class Progress:

@@ -35,7 +35,7 @@ import pinocchio as pin
 from exo_estimation.estimation.case_io import write_case
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.model.resolve import resolve_urdf
 
 LEG_FREE = ("Hip_rotx", "Hip_roty", "Hip_rotz", "Knee_roty", "Ankle_rotx", "Ankle_roty")
 EXO_LINKS = ("RightUpperArm", "LeftUpperArm", "Pelvis")
@@ -186,7 +186,7 @@ def generate_case(hm: HumanModel, n_frames: int = 30, rate: float = 60.0, noise:
                   seed: int = 0, exo: bool = True, left_hand_support: bool = True,
                   payload_mass: float = TOOL_MASS, payload_point=(0.0, 0.0, -0.05),
                   params: EstimatorParams | None = None) -> dict:
-    """The case dict (keys of ../shared/notes/estimator-case-format.md), frames at `rate` Hz."""
+    """The case dict (keys of docs/formats/estimator-case.md), frames at `rate` Hz."""
     P = params or EstimatorParams()
     rng = np.random.default_rng(seed)
     mo = _Motion(hm)
@@ -325,7 +325,7 @@ def add_noise(case: dict, P: EstimatorParams, rng: np.random.Generator) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="exo make-case", description=__doc__.split("\n")[0])
-    ap.add_argument("--urdf", required=True, help="path, reference file name or subject name (humanSubject01)")
+    ap.add_argument("--urdf", required=True, help="path, package:// URI or subject name (exoSubject01)")
     ap.add_argument("--frames", type=int, default=120)
     ap.add_argument("--rate", type=float, default=60.0)
     ap.add_argument("--out", required=True)

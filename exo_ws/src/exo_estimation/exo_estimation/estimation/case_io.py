@@ -1,4 +1,4 @@
-"""Read / write the estimator case and result NPZ files (../shared/notes/estimator-case-format.md).
+"""Read / write the estimator case and result NPZ files (docs/formats/estimator-case.md).
 
 `read_case(path)` returns a dict of validated arrays (every problem raises `CaseFormatError`
 naming the key); `case_frames(case)` yields one `EstimatorFrame` per time step;
@@ -74,8 +74,11 @@ def read_case(path: str) -> dict:
                 raise CaseFormatError(k, "missing required key")
         c: dict = {}
         urdf = _str(z, "urdf")
-        if not os.path.isabs(urdf):
-            urdf = os.path.join(os.path.dirname(os.path.abspath(path)), urdf)
+        # a relative path is relative to the case file when that file exists; anything else (a
+        # subject name, a package:// URI) is kept for model.resolve.resolve_urdf
+        beside = os.path.join(os.path.dirname(os.path.abspath(path)), urdf)
+        if not os.path.isabs(urdf) and not urdf.startswith("package://") and os.path.isfile(beside):
+            urdf = beside
         c["urdf"] = urdf
         c["base_link"] = _str(z, "base_link")
         c["gravity"] = _num(z, "gravity", (3,))

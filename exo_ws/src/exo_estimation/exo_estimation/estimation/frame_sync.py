@@ -1,7 +1,7 @@
 """Synchronization of the estimator's sensor groups with the human state (one rule, two users).
 
 The torque_estimator node (live, wall-clock timeouts) and the re-estimation pipeline
-(``exo_sim_bridge.bag.estimation_pipeline``: a bag, no wall clock) estimate the human state at
+(``exo_bag.estimation_pipeline``: a bag, no wall clock) estimate the human state at
 stamp t with, for each sensor group (IMUs, shoes, exoskeleton), the message whose stamp is
 nearest t within the tolerance. `StampBuffer` keeps a group's recent messages in stamp order
 (an out-of-order message is inserted in place, so "a newer message exists" means a newer stamp,

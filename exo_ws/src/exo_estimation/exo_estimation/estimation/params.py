@@ -1,4 +1,4 @@
-"""Estimator parameters: every covariance of the MAP (PRODUCT.md §3, seed 003 §II-C, Fig. 1).
+"""Estimator parameters: every covariance of the MAP (seed 003 §II-C, Fig. 1).
 
 Defaults are those of the peer implementation (IIT human-dynamics-estimation) for the same model
 family. Variances are per scalar component: accelerometer (m/s^2)^2, joint acceleration
@@ -108,8 +108,16 @@ class EstimatorParams:
 
     @classmethod
     def from_yaml(cls, path: str) -> "EstimatorParams":
+        """Parameters of a YAML file (a path or a `package://` URI)."""
         import yaml
 
+        from exo_estimation.errors import ModelError
+        from exo_estimation.model.resolve import package_file
+
+        try:
+            path = str(package_file(str(path), "params_file"))
+        except ModelError as exc:
+            raise MeasurementError("params", str(exc)) from None
         try:
             with open(path, encoding="utf-8") as fh:
                 data = yaml.safe_load(fh) or {}

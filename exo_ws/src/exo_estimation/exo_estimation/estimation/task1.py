@@ -4,7 +4,7 @@ Unknowns: the external wrench f_b of every body (body frame, [N; N m] about the 
 a Gaussian "measurement": the shoe / exoskeleton / payload value with its covariance, zero with
 `unmeasured_wrench_cov` for the links known to be free, or zero with the wide
 `unknown_wrench_prior_cov` for the non-instrumented links (the hand on the screen frame). The
-centroidal constraint (eq. 10, with gravity and the angular part, PRODUCT.md §3)
+centroidal constraint (eq. 10, with gravity and the angular part, docs/models/estimator.md)
     sum_b  G_X*_b f_b  =  h_dot_G - [m g; 0]
 (G: the centroidal frame, COM origin, world axes; h_dot_G from the kinematics with
 `pin.computeCentroidalMomentumTimeVariation`) is a 6-D measurement with `centroidal_cov`.
@@ -12,7 +12,7 @@ The MAP of this linear Gaussian problem is closed form (information filter / Woo
     f = y + P A^T (A P A^T + Sigma_c)^-1 (b - A y),
 with P the block-diagonal covariance and A = [G_X*_b]. One unknown 6-D wrench is determined by
 the six equations; two or more are not (a wrench can flow from one hand to the other through
-the body): `NotIdentifiable` is raised instead of inventing a split (seed-errata, seed 003).
+the body): `NotIdentifiable` is raised instead of inventing a split (seed 003; docs/models/estimator.md).
 """
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Task 2: the sparse MAP over the per-link / per-joint dynamic variables (seed 003 eq. 5-8).
 
-Unknowns (PRODUCT.md §3) for N_B Pinocchio bodies (b = 0 the floating base) and n = N_B - 1
+Unknowns (docs/models/estimator.md) for N_B Pinocchio bodies (b = 0 the floating base) and n = N_B - 1
 one-DoF joints (joint k moves body k + 1):
     d = [alpha_b (6 N_B) | f_ext_b (6 N_B) | f_k (6 n) | s_ddot_k (n)]       (12 N_B + 7 n)
 `alpha_b` is the body's proper *classical* acceleration in body coordinates,
@@ -16,7 +16,7 @@ the classical-to-spatial correction, X the parent->child motion transform, S the
 (for the base the `f_k` term is absent: eq. 1's base rows). Measurements `Y d + b_Y = y`:
 joint accelerations; accelerometers `R_s^T [I, -[p_s]x] alpha_b + R_s^T omega x (omega x p_s)`
 (the sensor's proper acceleration); external wrenches (F/T shoes, exoskeleton, Task 1 output,
-known payload, zero for all other links). MAP (seed 003 eq. 8, PRODUCT.md §3):
+known payload, zero for all other links). MAP (seed 003 eq. 8, docs/models/estimator.md):
     Sigma_post^-1 = Sigma_d^-1 + D^T Sigma_D^-1 D + Y^T Sigma_y^-1 Y
     mu_post = Sigma_post (Y^T Sigma_y^-1 (y - b_Y) - D^T Sigma_D^-1 b_D + Sigma_d^-1 mu_d)
 solved with a sparse LU (SuperLU, symmetric mode) of the 924 x 924 information matrix; torque

@@ -1,6 +1,6 @@
 """Task 2 MAP solved by exact block elimination along the kinematic tree (a multifrontal sparse
 Cholesky with the fixed leaves-to-root ordering). Same problem and result as `task2.Task2Solver`
-(seed 003 eq. 8, PRODUCT.md §3); this is the per-frame production solver.
+(seed 003 eq. 8, docs/models/estimator.md); this is the per-frame production solver.
 
 Local variables first (exact Gaussian marginalization, elementwise, all bodies at once):
 - f_ext_b appears only in the wrench balance of b (weight w = 1/model_cov, rows r = u_b + f_ext_b,

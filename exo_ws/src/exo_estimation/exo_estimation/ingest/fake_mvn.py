@@ -33,21 +33,10 @@ from exo_estimation.ingest import mvn_stream as mx
 from exo_estimation.ingest.imu_from_mvn import GRAVITY
 from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import N_SEGMENTS, SEGMENT_NAMES, segment_id
-from exo_estimation.model.reference import reference_dir, reference_urdf  # noqa: F401
 
 ALL_TYPES = ("02", "21", "22", "23", "24", "25")
 MAGNETIC_FIELD = np.array([0.4, 0.0, -0.9])
-def _default_urdf() -> str:
-    """Reference subject 01 (model/reference.py: EXO_SHARED or the shared folder)."""
-    from exo_estimation.errors import ModelError
-    try:
-        from exo_estimation.model.reference import reference_urdf
-        return str(reference_urdf(1))
-    except (ImportError, ModelError):
-        return str(reference_urdf(1))
-
-
-DEFAULT_URDF = _default_urdf()
+DEFAULT_URDF = "exoSubject01"  # the project's default subject (exo_estimation.model.resolve.DEFAULT_SUBJECT)
 
 
 def _xyzw(R: np.ndarray) -> np.ndarray:
@@ -265,16 +254,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--port", type=int, default=9763)
     ap.add_argument("--rate", type=float, default=240.0, help="frames per second")
     ap.add_argument("--duration", type=float, default=10.0, help="seconds")
-    ap.add_argument("--urdf", default=DEFAULT_URDF, help="URDF path or reference model name")
+    ap.add_argument("--urdf", default=DEFAULT_URDF, help="URDF path, package:// URI or subject name (exoSubject01)")
     ap.add_argument("--types", default=",".join(ALL_TYPES), help="comma-separated MXTP types")
     ap.add_argument("--max-items", type=int, default=0, help="split messages into datagrams of at most N items (0: no split)")
     ap.add_argument("--first-sample", type=int, default=0, help="first sample counter (test wrap-around)")
     args = ap.parse_args(argv)
     from exo_estimation.errors import ModelError
     from exo_estimation.model.human_model import HumanModel
-    from exo_estimation.model.reference import resolve_urdf
     try:
-        model = HumanModel.from_urdf(resolve_urdf(args.urdf))
+        model = HumanModel.from_urdf(args.urdf)
     except ModelError as exc:
         print(f"fake_mvn_sender: {exc}", file=sys.stderr)
         return 2

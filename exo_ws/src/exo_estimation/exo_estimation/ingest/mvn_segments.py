@@ -1,9 +1,9 @@
-"""MVN body segment and tracker tables (../shared/notes/xsens-mvn-formats.md §1.6, §2.1).
+"""MVN body segment and tracker tables (docs/formats/mvn-stream.md, docs/formats/mvnx.md).
 
 Segment ID = 0-based index + 1 in `SEGMENT_NAMES`. `TRACKER_SEGMENTS` are the 17 segments that
 carry a motion tracker in a full-body suit, in the MVNX sensor-list order.
 
-Decision (issue 4): an MVN segment pose is identified with the URDF link frame of the same name
+Decision: an MVN segment pose is identified with the URDF link frame of the same name
 (the 23 names below are links of the IIT human models). For a real suit, a fixed per-segment
 calibration rotation (`segment_R_link`, identity by default) maps MVN segment frames to link
 frames; see `kinematics/ik.py`.

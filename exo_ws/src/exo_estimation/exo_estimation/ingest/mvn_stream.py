@@ -1,6 +1,6 @@
 """MVN real-time network streaming (MXTP) datagrams: parse and encode.
 
-Byte layouts: ../shared/notes/xsens-mvn-formats.md §1 (big-endian, 24-byte header
+Byte layouts: docs/formats/mvn-stream.md (big-endian, 24-byte header
 `'>6sIBBIBBBBHH'`, §1.2; payload items §1.5). Supported message types:
 
 | type | content (per item) | decoded into |

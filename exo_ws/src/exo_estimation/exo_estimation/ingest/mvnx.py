@@ -1,6 +1,6 @@
 """MVNX (MVN XML export) reader and writer: the same `MvnFrame`s as the network stream.
 
-Format: ../shared/notes/xsens-mvn-formats.md §2 (version 4, default namespace
+Format: docs/formats/mvnx.md (version 4, default namespace
 `http://www.xsens.com/mvn/mvnx`). The reader
 - streams with `iterparse` and clears each processed frame (long recordings are large);
 - looks elements up by tag name (namespace stripped), never by position (§2.4);

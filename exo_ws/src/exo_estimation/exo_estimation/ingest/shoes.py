@@ -12,7 +12,9 @@ moved by the wrench (dual) adjoint:
 Default poses (parameters `<foot>.<sensor>.xyz`, `.rpy`): sensors axis-aligned with the foot
 frame, 0.09 m below the ankle (the IIT model's foot box reaches z = -0.0785 at the sole, plus
 the shoe), front at x = +0.11 m (forefoot), rear at x = -0.02 m (heel); y = 0. They describe the
-IIT reference models' feet; change them for a real pair of shoes.
+IIT reference models' feet; change them for a real pair of shoes. A model that carries the sensor
+frames (`<foot>_<front|rear>_ft`, as the project's generated subjects do) gives them instead:
+`ShoeGeometry.from_model(model)`.
 
 `WrenchLowPass` (causal Butterworth, per channel) and `Decimator` bring the 1 kHz stream to the
 estimator rate.
@@ -59,6 +61,22 @@ class ShoeGeometry:
             return self.poses[(foot, sensor)]
         except KeyError:
             raise MeasurementError("foot/sensor", f"no sensor '{sensor}' on '{foot}'") from None
+
+    @classmethod
+    def from_model(cls, model) -> "ShoeGeometry | None":
+        """The sensor poses of a `HumanModel` (or a `pin.Model`) whose URDF carries the frames
+        `<foot>_<sensor>_ft`, relative to the foot link frame; None when any of the four is absent."""
+        pm = getattr(model, "model", model)
+        names = {(f, s): f"{f}_{s}_ft" for f in FEET for s in SENSORS}
+        if not all(pm.existFrame(n) for n in names.values()) or not all(pm.existFrame(f) for f in FEET):
+            return None
+        data = pm.createData()
+        pin.framesForwardKinematics(pm, data, pin.neutral(pm))
+        poses = {}
+        for key, name in names.items():
+            foot_H_sensor = data.oMf[pm.getFrameId(key[0])].actInv(data.oMf[pm.getFrameId(name)])
+            poses[key] = SensorPose(foot_H_sensor.rotation.copy(), foot_H_sensor.translation.copy())
+        return cls(poses)
 
 
 def sensor_to_foot(pose: SensorPose, wrench: np.ndarray) -> np.ndarray:

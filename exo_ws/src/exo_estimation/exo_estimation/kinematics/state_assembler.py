@@ -1,7 +1,7 @@
 """The suit's two streams paired into human states: the human_state node's logic, without ROS.
 
 Shared by the `human_state` node (live subscriptions) and `exo reestimate`
-(``exo_sim_bridge.bag.estimation_pipeline.HumanStatePipeline``, a bag): both decode the messages
+(``exo_bag.estimation_pipeline.HumanStatePipeline``, a bag): both decode the messages
 (``nodes.convert``) and hand the decoded frames to one `HumanStateAssembler`, so the pairing
 rule exists once.
 
@@ -52,15 +52,16 @@ class HumanStateAssembler:
     def from_parameters(cls, P: Callable, resolve: Callable[[str], str] | None = None) -> "HumanStateAssembler":
         """Built from the human_state node's parameters: ``P(name, default)`` returns a value
         (the node's ``declare_parameter``, or a parameter-file getter); `resolve` maps
-        ``urdf_path`` to a file (default: `model.reference.resolve_urdf`, which also takes a
-        reference subject name). Raises ExoEstimationError naming a bad parameter."""
+        ``urdf_path`` to a file (default: `model.resolve.resolve_urdf` with the ``models_dir``
+        parameter, which also takes a subject name). Raises ExoEstimationError naming a bad parameter."""
         import pinocchio as pin
 
         from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
         from exo_estimation.model.human_model import HumanModel
-        from exo_estimation.model.reference import resolve_urdf
+        from exo_estimation.model.resolve import resolve_urdf
 
         urdf = str(P("urdf_path", DEFAULT_URDF))
+        models_dir = str(P("models_dir", "")) or None
         use_gyros = bool(P("use_gyros", True))
         velocity_source = str(P("velocity_source", "gyros"))
         if velocity_source not in VELOCITY_SOURCES:
@@ -76,7 +77,7 @@ class HumanStateAssembler:
         if len(calib) > 1:
             rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
             seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
-        model = HumanModel.from_urdf((resolve or resolve_urdf)(urdf))
+        model = HumanModel.from_urdf(resolve(urdf) if resolve else resolve_urdf(urdf, models_dir))
         tracker = HumanStateTracker(model, SEGMENT_NAMES, rate, window, seg_R_link,
                                     float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
                                     acc_source)  # MeasurementError (an ExoEstimationError) names it

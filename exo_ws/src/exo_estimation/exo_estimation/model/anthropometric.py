@@ -1,11 +1,13 @@
-"""A 48-DoF IIT-style human URDF generated from anthropometrics (seed 003 §II-F, issue 3 part 1).
+"""A 48-DoF IIT-style human URDF generated from anthropometrics (seed 003 §II-F).
 
 `generate_urdf(height_m, mass_kg)` writes a model with exactly the link names, joint names,
 joint axes, joint order, joint limits and massless `_f1/_f2` intermediate links of the IIT
-human-gazebo models (`../shared/reference/human-gazebo/`), plus their fixed `*HandCOM` frames
-and 17 IMU `<sensor>` tags (iDynTree convention), and one fixed sole frame per foot
+human-gazebo models (optional data, docs/optional-data.md), plus their fixed `*HandCOM` frames
+and 17 IMU `<sensor>` tags (iDynTree convention), one fixed sole frame per foot
 (`LeftFootSole`/`RightFootSole`: on the sole plane, directly below the ankle joint, axes of the
-foot link; massless, so Pinocchio merges it into the foot body as a frame).
+foot link; massless, so Pinocchio merges it into the foot body as a frame) and the frames of the
+four shoe F/T sensors (`LeftFoot_front_ft`, `LeftFoot_rear_ft`, `RightFoot_...`, massless, in
+the shoe sole under the forefoot and the heel: `SHOE_SENSOR_FRAMES`).
 
 Zero configuration: T-pose as in the references (x forward, y left, z up; arms along +-y, legs
 along -z, feet along +x). Every link frame sits at its proximal joint.
@@ -15,7 +17,7 @@ Dimensions (metres) come from Winter's proportions of the height H (`winter_tabl
 mass fractions of the total mass M (Table 4.1; they sum to 1, so the model mass is M); a Winter
 segment spread over several IIT links (`winter_tables.LINK_GROUPS`) is shared by shape volume
 (homogeneous density). Limb CoMs are at Winter's CoM fractions from the proximal joint (this is
-what seed 000 eq. 1.8 uses, b1 = 0.436 L1, notes/seed-errata.md); other links have their CoM
+what seed 000 eq. 1.8 uses, b1 = 0.436 L1, a decision: docs/models/human-model.md); other links have their CoM
 at the shape centroid. Rotational inertia (kg m^2) about the CoM: the homogeneous solid of the
 link's shape (box, cylinder, sphere), axes aligned with the link frame.
 
@@ -74,6 +76,14 @@ _SHAPE = {
 _HEEL_BEHIND_ANKLE = 0.15
 _BALL_FROM_HEEL = 0.75
 _TOE_HEIGHT = 0.3
+#: Shoe F/T sensors (design constants, no seed gives them): the front sensor under the forefoot at
+#: this fraction of the ankle-to-ball distance, the rear one under the heel at this fraction of the
+#: heel-behind-ankle distance, both in the shoe sole this far (m) below the foot's sole plane, axes
+#: of the foot link. For a 1.68 m subject: front x = +0.107 m, rear x = -0.019 m, z = -0.086 m (the
+#: ingestion's default table, exo_estimation.ingest.shoes: +0.11, -0.02, -0.09).
+_SHOE_FRONT_FRACTION = 0.7
+_SHOE_REAR_FRACTION = 0.5
+_SHOE_SOLE_M = 0.02
 
 _EFFORT, _VELOCITY = 30.0, 1.0  # as in the IIT references (N m, rad/s)
 
@@ -103,19 +113,26 @@ _ARTICULATIONS: tuple[tuple[str, str, str, str, tuple[tuple[float, float], ...]]
     ("jRightAnkle", "RightLowerLeg", "RightFoot", "xyz", ((-0.610865, 0.785398), (-0.523599, 0.872665), (-0.436332, 0.872665))),
     ("jRightBallFoot", "RightFoot", "RightToe", "y", ((-0.174533, 1.5708),)),
     ("jRightFootSole", "RightFoot", "RightFootSole", "", ()),
+    ("jRightFoot_front_ft", "RightFoot", "RightFoot_front_ft", "", ()),
+    ("jRightFoot_rear_ft", "RightFoot", "RightFoot_rear_ft", "", ()),
     ("jLeftHip", "Pelvis", "LeftUpperLeg", "xyz", ((-0.523599, 0.785398), (-2.0944, 0.261799), (-0.785398, 0.785398))),
     ("jLeftKnee", "LeftUpperLeg", "LeftLowerLeg", "yz", ((0.0, 2.35619), (-0.523599, 0.698132))),
     ("jLeftAnkle", "LeftLowerLeg", "LeftFoot", "xyz", ((-0.785398, 0.610865), (-0.523599, 0.872665), (-0.872665, 0.436332))),
     ("jLeftBallFoot", "LeftFoot", "LeftToe", "y", ((-0.174533, 1.5708),)),
     ("jLeftFootSole", "LeftFoot", "LeftFootSole", "", ()),
+    ("jLeftFoot_front_ft", "LeftFoot", "LeftFoot_front_ft", "", ()),
+    ("jLeftFoot_rear_ft", "LeftFoot", "LeftFoot_rear_ft", "", ()),
 )
 _AXIS = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 
-#: The 17 Xsens IMU links (PRODUCT.md §2), in the reference models' order.
+#: The 17 Xsens IMU links (seed 003 §III-A), in the reference models' order.
 IMU_LINKS = ("Pelvis", "T8", "Head", "RightShoulder", "RightUpperArm", "RightForeArm", "RightHand",
              "LeftShoulder", "LeftUpperArm", "LeftForeArm", "LeftHand", "RightUpperLeg",
              "RightLowerLeg", "RightFoot", "LeftUpperLeg", "LeftLowerLeg", "LeftFoot")
 SOLE_FRAMES = {"LeftFoot": "LeftFootSole", "RightFoot": "RightFootSole"}
+#: Frames of the shoes' 6-axis F/T sensors (two per foot, seed 003 §III-A): `<foot>_<front|rear>_ft`.
+SHOE_SENSOR_FRAMES = {(foot, sensor): f"{foot}_{sensor}_ft" for foot in ("LeftFoot", "RightFoot")
+                      for sensor in ("front", "rear")}
 
 
 # --------------------------------------------------------------------------- inertia of solids
@@ -322,6 +339,8 @@ def body_spec(height_m: float, mass_kg: float, segment_lengths: Mapping[str, flo
         o[f"j{side}Ankle"] = (0.0, 0.0, -L["LowerLeg"])
         o[f"j{side}BallFoot"] = (ball, 0.0, -ha + 0.5 * _TOE_HEIGHT * ha)
         o[f"j{side}FootSole"] = (0.0, 0.0, -ha)
+        o[f"j{side}Foot_front_ft"] = (_SHOE_FRONT_FRACTION * ball, 0.0, -ha - _SHOE_SOLE_M)
+        o[f"j{side}Foot_rear_ft"] = (-_SHOE_REAR_FRACTION * heel, 0.0, -ha - _SHOE_SOLE_M)
     return BodySpec(h, mass, L, links, o, _imu_poses(links, L))
 
 

@@ -4,7 +4,7 @@ A floating-base Pinocchio model (`pin.JointModelFreeFlyer` at `Pelvis`, the base
 IIT-style 48-DoF human URDF, plus what Pinocchio does not parse: the IMU `<sensor>` tags
 (iDynTree convention: one `accelerometer` and one `gyroscope` per instrumented link, same pose),
 the body area of each joint and name look-ups. Mutable per-call workspaces (`pin.Data`) are
-created with `create_data()` (Pinocchio's model/data split, see ../shared/STYLE.md).
+created with `create_data()` (Pinocchio's model/data split).
 
 Conventions (docs/conventions.md): Pinocchio configuration `q = [p_base (3), quat_base xyzw (4),
 s (n)]`, velocity `v = [v_base (3), omega_base (3), s_dot (n)]` with the base twist in base
@@ -23,7 +23,7 @@ import pinocchio as pin
 
 from exo_estimation.errors import ModelError, UnknownNameError
 from exo_estimation.model.body_areas import BODY_AREAS, body_area_of_joint
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.model.resolve import resolve_urdf
 
 BASE_LINK = "Pelvis"
 FOOT_LINKS = ("LeftFoot", "RightFoot")
@@ -86,12 +86,13 @@ class HumanModel:
 
     # ----------------------------------------------------------------- construction
     @classmethod
-    def from_urdf(cls, path: str | os.PathLike) -> "HumanModel":
+    def from_urdf(cls, path: str | os.PathLike, models_dir: str | os.PathLike | None = None) -> "HumanModel":
         """Load a URDF file (the eight IIT reference models, or one written by the generator).
 
-        `path` may also be a reference model's file or subject name (see `model.reference`).
+        `path` may also be a `package://` URI or a subject name (`exoSubject01`, or a third-party
+        model of the `models_dir` folder such as `humanSubject01`: see `model.resolve`).
         """
-        path = os.fspath(resolve_urdf(path))
+        path = os.fspath(resolve_urdf(path, models_dir))
         try:
             with open(path, encoding="utf-8") as fh:
                 text = fh.read()

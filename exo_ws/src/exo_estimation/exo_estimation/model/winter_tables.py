@@ -6,7 +6,7 @@ Units: fractions (dimensionless) of the total body mass M (kg) or of the body he
 densities in kg/m^3. Plain data, no logic: `anthropometric.py` builds the model from it.
 
 Check (seed 000, 1.70 m / 70 kg, elbow extended, 90 deg flexion, eq. 1.8 with
-b1 = 0.436 L1, see notes/seed-errata.md): m1 g b1 + m2 g (L1 + 0.430 L2) + m3 g (L1 + L2 + b3)
+b1 = 0.436 L1, a decision: docs/models/human-model.md): m1 g b1 + m2 g (L1 + 0.430 L2) + m3 g (L1 + L2 + b3)
 = 10.01 N m with b3 = 0.506 * hand length; +1 kg / +2 kg at CoM3 give 16.45 / 22.90 N m.
 """
 from __future__ import annotations

@@ -15,8 +15,9 @@ in `decimation`):
   frame = "<foot>_<front|rear>_ft" (the sensor frame, about its origin), application_point =
   the sensor origin in the foot frame; unfiltered);
 - `/diagnostics` (readings, samples, bad lines, incomplete, gaps, out of order).
-Sensor poses: parameters `<LeftFoot|RightFoot>_<front|rear>_xyz` (m) and `_rpy` (rad), defaults
-in ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: ROS time at the first sample + (t - t_first) of the sender's `t`.
+Sensor poses: parameters `<LeftFoot|RightFoot>_<front|rear>_xyz` (m) and `_rpy` (rad); their
+defaults are the `<foot>_<sensor>_ft` frames of the `urdf_path` model when it is set and has them
+(the project's subjects do; `models_dir` for third-party names), else the table of ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: ROS time at the first sample + (t - t_first) of the sender's `t`.
 """
 from __future__ import annotations
 
@@ -25,8 +26,9 @@ import sys
 import threading
 import time
 
+import pinocchio as pin
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import LinkWrenches
 from geometry_msgs.msg import WrenchStamped
@@ -35,7 +37,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_estimation.errors import ExoEstimationError, ParseError
 from exo_estimation.ingest import shoe_stream as ss
-from exo_estimation.ingest.shoes import DEFAULT_XYZ, FEET, SENSORS, Decimator, SensorPose, ShoeGeometry, WrenchLowPass
+from exo_estimation.ingest.shoes import FEET, SENSORS, Decimator, SensorPose, ShoeGeometry, WrenchLowPass
 from exo_estimation.nodes import convert
 
 NODE_NAME = "insole_ingest"
@@ -59,11 +61,18 @@ class InsoleIngest(Node):
         rate_in = float(P("input_rate_hz", 1000.0))
         cutoff = float(P("lowpass_cutoff_hz", 0.0))
         order = int(P("lowpass_order", 2))
+        urdf = str(P("urdf_path", ""))
+        defaults = ShoeGeometry()
+        if urdf:  # the model's `<foot>_<sensor>_ft` frames give the default poses
+            from exo_estimation.model.human_model import HumanModel
+
+            defaults = ShoeGeometry.from_model(HumanModel.from_urdf(urdf, str(P("models_dir", "")) or None)) or defaults
         poses = {}
         for f in FEET:
             for s in SENSORS:
-                xyz = list(P(f"{f}_{s}_xyz", list(DEFAULT_XYZ[s])))
-                rpy = list(P(f"{f}_{s}_rpy", [0.0, 0.0, 0.0]))
+                d = defaults.pose(f, s)
+                xyz = list(P(f"{f}_{s}_xyz", [float(x) for x in d.p]))
+                rpy = list(P(f"{f}_{s}_rpy", [float(x) for x in pin.rpy.matrixToRpy(d.R)]))
                 poses[(f, s)] = SensorPose.from_xyz_rpy(xyz, rpy)
         self.geometry = ShoeGeometry(poses)
         self.assembler = ss.ShoeSampleAssembler(self.geometry)

@@ -34,7 +34,7 @@ from collections import deque
 
 import numpy as np
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
 from rclpy.node import Node
@@ -46,11 +46,11 @@ from exo_estimation.estimation.estimator import Estimator
 from exo_estimation.estimation.frame_sync import WAIT, StampBuffer, group_choice
 from exo_estimation.estimation.params import EstimatorParams, Payload
 from exo_estimation.model.human_model import HumanModel
-from exo_estimation.model.reference import resolve_urdf
+from exo_estimation.model.resolve import DEFAULT_SUBJECT, resolve_urdf
 from exo_estimation.nodes import convert
 
 NODE_NAME = "torque_estimator"
-DEFAULT_URDF = "humanSubject01"  # a path, a reference file name or a subject name (model.reference)
+DEFAULT_URDF = DEFAULT_SUBJECT  # a path, a package:// URI or a subject name (model.resolve)
 
 
 def params_from_node(P) -> EstimatorParams:
@@ -82,7 +82,7 @@ class TorqueEstimatorNode(Node):
         self.startup_timeout = float(P("startup_timeout_s", 5.0))
         self.want_var = bool(P("compute_variance", True))
         params = params_from_node(P)
-        self.model = HumanModel.from_urdf(resolve_urdf(urdf))
+        self.model = HumanModel.from_urdf(urdf, str(P("models_dir", "")) or None)
         self.est = Estimator(self.model, params, mode=self.mode, session=self.session)
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.pub_tau = self.create_publisher(JointTorques, str(P("torques_topic", "joint_torques")), qos)

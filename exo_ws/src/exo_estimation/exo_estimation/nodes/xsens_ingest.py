@@ -28,7 +28,7 @@ import threading
 import time
 
 import rclpy
-from exo_estimation.nodes.runtime import run_node
+from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import ImuFrame, SegmentKinematics
 from rcl_interfaces.msg import ParameterDescriptor

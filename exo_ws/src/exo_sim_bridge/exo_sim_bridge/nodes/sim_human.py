@@ -1,4 +1,4 @@
-"""sim_human: the simulated subject of the overhead task with a MuJoCo ground truth (issue 5).
+"""sim_human: the simulated subject of the overhead task with a MuJoCo ground truth.
 
 Core: ``exo_sim_bridge.sim.streamer.SimStreamer`` (prescribed motion, MuJoCo truth, noise).
 Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple) either
@@ -57,6 +57,7 @@ class SimHuman(Node):
         super().__init__("sim_human")
         d = self.declare_parameter
         d("urdf", "")
+        d("models_dir", "")
         d("output", "direct")
         d("rate", 60.0)
         d("shoe_rate", 60.0)
@@ -97,19 +98,25 @@ class SimHuman(Node):
         if not np.isfinite(self.start_delay) or self.start_delay < 0:
             raise SimParameterError("start_delay_s", f"must be >= 0 s, got {self.start_delay}")
         self.t_created = time.monotonic()
+        from exo_estimation.errors import ModelError
+        from exo_estimation.model.resolve import resolve_urdf
+        from exo_sim_bridge.sim.subject import DEFAULT_URDF
+        try:  # a path, package:// URI or subject name (models_dir: third-party models)
+            urdf = str(resolve_urdf(p("urdf") or DEFAULT_URDF, str(p("models_dir")) or None))
+        except ModelError as exc:
+            raise SimParameterError("urdf", str(exc)) from None
         exo = None
         if p("paexo"):
             from exo_estimation.model import HumanModel
             from exo_sim_bridge.sim.exo_loads import paexo_source
-            from exo_sim_bridge.sim.subject import DEFAULT_URDF
             mass = float(p("paexo_device_mass"))
             if not np.isfinite(mass) or mass < 0:
                 raise SimParameterError("paexo_device_mass", f"must be >= 0 kg, got {mass}")
-            exo = paexo_source(HumanModel.from_urdf(p("urdf") or DEFAULT_URDF),
+            exo = paexo_source(HumanModel.from_urdf(urdf),
                                support_level=float(p("paexo_support_level")), device_mass=mass,
                                belt_couple=bool(p("paexo_belt_couple")))
         config = SessionConfig(
-            urdf=p("urdf") or None, n_trials=int(p("n_trials")), rate=float(p("rate")),
+            urdf=urdf, n_trials=int(p("n_trials")), rate=float(p("rate")),
             shoe_rate=float(p("shoe_rate")), seed=int(p("seed")), tool_mass=float(p("tool_mass")),
             tool_length=float(p("tool_length")), left_hand_force=tuple(float(x) for x in p("left_hand_force")),
             posture_variation=float(p("posture_variation")), sway_amplitude=float(p("sway_amplitude")),

@@ -1,4 +1,4 @@
-"""The simulated subject of the overhead task with an independent MuJoCo ground truth (issue 5).
+"""The simulated subject of the overhead task with an independent MuJoCo ground truth.
 
 Modules: ``subject`` (the MuJoCo model with the suit's and shoes' sensor sites and the tool),
 ``mujoco_prep`` (URDF -> MjSpec), ``mj_state`` (Pinocchio <-> MuJoCo conventions),

@@ -1,4 +1,4 @@
-"""Preparation of an IIT human URDF for MuJoCo's ``MjSpec`` (issue 5 part 1).
+"""Preparation of an IIT human URDF for MuJoCo's ``MjSpec``.
 
 MuJoCo refuses moving bodies with zero mass (the massless intermediate links ``*_f1``, ``*_f2``
 of the IIT models that chain the 1-DoF joints of a 3-DoF anatomical joint: "mass and inertia of

@@ -1,7 +1,7 @@
-"""Sensor noise models of the simulated suit and shoes (issue 5 part 3), seeded and reproducible.
+"""Sensor noise models of the simulated suit and shoes, seeded and reproducible.
 
 **Default rule: consistent with the estimator's default covariances** (``EstimatorParams``,
-PRODUCT.md §3): for a measurement the estimator weights with a covariance ``sigma^2``, the
+docs/models/estimator.md): for a measurement the estimator weights with a covariance ``sigma^2``, the
 simulated white noise has std ``sigma`` and the constant per-sensor bias / offset has std
 ``OFFSET_FRACTION * sigma`` (0.2): a bias the estimator cannot see in one frame stays small next
 to the noise it is told about. (Before this rule the F/T offsets were 0.5 N / 0.05 N m per sensor,

@@ -1,4 +1,4 @@
-"""Prescribed kinematics of the overhead pointing task (seed 003 §III), issue 5 part 1.
+"""Prescribed kinematics of the overhead pointing task (seed 003 §III).
 
 The motion is the solution of a second-order differential inverse kinematics (an acceleration-
 level, weighted least-norm resolution, integrated with RK4 on the configuration Lie group):

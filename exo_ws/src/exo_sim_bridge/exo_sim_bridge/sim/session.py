@@ -1,11 +1,11 @@
-"""A simulated overhead session (issue 5): motion -> MuJoCo truth -> noisy sensors -> recording.
+"""A simulated overhead session: motion -> MuJoCo truth -> noisy sensors -> recording.
 
 ``run_session(config)`` integrates the prescribed motion (``overhead_motion``) at the shoe rate,
 computes the MuJoCo truth and the sensor readings (``truth``) at every shoe sample, adds noise
 (``noise``) and keeps the suit quantities every ``shoe_rate / rate`` samples (Xsens at 60 Hz,
 shoes at 1 kHz in seed 003 §III-A; the defaults run both at 60 Hz, the estimator rate).
 ``export_case(recording, path)`` writes the estimator case NPZ
-(../shared/notes/estimator-case-format.md) with the ground truth (``tau_true``,
+(docs/formats/estimator-case.md) with the ground truth (``tau_true``,
 ``contact_wrenches_true``, ``hand_wrenches_true``, ...). Measured foot wrenches in the case are
 the four (noisy) shoe readings recombined per foot in the foot frame (``shoe_layout.combine``),
 the ``exo_estimation.ingest.shoes`` convention.

@@ -2,16 +2,12 @@
 
 The IIT shoes carry four F/T sensors (front and rear of each shoe). A sensor pose is given as
 ``foot_H_sensor`` (4x4 homogeneous transform, metres) in the URDF foot link frame (origin at the
-ankle joint, x forward, z up in the standing posture). The defaults below put the sensors on the
-sole plane of the IIT reference feet (foot box bottom at z = -0.0785 m in humanSubject01):
-front under the metatarsals (x = +0.10 m), rear under the heel (x = -0.01 m), axes aligned with
-the foot frame.
-
-The shoe combiner of the ingestion (``exo_estimation.ingest.shoes.ShoeGeometry``) is the single
-definition when it is importable (its defaults: front x = +0.11 m, rear x = -0.02 m, z = -0.09 m,
-axis-aligned), so that simulation and ingestion agree; the local table below is only the
-fall-back. Sensor names are ``<foot>_<front|rear>``. The floor (z = 0 in the world) is the
-sensors' plane: ``sole_z()`` is the lowest sensor z in the foot frame.
+ankle joint, x forward, z up in the standing posture). One definition serves the simulation and
+the ingestion (``exo_estimation.ingest.shoes.ShoeGeometry``), so that both agree: the model's
+``<foot>_<front|rear>_ft`` frames when it has them (the project's generated subjects), else the
+ingestion's default table (front x = +0.11 m, rear x = -0.02 m, z = -0.09 m, axis-aligned: the
+IIT models' feet). Sensor names are ``<foot>_<front|rear>``. The floor (z = 0 in the world) is
+the sensors' plane: ``sole_z()`` is the lowest sensor z in the foot frame.
 """
 from __future__ import annotations
 
@@ -19,37 +15,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-SOLE_Z = -0.0785  # m, sole plane in the foot frame (IIT reference foot)
+from exo_estimation.ingest.shoes import ShoeGeometry
 
 
-def _pose(x: float, y: float, z: float) -> np.ndarray:
-    H = np.eye(4)
-    H[:3, 3] = (x, y, z)
-    return H
-
-
-_LOCAL_DEFAULTS: dict[str, tuple[str, np.ndarray]] = {
-    "LeftFoot_front": ("LeftFoot", _pose(0.10, 0.0, SOLE_Z)),
-    "LeftFoot_rear": ("LeftFoot", _pose(-0.01, 0.0, SOLE_Z)),
-    "RightFoot_front": ("RightFoot", _pose(0.10, 0.0, SOLE_Z)),
-    "RightFoot_rear": ("RightFoot", _pose(-0.01, 0.0, SOLE_Z)),
-}
-
-
-def _defaults() -> dict[str, tuple[str, np.ndarray]]:
-    try:  # the ingestion's table wins when it exists (one definition for both sides)
-        from exo_estimation.ingest.shoes import ShoeGeometry  # type: ignore
-
-        out = {}
-        for (foot, sensor), pose in ShoeGeometry().poses.items():
-            H = np.eye(4)
-            H[:3, :3], H[:3, 3] = pose.R, pose.p
-            out[f"{foot}_{sensor}"] = (str(foot), H)
-        if out:
-            return out
-    except ImportError:  # module absent: keep the local table
-        pass
-    return dict(_LOCAL_DEFAULTS)
+def _sensors(geometry: ShoeGeometry) -> tuple["ShoeSensor", ...]:
+    out = []
+    for (foot, sensor), pose in sorted(geometry.poses.items()):
+        H = np.eye(4)
+        H[:3, :3], H[:3, 3] = pose.R, pose.p
+        out.append(ShoeSensor(f"{foot}_{sensor}", str(foot), H))
+    return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -76,8 +51,15 @@ def sole_z(sensors=None) -> float:
 
 
 def default_shoe_sensors() -> tuple[ShoeSensor, ...]:
-    """The four sensors (LeftFoot_front, LeftFoot_rear, RightFoot_front, RightFoot_rear)."""
-    return tuple(ShoeSensor(n, foot, H.copy()) for n, (foot, H) in sorted(_defaults().items()))
+    """The four sensors (LeftFoot_front, LeftFoot_rear, RightFoot_front, RightFoot_rear) of the
+    ingestion's default table."""
+    return _sensors(ShoeGeometry())
+
+
+def shoe_sensors_of(human) -> tuple[ShoeSensor, ...]:
+    """The sensors of a `HumanModel`: its ``*_ft`` frames, else the default table."""
+    geometry = ShoeGeometry.from_model(human)
+    return _sensors(geometry) if geometry is not None else default_shoe_sensors()
 
 
 def combine(sensors, readings: np.ndarray, feet=("LeftFoot", "RightFoot")) -> np.ndarray:

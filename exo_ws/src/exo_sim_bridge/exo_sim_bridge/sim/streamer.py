@@ -1,4 +1,4 @@
-"""Online simulated subject for the ``sim_human`` node (issue 5 part 4), free of ROS.
+"""Online simulated subject for the ``sim_human`` node, free of ROS.
 
 ``SimStreamer.next_sample()`` advances the prescribed motion by one suit period (1 / ``rate``)
 and returns a ``SimSample``: the state, the MuJoCo truth, the noisy IMU readings, the world

@@ -1,13 +1,15 @@
-"""The simulated subject (issue 5 part 1): an IIT human model in MuJoCo with the suit's sensors.
+"""The simulated subject: a 48-DoF human model in MuJoCo with the suit's sensors.
 
-Built from a reference URDF (default ``humanSubject01_48dof.urdf`` of the shared reference
-folder) or from anthropometrics (``exo_estimation.model.anthropometric.generate_urdf``), loaded
+Built from a URDF (default: the project's subject ``exoSubject01``, ``exo_description``; any
+path, ``package://`` URI or subject name of ``exo_estimation.model.resolve``) or from
+anthropometrics (``exo_estimation.model.anthropometric.generate_urdf``), loaded
 in MuJoCo through ``MjSpec`` (see ``mujoco_prep``), with:
 
 - the 17 Xsens IMUs (seed 003 §III-A): one site per URDF ``<sensor>`` pose (``link_H_sensor``)
   carrying a MuJoCo ``accelerometer`` (proper acceleration, m/s^2, site frame), ``gyro`` (rad/s,
   site frame) and ``framequat`` (site orientation in the world, wxyz in MuJoCo);
-- the four shoe F/T sensor sites (``shoe_layout``), poses in the foot frames;
+- the four shoe F/T sensor sites, poses in the foot frames: the model's ``<foot>_<sensor>_ft``
+  frames when it has them, else the ingestion's default table (``shoe_layout``);
 - the hand-held tool of seed 003 §III (0.66 kg power drill): a welded body ``Tool`` in
   ``RightHand`` (a point mass at the grip; the tool tip at ``tool_length`` from the grip along the
   hand's long axis, wrist -> hand centre of mass). MuJoCo's dynamics include it, the estimator
@@ -21,7 +23,6 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Sequence
 
 import mujoco
@@ -29,17 +30,13 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import ModelError
-from exo_estimation.model.reference import reference_dir, resolve_urdf
+from exo_estimation.model.resolve import DEFAULT_SUBJECT, resolve_urdf
 from exo_estimation.model import HumanModel
 from exo_sim_bridge.errors import SimModelError, SimParameterError
 from exo_sim_bridge.sim.mujoco_prep import spec_from_urdf
-from exo_sim_bridge.sim.shoe_layout import ShoeSensor, default_shoe_sensors
+from exo_sim_bridge.sim.shoe_layout import ShoeSensor, shoe_sensors_of
 
-try:  # the shared reference models beside the clone (exo_estimation.model.reference)
-    REFERENCE_DIR = reference_dir()
-except ModelError:  # pragma: no cover - only without the shared folder; from_urdf then says so
-    REFERENCE_DIR = Path("humanSubject-reference-models-not-found")
-DEFAULT_URDF = REFERENCE_DIR / "humanSubject01_48dof.urdf"
+DEFAULT_URDF = DEFAULT_SUBJECT
 TOOL_MASS = 0.66  # kg, seed 003 §III (power drill)
 TOOL_LENGTH = 0.20  # m, grip to tip (not given in the seed: a parameter)
 TOOL_HAND = "RightHand"
@@ -82,7 +79,7 @@ class SimSubject:
         if not np.isfinite(tool_length) or tool_length < 0.0 or tool_length > 1.0:
             raise SimParameterError("tool_length", f"must be in [0, 1] m, got {tool_length}")
         self.human = human
-        self.shoe_sensors = tuple(shoe_sensors) if shoe_sensors is not None else default_shoe_sensors()
+        self.shoe_sensors = tuple(shoe_sensors) if shoe_sensors is not None else shoe_sensors_of(human)
         for s in self.shoe_sensors:
             if s.foot not in human.link_names:
                 raise SimParameterError("shoe_sensors", f"sensor '{s.name}' on unknown link '{s.foot}'")
@@ -112,12 +109,11 @@ class SimSubject:
 
     # ----------------------------------------------------------------- construction
     @classmethod
-    def from_urdf(cls, path: str | os.PathLike | None = None, **kw) -> "SimSubject":
-        """Subject of a URDF file (default: humanSubject01 of the shared reference folder).
-
-        `path` may also be a reference model's file or subject name (`humanSubject01`)."""
+    def from_urdf(cls, path: str | os.PathLike | None = None, models_dir: str | None = None, **kw) -> "SimSubject":
+        """Subject of a URDF (default: the project's ``exoSubject01``); `path` may be a file,
+        a ``package://`` URI or a subject name (``model.resolve``, `models_dir` for third-party ones)."""
         try:
-            path = resolve_urdf(DEFAULT_URDF if path is None else path)
+            path = resolve_urdf(DEFAULT_URDF if path is None else path, models_dir)
         except ModelError as exc:
             raise SimParameterError("urdf", str(exc)) from None
         return cls(HumanModel.from_urdf(path), **kw)

@@ -1,4 +1,4 @@
-"""Ground truth from MuJoCo for one prescribed sample (issue 5 part 2).
+"""Ground truth from MuJoCo for one prescribed sample.
 
 Given the Pinocchio state ``(q, v, a)`` of the prescribed motion, MuJoCo (``mj_inverse``) gives the
 total generalized force ``qfrc_inverse = M(q) qacc + c(q, qvel)`` that realizes it (gravity,

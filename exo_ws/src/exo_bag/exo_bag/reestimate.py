@@ -1,0 +1,358 @@
+"""`exo reestimate BAG --out BAG2`: human_state + the torque estimator over a bag, without DDS.
+
+Reads BAG (MCAP or SQLite3, ``exo_bag.reader``) in storage order and drives the nodes' own logic
+(``exo_bag.estimation_pipeline``: ``HumanStatePipeline`` = the human_state node, ``EstimatorPipeline``
+= the torque_estimator node; same cores, parameters, defaults, synchronization by stamp and
+message conversions) message by message:
+
+- ``xsens/segments`` (+ ``xsens/imu_frame`` gyros) -> ``human_state``, ``joint_states``
+  (recomputed; ``--state-from-bag`` uses the bag's recorded ``human_state`` instead);
+- ``human_state`` + ``xsens/imu_frame`` + ``shoes/wrenches`` (+ ``paexo/forces`` in session WE)
+  -> ``joint_torques``, ``joint_torques/joint_states``, ``estimator/wrenches``, ``effort``.
+
+Writes a new MCAP bag (``exo_bag.writer``; refused if it exists) with those topics, a copy of
+``game/status``, ``game/target`` and the ``sim/truth/*`` topics when present (``--copy-inputs``:
+the sensor topics too, so BAG2 re-estimates by itself), and the session
+metadata of BAG (custom_data, plus ``reestimated_from``, ``reestimate_mode``, ``session``), so
+``exo analyze BAG2`` works. Every output message is logged at the bag time of the input
+message that completed it, in the order of the sequential run. Progress (frames, %, frames/s) on stderr.
+
+Parallel (``--jobs N``, default the number of cores): human_state stays sequential in this process
+(warm-started IK, causal filters) together with the reading, the synchronization and the writing;
+the estimator's frames are independent given their synchronized inputs, so they are solved in
+chunks by ``N`` worker processes (multiprocessing 'forkserver', one Estimator each, built once;
+``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with compact jobs
+(the chosen serialized payloads, no rclpy message), results written in stamp order: the output bag
+is byte-identical for every N (test_reestimate.py). The bag is written under a temporary name and
+renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
+``OUT.partial``, said on stderr (exit code 130).
+
+Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
+``torque_estimator:`` sections; absent = the nodes' defaults), ``--mode sot|task2``,
+``--session NE|WE`` (default: the bag's ``session`` metadata, else the recorded
+``joint_torques`` / ``game/status`` session, else WE if ``paexo/forces`` is in the bag, else NE),
+``--urdf`` (both models), ``--greedy-sync`` (the live node's first-arrived rule, see
+estimation_pipeline), ``--jobs N``.
+
+Foreign bags (another writer, e.g. rosbags' SQLite3 storage) are read the same way; the
+estimator needs the joint state, so a bag with neither ``xsens/segments`` nor ``human_state``
+(e.g. only ``sensor_msgs/Imu`` + ``geometry_msgs/WrenchStamped``) stops with an error naming the
+missing topic; ``shoes/left`` + ``shoes/right`` (geometry_msgs/WrenchStamped, frame_id = foot
+link, as insole_ingest publishes them) stand in for a missing ``shoes/wrenches``.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import sys
+import time
+from pathlib import Path
+
+from .errors import BagError
+from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError, cdr_stamp, node_parameters
+
+COPIED_TOPICS = ("game/status", "game/target", "sim/truth/joint_torques", "sim/truth/wrenches")
+OUT_TYPES = {
+    "human_state": "exo_msgs/msg/HumanState", "joint_states": "sensor_msgs/msg/JointState",
+    "torques_topic": "exo_msgs/msg/JointTorques", "torque_states_topic": "sensor_msgs/msg/JointState",
+    "wrenches_topic": "exo_msgs/msg/LinkWrenches", "effort_topic": "exo_msgs/msg/EffortSummary",
+}
+
+
+def _n(topic: str) -> str:
+    return topic if topic.startswith("/") else "/" + topic
+
+
+def bag_session(reader, paexo_topic: str = "/paexo/forces") -> str:
+    """Session of a bag: metadata, then the recorded joint_torques / game/status, then paexo presence."""
+    s = reader.custom_data.get("session", "")
+    if s in ("NE", "WE"):
+        return s
+    for topic in ("/joint_torques", "/game/status"):
+        if topic in reader.topics:
+            for m in reader.messages([topic]):
+                try:
+                    s = str(m.decode().session)
+                except (BagError, AttributeError):
+                    break
+                if s in ("NE", "WE"):
+                    return s
+                break
+    return "WE" if _n(paexo_topic) in reader.topics else "NE"
+
+
+class _ShoePairs:
+    """shoes/left + shoes/right WrenchStamped of equal stamp -> serialized LinkWrenches (link frame)."""
+
+    def __init__(self):
+        self.open: dict[float, dict] = {}
+
+    def push(self, raw: bytes):
+        import numpy as np
+        from geometry_msgs.msg import WrenchStamped
+        from rclpy.serialization import deserialize_message
+
+        from exo_estimation.nodes import convert
+
+        m = deserialize_message(raw, WrenchStamped)
+        t = convert.stamp_from_msg(m.header.stamp)
+        d = self.open.setdefault(t, {})
+        d[m.header.frame_id or ("LeftFoot" if not d else "RightFoot")] = np.array(
+            [m.wrench.force.x, m.wrench.force.y, m.wrench.force.z, m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z])
+        if len(d) < 2:
+            return None
+        del self.open[t]
+        for old in [k for k in self.open if k < t]:
+            del self.open[old]
+        return convert.link_wrenches_to_cdr(dict(sorted(d.items())), "shoes", t)
+
+
+class _Progress:
+    def __init__(self, total: int, stream=sys.stderr, period: float = 0.5):
+        self.total, self.stream, self.period = max(total, 0), stream, period
+        self.t0 = self.last = time.monotonic()
+        self.done = 0
+
+    def step(self, n: int = 1) -> None:
+        self.done += n
+        now = time.monotonic()
+        if now - self.last >= self.period:
+            self.last = now
+            self.show(now)
+
+    def show(self, now: float | None = None, end: str = "\r") -> None:
+        now = time.monotonic() if now is None else now
+        rate = self.done / max(now - self.t0, 1e-9)
+        pct = f"{100.0 * self.done / self.total:5.1f} %" if self.total else "  ?  %"
+        print(f"reestimate: {self.done}/{self.total} frames {pct}, {rate:.0f} frames/s", end=end,
+              file=self.stream, flush=True)
+
+
+def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = None, session: str | None = None,
+               urdf: str | None = None, state_from_bag: bool = False, complete: bool = True,
+               copy_inputs: bool = False, fast: bool = True, progress_stream=sys.stderr, jobs: int = 1,
+               chunk: int = 48) -> dict:
+    """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
+
+    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``;
+    human_state, reading and writing stay sequential here), results written in stamp order,
+    bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
+    at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
+    and left as ``<out>.partial`` (said on stderr), ``out`` is not created.
+    ``fast=False``: inputs deserialized by rclpy and every output built as a message (the node's
+    exact path, always sequential; the fast path gives the same fields, see test_reestimate.py)."""
+    from .reader import BagReader
+    from .writer import BagWriter
+
+    out = Path(out)
+    if out.exists():
+        from .errors import BagExistsError
+        raise BagExistsError(f"output bag {out} exists already, not overwriting", out)
+    reader = BagReader(bag)
+    hs_params = node_parameters(params_file, "human_state")
+    te_params = node_parameters(params_file, "torque_estimator")
+    if urdf:
+        hs_params["urdf_path"] = te_params["urdf_path"] = urdf
+    seg_t = _n(str(hs_params.get("segments_topic", "xsens/segments")))
+    imu_hs_t = _n(str(hs_params.get("imu_topic", "xsens/imu_frame")))
+    state_t = _n(str(te_params.get("state_topic", "human_state")))
+    imu_t = _n(str(te_params.get("imu_topic", "xsens/imu_frame")))
+    shoes_t = _n(str(te_params.get("shoes_topic", "shoes/wrenches")))
+    paexo_t = _n(str(te_params.get("paexo_topic", "paexo/forces")))
+    have = set(reader.topics)
+    if not state_from_bag and seg_t not in have:
+        if state_t in have:
+            raise ReestimateError(f"bag {bag} has no {seg_t} (exo_msgs/SegmentKinematics) to recompute the human "
+                                  f"state; it has {state_t}: use --state-from-bag", bag)
+        raise ReestimateError(f"bag {bag} has no {seg_t} (exo_msgs/SegmentKinematics) nor {state_t} "
+                              f"(exo_msgs/HumanState): the joint state cannot be computed; topics: {sorted(have)}", bag)
+    if state_from_bag and state_t not in have:
+        raise ReestimateError(f"bag {bag} has no {state_t} (exo_msgs/HumanState) for --state-from-bag", bag)
+    shoe_pairs = None
+    if shoes_t not in have:
+        if {"/shoes/left", "/shoes/right"} <= have:
+            shoe_pairs = _ShoePairs()
+        else:
+            raise ReestimateError(f"bag {bag} has no {shoes_t} (exo_msgs/LinkWrenches) nor /shoes/left + "
+                                  f"/shoes/right (geometry_msgs/WrenchStamped): no foot wrenches", bag)
+    session = session or te_params.get("session") or bag_session(reader, paexo_t)
+    if session not in ("NE", "WE"):
+        raise ReestimateError(f"--session must be NE or WE, got {session!r}")
+    if session == "WE" and paexo_t not in have:
+        raise ReestimateError(f"session WE needs {paexo_t} (exo_msgs/PaexoForces), not in bag {bag}", bag)
+    if imu_t not in have:
+        raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
+
+    hs = None if state_from_bag else HumanStatePipeline(hs_params)
+    est = EstimatorPipeline(te_params, mode=mode, session=session, complete=complete, fast=fast)
+    custom = dict(reader.custom_data)
+    custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
+    copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have]
+    inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
+              if copy_inputs and t in have and (t != state_t)]
+    wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
+    from rclpy.serialization import serialize_message
+
+    total = reader.counts.get(state_t if state_from_bag else seg_t, 0)
+    prog = _Progress(total, progress_stream) if progress_stream is not None else None
+    n_states = n_est = 0
+    t_start = time.perf_counter()
+    partial = out.with_name(out.name + ".partial")
+    if partial.exists():
+        from .errors import BagExistsError
+        raise BagExistsError(f"{partial} exists (an interrupted run?): remove it first", partial)
+    import shutil
+    import tempfile
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp_dir = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    tmp = tmp_dir / out.name  # same bag name -> same storage file names as the final bag
+    writer = BagWriter(tmp, custom_data=custom)
+    disp = None
+    ok = False
+    try:
+        T = est.topics
+        out_topics = {T[k]: v for k, v in OUT_TYPES.items() if k in T}
+        if hs is not None:
+            out_topics[hs.topics["state_topic"]] = OUT_TYPES["human_state"]
+            out_topics[hs.topics["joint_states_topic"]] = OUT_TYPES["joint_states"]
+        for topic, typ in out_topics.items():
+            writer.add_topic(topic, typ)
+        for topic in copied + [t for t in dict.fromkeys(inputs) if t not in out_topics]:
+            writer.add_topic(topic, reader.topics[topic])
+
+        def write_outputs(r, ts):
+            nonlocal n_est
+            for topic, msg in r.items():
+                writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
+            n_est += 1
+
+        if fast:
+            disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
+            write = disp.write
+
+            def emit(results, ts):
+                for r in results:
+                    disp.submit(r, ts)
+        else:
+            def emit(results, ts):
+                for r in results:
+                    write_outputs(r, ts)
+            write = writer.write
+
+        def states(results, ts):
+            """human_state's outputs: written, then fed to the estimator's synchronization."""
+            nonlocal n_states
+            for _, state_cdr, js_cdr in results:
+                n_states += 1
+                write(hs.topics["state_topic"], ts, state_cdr)
+                write(hs.topics["joint_states_topic"], ts, js_cdr)
+                emit(est.on_state(state_cdr), ts)
+                if prog:
+                    prog.step()
+
+        ts = 0
+        for m in reader.messages(sorted(wanted)):
+            topic, ts, raw = m.topic, m.timestamp, m.data
+            if topic in copied:
+                write(topic, ts, raw)
+                continue
+            if topic in inputs:
+                write(topic, ts, raw)
+            if hs is not None and topic == imu_hs_t:
+                states(hs.on_imu(raw), ts)
+            if topic == imu_t:
+                emit(est.on_group("imu", raw), ts)
+            elif topic == shoes_t:
+                emit(est.on_group("shoes", raw), ts)
+            elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
+                lw = shoe_pairs.push(raw)
+                if lw is not None:
+                    emit(est.on_group("shoes", lw), ts)
+            elif topic == paexo_t:
+                emit(est.on_group("exo", raw), ts)
+            elif hs is not None and topic == seg_t:
+                states(hs.on_segments(raw), ts)
+            elif hs is None and topic == state_t:
+                n_states += 1
+                emit(est.on_state(raw), ts)
+                if prog:
+                    prog.step()
+        emit(est.finish(), ts)
+        if disp is not None:
+            disp.finish()
+        ok = True
+    finally:
+        if disp is not None:
+            disp.close(terminate=not ok)
+        writer.close()
+        if ok:
+            tmp.rename(out)
+            shutil.rmtree(tmp_dir, ignore_errors=True)
+        else:
+            tmp.rename(partial)
+            shutil.rmtree(tmp_dir, ignore_errors=True)
+            if prog:
+                prog.show(end="\n")
+            print(f"reestimate: stopped after {n_states} states / {n_est} estimates written: the partial bag "
+                  f"(closed, readable) is {partial}; {out} was not created", file=sys.stderr, flush=True)
+    wall = time.perf_counter() - t_start
+    if prog:
+        prog.show(end="\n")
+    if reader.problems:
+        for p in reader.problems:
+            print(f"reestimate: warning: {p}", file=sys.stderr)
+    return {"states": n_states, "estimates": n_est, "dropped": est.dropped, "degraded": est.degraded,
+            "missing": dict(est.missing_counts), "human_state_errors": hs.errors if hs else 0,
+            "waiting_at_end": hs.pending if hs else 0, "wall_s": wall, "session": session, "mode": est.mode,
+            "last_error": est.last_error or (hs.last_error if hs else "")}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="exo reestimate", description=__doc__.split("\n")[0])
+    ap.add_argument("bag", help="input bag (directory, or a .mcap file)")
+    ap.add_argument("--out", required=True, help="output bag directory (must not exist)")
+    ap.add_argument("--params", default=None, help="ROS 2 parameter YAML (human_state:, torque_estimator:)")
+    ap.add_argument("--mode", choices=("sot", "task2"), default=None)
+    ap.add_argument("--session", choices=("NE", "WE"), default=None)
+    ap.add_argument("--urdf", default=None, help="human model URDF (both nodes' urdf_path)")
+    ap.add_argument("--state-from-bag", action="store_true", help="use the recorded human_state (no IK)")
+    ap.add_argument("--copy-inputs", action="store_true", help="also copy the sensor topics into the output")
+    ap.add_argument("--greedy-sync", action="store_true", help="the live node's first-arrived sync rule")
+    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    ap.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1,
+                    help="estimator worker processes (1: everything in this process; default: the cores)")
+    args = ap.parse_args(argv)
+    if args.jobs < 1:
+        ap.error("--jobs must be >= 1")
+    from exo_estimation.errors import ExoEstimationError
+
+    def _term(signum, frame):
+        raise KeyboardInterrupt  # SIGTERM as Ctrl-C: workers stopped, partial bag closed and named
+
+    import threading
+    prev = signal.signal(signal.SIGTERM, _term) if threading.current_thread() is threading.main_thread() else None
+    try:
+        s = reestimate(args.bag, args.out, params_file=args.params, mode=args.mode, session=args.session,
+                       urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync, copy_inputs=args.copy_inputs,
+                       progress_stream=None if args.quiet else sys.stderr, jobs=args.jobs)
+    except (BagError, ExoEstimationError) as exc:
+        print(f"exo reestimate: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("exo reestimate: interrupted", file=sys.stderr)
+        return 130
+    finally:
+        if prev is not None:
+            signal.signal(signal.SIGTERM, prev)
+    dur = s["wall_s"]
+    print(f"exo reestimate: {s['states']} states, {s['estimates']} estimates ({s['dropped']} dropped, "
+          f"{s['degraded']} degraded {s['missing'] or ''}), session {s['session']}, mode {s['mode']}, "
+          f"{dur:.1f} s ({s['states'] / max(dur, 1e-9):.0f} frames/s) -> {args.out}")
+    if s["last_error"]:
+        print(f"exo reestimate: last error: {s['last_error']}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,306 @@
+"""`exo reestimate` on simulated bags: outputs, metadata, errors, foreign bags.
+
+The live-equality test (same torques as the live estimator) is tests/test_reestimate_graph.py."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from exo_bag.reader import BagReader
+from exo_bag.reestimate import main, reestimate
+from exo_sim_bridge.sim.bag_export import write_simulated_bag
+from exo_bag.errors import BagExistsError
+
+SECONDS = 2.0
+PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
+
+
+@pytest.fixture(scope="module")
+def sim_bag(tmp_path_factory):
+    d = tmp_path_factory.mktemp("reest")
+    (d / "p.yaml").write_text(PARAMS)
+    n = write_simulated_bag(d / "in", SECONDS, seed=3, session="NE")
+    out = d / "out"
+    summary = reestimate(d / "in", out, params_file=str(d / "p.yaml"), copy_inputs=True, progress_stream=None)
+    return d, n, out, summary
+
+
+def torques(bag) -> dict:
+    rd = BagReader(bag)
+    return {(m.decode().header.stamp.sec, m.decode().header.stamp.nanosec): np.array(m.decode().torque)
+            for m in rd.messages(["joint_torques"])}
+
+
+def test_outputs_and_metadata(sim_bag):
+    d, n, out, s = sim_bag
+    assert s["states"] == n and s["estimates"] == n and s["dropped"] == 0 and s["degraded"] == 0
+    rd = BagReader(out)
+    for topic in ("/joint_torques", "/joint_torques/joint_states", "/estimator/wrenches", "/effort",
+                  "/human_state", "/joint_states"):
+        assert rd.counts[topic] == n, topic
+    assert rd.custom_data["subject"] == "sim3" and rd.custom_data["session"] == "NE"
+    assert rd.custom_data["reestimate_mode"] == "sot" and rd.custom_data["reestimated_from"].endswith("in")
+    tau = torques(out)
+    stamps_in = {(m.decode().header.stamp.sec, m.decode().header.stamp.nanosec)
+                 for m in BagReader(d / "in").messages(["xsens/segments"])}
+    assert set(tau) == stamps_in  # one estimate per segments frame, stamped like it
+    first = next(m.decode() for m in rd.messages(["joint_torques"]))
+    assert first.session == "NE" and first.mode == "sot" and len(first.torque) == 48
+
+
+def test_state_from_bag_reproduces_torques(sim_bag, tmp_path):
+    """The written human_state is what drove the estimator: re-estimating from it is bit-equal."""
+    d, n, out, _ = sim_bag
+    s = reestimate(out, tmp_path / "again", state_from_bag=True, progress_stream=None)
+    assert s["estimates"] == n
+    a, b = torques(out), torques(tmp_path / "again")
+    assert a.keys() == b.keys()
+    assert max(np.max(np.abs(a[k] - b[k])) for k in a) <= 1e-9
+
+
+def test_torques_close_to_simulation_truth(sim_bag):
+    """Independent truth: the MuJoCo inverse-dynamics torques of the simulated subject (what
+    sim_human publishes on sim/truth/joint_torques), regenerated for the bag's frames. After the
+    filter start-up (20 frames) the estimate follows them: whole-body error norm < 40 % of the
+    torque norm (measured 22 %, seed 0), right shoulder flexion RMS error < 1 N m (measured 0.12)."""
+    from exo_sim_bridge.sim.noise import NoiseParams
+    from exo_sim_bridge.sim.session import SessionConfig
+    from exo_sim_bridge.sim.streamer import SimStreamer
+    d, n, out, _ = sim_bag
+    sim = SimStreamer(SessionConfig(rate=60.0, shoe_rate=60.0, seed=3, noise=NoiseParams()))
+    truth = np.array([sim.next_sample().truth.tau for _ in range(n)])
+    names = list(next(m.decode() for m in BagReader(out).messages(["joint_torques"])).joint_names)
+    assert names == list(sim.subject.joint_names)
+    est = np.array([v for _, v in sorted(torques(out).items())])
+    e = est[20:] - truth[20:]
+    assert np.linalg.norm(e, axis=1).mean() < 0.4 * np.linalg.norm(truth[20:], axis=1).mean()
+    j = names.index("jRightShoulder_roty")
+    assert np.sqrt(np.mean(e[:, j] ** 2)) < 1.0
+
+
+def test_refuses_overwrite_and_names_missing_topic(sim_bag, tmp_path, capsys):
+    d, n, out, _ = sim_bag
+    with pytest.raises(BagExistsError):
+        reestimate(d / "in", out, progress_stream=None)
+    assert main([str(d / "in"), "--out", str(out), "--quiet"]) == 2
+    assert "exists already" in capsys.readouterr().err
+    from exo_bag.writer import BagWriter
+    with BagWriter(tmp_path / "noseg", custom_data={"session": "NE"}) as w:
+        w.add_topic("xsens/imu_frame", "exo_msgs/msg/ImuFrame")
+    assert main([str(tmp_path / "noseg"), "--out", str(tmp_path / "o"), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "/xsens/segments" in err and "/human_state" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_foreign_sqlite3_bag(sim_bag, tmp_path, capsys):
+    """A rosbags SQLite3 bag: segments + imu_frame + the shoes as two geometry_msgs/WrenchStamped
+    (shoes/left, shoes/right, frame_id = foot) re-estimates to the same torques as the MCAP bag;
+    one with only sensor_msgs/Imu + WrenchStamped (no segments): a clear error naming the topic."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+
+    from exo_estimation.nodes import convert
+    from exo_bag.typestore import exo_typestore
+    d, n, out, _ = sim_bag
+    ts = exo_typestore()
+    rd = BagReader(d / "in")
+    bag = tmp_path / "sqlite"
+    with Writer(bag, version=9, storage_plugin=StoragePlugin.SQLITE3) as w:
+        c = {t: w.add_connection(t, typ, typestore=ts) for t, typ in (
+            ("/xsens/imu_frame", "exo_msgs/msg/ImuFrame"), ("/xsens/segments", "exo_msgs/msg/SegmentKinematics"),
+            ("/shoes/left", "geometry_msgs/msg/WrenchStamped"), ("/shoes/right", "geometry_msgs/msg/WrenchStamped"))}
+        for m in rd.messages():
+            if m.topic == "/shoes/wrenches":
+                lw = m.decode()
+                t = lw.header.stamp.sec + lw.header.stamp.nanosec * 1e-9
+                for x in lw.wrenches:
+                    side = "/shoes/left" if x.link_name == "LeftFoot" else "/shoes/right"
+                    f, tq = x.wrench.force, x.wrench.torque
+                    w.write(c[side], m.timestamp, convert.wrench_stamped_to_cdr([f.x, f.y, f.z, tq.x, tq.y, tq.z],
+                                                                                x.link_name, t))
+            else:
+                w.write(c[m.topic], m.timestamp, m.data)
+    (tmp_path / "p.yaml").write_text(PARAMS)
+    s = reestimate(bag, tmp_path / "sq_out", params_file=str(tmp_path / "p.yaml"), session="NE", progress_stream=None)
+    assert s["estimates"] == n
+    a, b = torques(out), torques(tmp_path / "sq_out")
+    assert a.keys() == b.keys() and max(np.max(np.abs(a[k] - b[k])) for k in a) <= 1e-9
+    imu_only = tmp_path / "imu_only"
+    with Writer(imu_only, version=9, storage_plugin=StoragePlugin.SQLITE3) as w:
+        ci = w.add_connection("/xsens/imu", "sensor_msgs/msg/Imu", typestore=ts)
+        cw = w.add_connection("/shoes/left", "geometry_msgs/msg/WrenchStamped", typestore=ts)
+        w.write(ci, 10**9, ts.serialize_cdr(ts.types["sensor_msgs/msg/Imu"](
+            **_imu_fields(ts)), "sensor_msgs/msg/Imu"))
+        w.write(cw, 10**9, convert.wrench_stamped_to_cdr(np.zeros(6), "LeftFoot", 1.0))
+    assert main([str(imu_only), "--out", str(tmp_path / "o2"), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "/xsens/segments" in err and "joint state cannot be computed" in err
+
+
+def _imu_fields(ts):
+    T = ts.types
+    Time, Header = T["builtin_interfaces/msg/Time"], T["std_msgs/msg/Header"]
+    V, Q = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
+    z = np.zeros(9)
+    return dict(header=Header(stamp=Time(sec=1, nanosec=0), frame_id="Pelvis"), orientation=Q(x=0.0, y=0.0, z=0.0, w=1.0),
+                orientation_covariance=z, angular_velocity=V(x=0.0, y=0.0, z=0.0), angular_velocity_covariance=z,
+                linear_acceleration=V(x=0.0, y=0.0, z=9.81), linear_acceleration_covariance=z)
+
+
+def test_fast_views_equal_rclpy_messages(sim_bag, tmp_path):
+    """The CDR views (inputs) and the direct estimator/wrenches serialization give the messages of
+    the node's rclpy path (fast=False) on every output topic, field-equal (floats bit-equal; the
+    raw bytes differ only in CDR padding, which rclpy's serializer leaves uninitialized)."""
+    d, n, out, _ = sim_bag
+    a, b = tmp_path / "fast", tmp_path / "slow"
+    reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None)
+    reestimate(d / "in", b, params_file=str(d / "p.yaml"), fast=False, progress_stream=None)
+    topics = ["joint_torques", "joint_torques/joint_states", "estimator/wrenches", "effort", "human_state"]
+    A = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(a).messages(topics))
+    B = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(b).messages(topics))
+    assert len(A) == 5 * n and A == B
+
+
+def _flat(msg):
+    """A rosbags message as a nested tuple; float arrays as their bytes (bit equality)."""
+    import dataclasses
+    if isinstance(msg, np.ndarray):
+        return msg.tobytes()
+    if isinstance(msg, float):
+        return np.float64(msg).tobytes()
+    if isinstance(msg, (list, tuple)):
+        return tuple(_flat(x) for x in msg)
+    if dataclasses.is_dataclass(msg):
+        return tuple((f.name, _flat(getattr(msg, f.name))) for f in dataclasses.fields(msg))
+    return msg
+
+
+def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
+    """Session WE: paexo/forces joins the synchronization (session from the bag's messages when the
+    metadata has none); without it, --session WE is refused naming the topic."""
+    from exo_msgs.msg import PaexoForces
+    from rclpy.serialization import serialize_message
+
+    from exo_estimation.nodes import convert
+    from exo_bag.writer import BagWriter
+    d, n, out, _ = sim_bag
+    assert main([str(d / "in"), "--out", str(tmp_path / "x"), "--session", "WE", "--quiet"]) == 2
+    assert "/paexo/forces" in capsys.readouterr().err
+    we = tmp_path / "we"
+    rd = BagReader(d / "in")
+    with BagWriter(we, custom_data={"subject": "sim3"}) as w:
+        for t, typ in rd.topics.items():
+            w.add_topic(t, typ)
+        w.add_topic("paexo/forces", "exo_msgs/msg/PaexoForces")
+        w.add_topic("game/status", "exo_msgs/msg/GameStatus")
+        from exo_msgs.msg import GameStatus
+        status = serialize_message(GameStatus(session="WE", block=2))
+        w.write("game/status", 1000 * 10**9, status)
+        for m in rd.messages():
+            w.write(m.topic, m.timestamp, m.data)
+            if m.topic == "/xsens/segments":
+                seg = m.decode()
+                t = seg.header.stamp.sec + seg.header.stamp.nanosec * 1e-9
+                px = PaexoForces()
+                px.header.stamp = convert.stamp_to_msg(t)
+                px.wrenches = convert.link_wrenches_to_msg(
+                    {"RightUpperArm": [0.0, 0.0, 20.0, 0, 0, 0], "LeftUpperArm": [0.0, 0.0, 20.0, 0, 0, 0],
+                     "Pelvis": [0.0, 0.0, -40.0, 0, 0, 0]}, "paexo", t, frame="world").wrenches
+                w.write("/paexo/forces", m.timestamp, serialize_message(px))
+    s = reestimate(we, tmp_path / "we_out", params_file=str(d / "p.yaml"), progress_stream=None)
+    assert s["session"] == "WE" and s["estimates"] == n and s["degraded"] == 0
+    first = next(m.decode() for m in BagReader(tmp_path / "we_out").messages(["joint_torques"]))
+    assert first.session == "WE"
+    copied = [m for m in BagReader(tmp_path / "we_out").messages(["game/status"])]
+    assert [(m.timestamp, m.data) for m in copied] == [(1000 * 10**9, status)]  # copied for exo analyze
+    a, b = torques(out), torques(tmp_path / "we_out")
+    assert max(np.max(np.abs(a[k] - b[k])) for k in a) > 1e-6  # the PAEXO wrenches were used
+
+
+def _messages(bag):
+    return [(m.topic, m.timestamp, bytes(m.data)) for m in BagReader(bag).messages()]
+
+
+def test_parallel_jobs_bit_equal_to_sequential(sim_bag, tmp_path):
+    """--jobs 2 (two worker processes, small chunks so that both solve frames and they finish out
+    of order) writes the bag of --jobs 1 byte for byte, in the same order."""
+    d, n, out, _ = sim_bag
+    a, b = tmp_path / "j1", tmp_path / "j2"
+    sa = reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None, jobs=1, chunk=8)
+    sb = reestimate(d / "in", b, params_file=str(d / "p.yaml"), progress_stream=None, jobs=2, chunk=8)
+    assert sa["estimates"] == sb["estimates"] == n
+    A, B = _messages(a), _messages(b)
+    assert len(A) == 6 * n and A == B
+    assert not list(tmp_path.glob(".*"))  # no temporary directory left
+
+
+def test_interrupt_stops_workers_and_names_partial_bag(sim_bag, tmp_path, monkeypatch, capsys):
+    """Ctrl-C in the middle: the workers are stopped, ``out`` is not created, the partial bag is
+    closed (readable, its messages a prefix of the full run's) under ``out.partial`` and stderr says so."""
+    from exo_bag import estimation_pipeline as ep
+    d, n, out, _ = sim_bag
+    calls = {"n": 0}
+    orig = ep.EstimatorPipeline.on_group
+
+    def on_group(self, name, raw):
+        calls["n"] += 1
+        if calls["n"] == n // 2:
+            raise KeyboardInterrupt
+        return orig(self, name, raw)
+
+    monkeypatch.setattr(ep.EstimatorPipeline, "on_group", on_group)
+    o = tmp_path / "o"
+    with pytest.raises(KeyboardInterrupt):
+        reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None, jobs=2, chunk=4)
+    assert not o.exists()
+    part = tmp_path / "o.partial"
+    err = capsys.readouterr().err
+    assert "partial bag" in err and str(part) in err
+    got = _messages(part)
+    assert 0 < len(got) < 6 * n
+    full = {m for m in _messages(out)}
+    assert all(m in full for m in got)
+    with pytest.raises(BagExistsError):  # a second run refuses to mix with the partial one
+        reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None)
+
+
+def test_array_encoders_equal_convert():
+    """The cached-block / template encoders give the message path's content (human_state,
+    joint_states: deserialized equal to the rclpy messages; estimator/wrenches: convert's bytes)."""
+    from types import SimpleNamespace
+
+    from builtin_interfaces.msg import Time
+
+    from exo_estimation.nodes import convert
+    from exo_bag import estimation_pipeline as ep
+    rng = np.random.default_rng(1)
+    names = [f"j{k}_{'x' * (k % 5)}" for k in range(7)]
+    st = SimpleNamespace(base_position=rng.normal(size=3), base_orientation_xyzw=rng.normal(size=4),
+                         base_twist=rng.normal(size=6), base_acceleration=rng.normal(size=6),
+                         position=rng.normal(size=7), velocity=rng.normal(size=7), acceleration=rng.normal(size=7),
+                         filter_delay=0.01)
+    from exo_msgs.msg import HumanState
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+    for _ in range(2):  # second call: the name blocks from convert's cache
+        assert deserialize_message(convert.human_state_to_cdr(st, names, "Pelvis", 12.5), HumanState) == \
+            convert.human_state_to_msg(st, names, "Pelvis", 12.5)
+        assert deserialize_message(convert.joint_state_to_cdr(names, st.position, st.velocity, 3.25), JointState) == \
+            convert.joint_state_to_msg(names, st.position, st.velocity, 3.25)
+        links = ["Pelvis", "L5", "RightUpperArm", "Head"]
+        W = rng.normal(size=(4, 6))
+        assert ep.link_wrenches_fast_cdr(links, W, "estimate", 7, 123) == \
+            ep.link_wrenches_cdr(dict(zip(links, W)), "estimate", Time(sec=7, nanosec=123))
+
+
+def test_fast_imu_decoder_equals_convert(sim_bag):
+    from exo_estimation.nodes import convert
+    from exo_bag import estimation_pipeline as ep
+    d, n, out, _ = sim_bag
+    for m in list(BagReader(d / "in").messages(["xsens/imu_frame"]))[:5]:
+        (t1, a), (t2, b) = convert.imu_frame_from_cdr(m.data), ep.imu_frame_from_cdr_fast(m.data)
+        assert t1 == t2 and a.sample_counter == b.sample_counter
+        assert tuple(a.sensor_names) == b.sensor_names and tuple(a.link_names) == b.link_names
+        for x, y in ((a.orientation_xyzw, b.orientation_xyzw), (a.angular_velocity, b.angular_velocity),
+                     (a.proper_acceleration, b.proper_acceleration)):
+            assert x.tobytes() == y.tobytes()
