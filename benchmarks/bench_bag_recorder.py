@@ -32,15 +32,13 @@ def make_messages():
     """One rclpy message per topic, realistic sizes."""
     from exo_msgs.msg import ImuFrame, JointTorques
     from geometry_msgs.msg import WrenchStamped
-    from sensor_msgs.msg import Imu
+    from exo_estimation.convert import f64
     f = ImuFrame()
     f.sensor_names = [f"S{k}_imu" for k in range(17)]
     f.link_names = [f"S{k}" for k in range(17)]
-    f.imus = [Imu() for _ in range(17)]
-    for k, imu in enumerate(f.imus):
-        imu.header.frame_id = f.sensor_names[k]
-        imu.linear_acceleration.z = 9.81
-        imu.orientation.w = 1.0
+    f.orientation = f64([0.0, 0.0, 0.0, 1.0] * 17)
+    f.angular_velocity = f64([0.0] * 51)
+    f.linear_acceleration = f64([0.0, 0.0, 9.81] * 17)
     jt = JointTorques()
     jt.joint_names = [f"jJoint{k:02d}_rotx" for k in range(48)]
     jt.torque = [0.1 * k for k in range(48)]

@@ -37,7 +37,7 @@ def _frames(bag, out, n):
     from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches
     from rclpy.serialization import deserialize_message
 
-    from exo_estimation.nodes import convert
+    from exo_estimation import convert
     from exo_bag.reader import BagReader
     imu, shoes = {}, {}
     for m in BagReader(bag).messages(["xsens/imu_frame", "shoes/wrenches"]):

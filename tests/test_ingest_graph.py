@@ -72,7 +72,7 @@ class _Collector:
 def test_fake_sender_to_human_state_recovers_the_trajectory(graph):  # noqa: F811
     from exo_estimation.ingest import fake_mvn
     from exo_estimation.model.human_model import HumanModel
-    from exo_estimation.nodes.convert import human_state_from_msg, imu_frame_from_msg, stamp_from_msg
+    from exo_estimation.convert import human_state_from_msg, imu_frame_from_msg, stamp_from_msg
 
     port = _free_udp_port()
     ingest = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", f"port:={port}",
@@ -187,7 +187,7 @@ def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noq
     from exo_estimation.ingest import fake_mvn
     from exo_estimation.ingest.mvnx import write_mvnx
     from exo_estimation.model.human_model import HumanModel
-    from exo_estimation.nodes.convert import human_state_from_msg
+    from exo_estimation.convert import human_state_from_msg
 
     model = HumanModel.from_urdf(URDF)
     motion = list(fake_mvn.builtin_motion(model, 60.0, 2.0))

@@ -50,8 +50,8 @@ def received():
     return got
 
 
-def test_all_thirteen_types_are_covered():
-    assert len(NAMES) == 13, NAMES
+def test_all_twelve_types_are_covered():
+    assert len(NAMES) == 12, NAMES
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -64,14 +64,16 @@ def test_filled_message_differs_from_default_in_every_field(name):
 
 
 def test_diff_finds_a_single_nested_change():
-    from exo_msgs.msg import LinkWrenches
-    a = msg_fill.random_message(LinkWrenches, msg_fill.rng_for(1, "x"))
-    b = msg_fill.random_message(LinkWrenches, msg_fill.rng_for(1, "x"))
+    from exo_msgs.msg import PaexoForces
+    a = msg_fill.random_message(PaexoForces, msg_fill.rng_for(1, "x"))
+    b = msg_fill.random_message(PaexoForces, msg_fill.rng_for(1, "x"))
     assert msg_fill.diff_messages(a, b) == []
-    b.wrenches[0].covariance[35] += 1e-12
-    b.source = a.source + "x"
+    cov = list(b.wrenches.covariances)
+    cov[-1] += 1e-12
+    b.wrenches.covariances = cov
+    b.wrenches.source = a.wrenches.source + "x"
     diff = msg_fill.diff_messages(a, b)
-    assert [d.split(":")[0] for d in diff] == ["source", "wrenches[0].covariance[35]"], diff
+    assert [d.split(":")[0] for d in diff] == ["wrenches.source", f"wrenches.covariances[{len(cov) - 1}]"], diff
 
 
 @pytest.mark.graph

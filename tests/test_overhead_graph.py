@@ -99,6 +99,8 @@ def test_whole_body_torque_norm(sessions):
     print("per-area reduction during the holds (estimate / truth, %): " + "  ".join(
         f"{k} {cmp['hold_reduction_percent'][k]:+.1f}/{cmp['hold_reduction_percent_truth'][k]:+.1f}"
         for k in cmp["hold_reduction_percent"]))
-    assert np.sign(est) == np.sign(truth), "the estimate and the truth disagree on the whole-session change"
+    # the whole-session change is small (a few %, of either sign with the subject and the trials):
+    # the estimate must agree with the truth on its value, not only on its sign
+    assert abs(est - truth) < 3.0, f"whole-session change: estimate {est:.1f} % vs truth {truth:.1f} %"
     assert h_truth > 0, f"the simulated truth rises during the holds ({h_truth:.1f} %)"
     assert h_est > 0, f"the estimate rises during the holds ({h_est:.1f} %) while the truth drops ({h_truth:.1f} %)"

@@ -4,6 +4,7 @@ import subprocess
 import time
 
 import numpy as np
+from exo_estimation import convert
 import pytest
 from graph_helpers import stop_process
 from exo_estimation.model.resolve import project_urdf
@@ -88,30 +89,29 @@ def test_paexo_injection_node_matches_core():
         assert (m.f_rslf, m.f_rhf) == (pytest.approx(expected.f_rslf, abs=1e-12), pytest.approx(expected.f_rhf, abs=1e-12))
         assert m.beta_right == pytest.approx(expected.beta_right, abs=1e-12)
         np.testing.assert_allclose(m.u_prime_left, expected.u_prime_left, atol=1e-12)
-        assert m.support_level == 0.8 and [w.link_name for w in m.wrenches] == ["RightUpperArm", "LeftUpperArm", "Pelvis"]
-        for w, lf in zip(m.wrenches, expected.links):
-            assert w.frame == "link"
-            np.testing.assert_allclose([w.wrench.force.x, w.wrench.force.y, w.wrench.force.z,
-                                        w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z], lf.wrench, atol=1e-12)
-            np.testing.assert_allclose([w.application_point.x, w.application_point.y, w.application_point.z], lf.point)
-            np.testing.assert_allclose(np.reshape(w.covariance, (6, 6)), lf.covariance(9.0), atol=1e-12)
+        names, W, frames = convert.link_wrench_arrays_from_msg(m.wrenches)
+        points = convert.arr(m.wrenches.application_points, 3)
+        C = convert.link_wrench_covariances_from_msg(m.wrenches)
+        assert m.support_level == 0.8 and names == ("RightUpperArm", "LeftUpperArm", "Pelvis")
+        for k, lf in enumerate(expected.links):
+            assert frames[k] == "link"
+            np.testing.assert_allclose(W[k], lf.wrench, atol=1e-12)
+            np.testing.assert_allclose(points[k], lf.point)
+            np.testing.assert_allclose(C[k], lf.covariance(9.0), atol=1e-12)
         # weightless device (device_mass 0): the three published wrenches have a zero net wrench
         # (force and moment, about any point); the belt carries the couple (torque != p x f)
         data = model.createData()
         pin.framesForwardKinematics(model, data, q)
         F, M = np.zeros(3), np.zeros(3)
         c = np.array([0.3, -1.0, 2.0])
-        for w in m.wrenches:
-            X = data.oMf[model.getFrameId(w.link_name)]
-            f = X.rotation @ [w.wrench.force.x, w.wrench.force.y, w.wrench.force.z]
+        for name, w in zip(names, W):
+            X = data.oMf[model.getFrameId(name)]
+            f = X.rotation @ w[:3]
             F += f
-            M += X.rotation @ [w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z] + np.cross(X.translation - c, f)
+            M += X.rotation @ w[3:] + np.cross(X.translation - c, f)
         np.testing.assert_allclose(F, 0.0, atol=1e-9)
         np.testing.assert_allclose(M, 0.0, atol=1e-9)
-        belt = m.wrenches[2]
-        p_b = np.array([belt.application_point.x, belt.application_point.y, belt.application_point.z])
-        f_b = np.array([belt.wrench.force.x, belt.wrench.force.y, belt.wrench.force.z])
-        t_b = np.array([belt.wrench.torque.x, belt.wrench.torque.y, belt.wrench.torque.z])
+        p_b, f_b, t_b = points[2], W[2][:3], W[2][3:]
         assert np.linalg.norm(t_b - np.cross(p_b, f_b)) > 0.1
     finally:
         node.destroy_node()

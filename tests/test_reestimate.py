@@ -97,9 +97,10 @@ def test_foreign_sqlite3_bag(sim_bag, tmp_path, capsys):
     """A rosbags SQLite3 bag: segments + imu_frame + the shoes as two geometry_msgs/WrenchStamped
     (shoes/left, shoes/right, frame_id = foot) re-estimates to the same torques as the MCAP bag;
     one with only sensor_msgs/Imu + WrenchStamped (no segments): a clear error naming the topic."""
+    from rclpy.serialization import serialize_message
     from rosbags.rosbag2 import StoragePlugin, Writer
 
-    from exo_estimation.nodes import convert
+    from exo_estimation import convert
     from exo_bag.typestore import exo_typestore
     d, n, out, _ = sim_bag
     ts = exo_typestore()
@@ -113,11 +114,9 @@ def test_foreign_sqlite3_bag(sim_bag, tmp_path, capsys):
             if m.topic == "/shoes/wrenches":
                 lw = m.decode()
                 t = lw.header.stamp.sec + lw.header.stamp.nanosec * 1e-9
-                for x in lw.wrenches:
-                    side = "/shoes/left" if x.link_name == "LeftFoot" else "/shoes/right"
-                    f, tq = x.wrench.force, x.wrench.torque
-                    w.write(c[side], m.timestamp, convert.wrench_stamped_to_cdr([f.x, f.y, f.z, tq.x, tq.y, tq.z],
-                                                                                x.link_name, t))
+                for link, wr, _ in zip(*convert.link_wrench_arrays_from_msg(lw)):
+                    side = "/shoes/left" if link == "LeftFoot" else "/shoes/right"
+                    w.write(c[side], m.timestamp, serialize_message(convert.wrench_stamped_to_msg(wr, link, t)))
             else:
                 w.write(c[m.topic], m.timestamp, m.data)
     (tmp_path / "p.yaml").write_text(PARAMS)
@@ -131,7 +130,7 @@ def test_foreign_sqlite3_bag(sim_bag, tmp_path, capsys):
         cw = w.add_connection("/shoes/left", "geometry_msgs/msg/WrenchStamped", typestore=ts)
         w.write(ci, 10**9, ts.serialize_cdr(ts.types["sensor_msgs/msg/Imu"](
             **_imu_fields(ts)), "sensor_msgs/msg/Imu"))
-        w.write(cw, 10**9, convert.wrench_stamped_to_cdr(np.zeros(6), "LeftFoot", 1.0))
+        w.write(cw, 10**9, serialize_message(convert.wrench_stamped_to_msg(np.zeros(6), "LeftFoot", 1.0)))
     assert main([str(imu_only), "--out", str(tmp_path / "o2"), "--quiet"]) == 2
     err = capsys.readouterr().err
     assert "/xsens/segments" in err and "joint state cannot be computed" in err
@@ -147,42 +146,34 @@ def _imu_fields(ts):
                 linear_acceleration=V(x=0.0, y=0.0, z=9.81), linear_acceleration_covariance=z)
 
 
-def test_fast_views_equal_rclpy_messages(sim_bag, tmp_path):
-    """The CDR views (inputs) and the direct estimator/wrenches serialization give the messages of
-    the node's rclpy path (fast=False) on every output topic, field-equal (floats bit-equal; the
-    raw bytes differ only in CDR padding, which rclpy's serializer leaves uninitialized)."""
+def test_parameter_file_is_the_nodes_schema(sim_bag, tmp_path, capsys):
+    """--params takes the nodes' own parameter names (one schema with the live nodes): a covariance
+    given there changes the estimate; a misspelt name is refused naming it (never ignored)."""
     d, n, out, _ = sim_bag
-    a, b = tmp_path / "fast", tmp_path / "slow"
-    reestimate(d / "in", a, params_file=str(d / "p.yaml"), progress_stream=None)
-    reestimate(d / "in", b, params_file=str(d / "p.yaml"), fast=False, progress_stream=None)
-    topics = ["joint_torques", "joint_torques/joint_states", "estimator/wrenches", "effort", "human_state"]
-    A = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(a).messages(topics))
-    B = sorted((m.topic, m.timestamp, _flat(m.decode())) for m in BagReader(b).messages(topics))
-    assert len(A) == 5 * n and A == B
-
-
-def _flat(msg):
-    """A rosbags message as a nested tuple; float arrays as their bytes (bit equality)."""
-    import dataclasses
-    if isinstance(msg, np.ndarray):
-        return msg.tobytes()
-    if isinstance(msg, float):
-        return np.float64(msg).tobytes()
-    if isinstance(msg, (list, tuple)):
-        return tuple(_flat(x) for x in msg)
-    if dataclasses.is_dataclass(msg):
-        return tuple((f.name, _flat(getattr(msg, f.name))) for f in dataclasses.fields(msg))
-    return msg
+    p = tmp_path / "cov.yaml"
+    p.write_text(PARAMS + "torque_estimator:\n  ros__parameters:\n    accelerometer_cov: 1.0\n"
+                 "    payload_masses: [0.66]\n")
+    s = reestimate(d / "in", tmp_path / "cov", params_file=str(p), progress_stream=None)
+    assert s["estimates"] == n
+    a, b = torques(out), torques(tmp_path / "cov")
+    assert max(np.max(np.abs(a[k] - b[k])) for k in a) > 1e-3
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("torque_estimator:\n  ros__parameters:\n    acelerometer_cov: 1.0\n")
+    assert main([str(d / "in"), "--out", str(tmp_path / "o"), "--params", str(bad), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "acelerometer_cov" in err and "accelerometer_cov" in err
+    bad.write_text("human_state:\n  ros__parameters:\n    rate_hz: -5.0\n")
+    assert main([str(d / "in"), "--out", str(tmp_path / "o"), "--params", str(bad), "--quiet"]) == 2
+    assert "rate_hz" in capsys.readouterr().err
 
 
 def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
     """Session WE: paexo/forces joins the synchronization (session from the bag's messages when the
     metadata has none); without it, --session WE is refused naming the topic."""
-    from exo_msgs.msg import PaexoForces
-    from rclpy.serialization import serialize_message
-
-    from exo_estimation.nodes import convert
+    from exo_bag.typestore import bag_kit, serialize
     from exo_bag.writer import BagWriter
+    from exo_estimation import convert
+    kit = bag_kit()
     d, n, out, _ = sim_bag
     assert main([str(d / "in"), "--out", str(tmp_path / "x"), "--session", "WE", "--quiet"]) == 2
     assert "/paexo/forces" in capsys.readouterr().err
@@ -193,20 +184,22 @@ def test_we_session_with_paexo_forces(sim_bag, tmp_path, capsys):
             w.add_topic(t, typ)
         w.add_topic("paexo/forces", "exo_msgs/msg/PaexoForces")
         w.add_topic("game/status", "exo_msgs/msg/GameStatus")
-        from exo_msgs.msg import GameStatus
-        status = serialize_message(GameStatus(session="WE", block=2))
+        status = serialize(kit.T("exo_msgs/msg/GameStatus")(header=kit.header(0.0), game="overhead", session="WE",
+                                                             block=2, trial=0, phase=0, result=0, target_id=0,
+                                                             trial_time=0.0))
         w.write("game/status", 1000 * 10**9, status)
         for m in rd.messages():
             w.write(m.topic, m.timestamp, m.data)
             if m.topic == "/xsens/segments":
                 seg = m.decode()
                 t = seg.header.stamp.sec + seg.header.stamp.nanosec * 1e-9
-                px = PaexoForces()
-                px.header.stamp = convert.stamp_to_msg(t)
-                px.wrenches = convert.link_wrenches_to_msg(
+                wr = convert.link_wrenches_to_msg(
                     {"RightUpperArm": [0.0, 0.0, 20.0, 0, 0, 0], "LeftUpperArm": [0.0, 0.0, 20.0, 0, 0, 0],
-                     "Pelvis": [0.0, 0.0, -40.0, 0, 0, 0]}, "paexo", t, frame="world").wrenches
-                w.write("/paexo/forces", m.timestamp, serialize_message(px))
+                     "Pelvis": [0.0, 0.0, -40.0, 0, 0, 0]}, "paexo", t, frame="world", kit=kit)
+                px = kit.T("exo_msgs/msg/PaexoForces")(
+                    header=kit.header(t), f_rsrf=20.0, f_rslf=20.0, f_rhf=40.0, beta_right=1.5, beta_left=1.5,
+                    u_prime_right=np.zeros(3), u_prime_left=np.zeros(3), clamped=False, support_level=1.0, wrenches=wr)
+                w.write("/paexo/forces", m.timestamp, serialize(px))
     s = reestimate(we, tmp_path / "we_out", params_file=str(d / "p.yaml"), progress_stream=None)
     assert s["session"] == "WE" and s["estimates"] == n and s["degraded"] == 0
     first = next(m.decode() for m in BagReader(tmp_path / "we_out").messages(["joint_torques"]))
@@ -262,45 +255,3 @@ def test_interrupt_stops_workers_and_names_partial_bag(sim_bag, tmp_path, monkey
     assert all(m in full for m in got)
     with pytest.raises(BagExistsError):  # a second run refuses to mix with the partial one
         reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None)
-
-
-def test_array_encoders_equal_convert():
-    """The cached-block / template encoders give the message path's content (human_state,
-    joint_states: deserialized equal to the rclpy messages; estimator/wrenches: convert's bytes)."""
-    from types import SimpleNamespace
-
-    from builtin_interfaces.msg import Time
-
-    from exo_estimation.nodes import convert
-    from exo_bag import estimation_pipeline as ep
-    rng = np.random.default_rng(1)
-    names = [f"j{k}_{'x' * (k % 5)}" for k in range(7)]
-    st = SimpleNamespace(base_position=rng.normal(size=3), base_orientation_xyzw=rng.normal(size=4),
-                         base_twist=rng.normal(size=6), base_acceleration=rng.normal(size=6),
-                         position=rng.normal(size=7), velocity=rng.normal(size=7), acceleration=rng.normal(size=7),
-                         filter_delay=0.01)
-    from exo_msgs.msg import HumanState
-    from rclpy.serialization import deserialize_message
-    from sensor_msgs.msg import JointState
-    for _ in range(2):  # second call: the name blocks from convert's cache
-        assert deserialize_message(convert.human_state_to_cdr(st, names, "Pelvis", 12.5), HumanState) == \
-            convert.human_state_to_msg(st, names, "Pelvis", 12.5)
-        assert deserialize_message(convert.joint_state_to_cdr(names, st.position, st.velocity, 3.25), JointState) == \
-            convert.joint_state_to_msg(names, st.position, st.velocity, 3.25)
-        links = ["Pelvis", "L5", "RightUpperArm", "Head"]
-        W = rng.normal(size=(4, 6))
-        assert ep.link_wrenches_fast_cdr(links, W, "estimate", 7, 123) == \
-            ep.link_wrenches_cdr(dict(zip(links, W)), "estimate", Time(sec=7, nanosec=123))
-
-
-def test_fast_imu_decoder_equals_convert(sim_bag):
-    from exo_estimation.nodes import convert
-    from exo_bag import estimation_pipeline as ep
-    d, n, out, _ = sim_bag
-    for m in list(BagReader(d / "in").messages(["xsens/imu_frame"]))[:5]:
-        (t1, a), (t2, b) = convert.imu_frame_from_cdr(m.data), ep.imu_frame_from_cdr_fast(m.data)
-        assert t1 == t2 and a.sample_counter == b.sample_counter
-        assert tuple(a.sensor_names) == b.sensor_names and tuple(a.link_names) == b.link_names
-        for x, y in ((a.orientation_xyzw, b.orientation_xyzw), (a.angular_velocity, b.angular_velocity),
-                     (a.proper_acceleration, b.proper_acceleration)):
-            assert x.tobytes() == y.tobytes()

@@ -52,12 +52,9 @@ def test_echo_prints_count_messages_as_yaml(publisher):
     for frame in frames:
         assert frame["link_names"] == list(SUIT_LINKS)
         assert frame["sensor_names"] == [f"{link}_imu" for link in SUIT_LINKS]
-        assert len(frame["imus"]) == 17
-        for imu, name in zip(frame["imus"], frame["sensor_names"]):
-            assert imu["header"]["frame_id"] == name
-            assert imu["linear_acceleration"] == {"x": 0.0, "y": 0.0, "z": 9.81}  # at rest: +g up
-            assert imu["orientation"] == {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
-            assert imu["angular_velocity"] == {"x": 0.0, "y": 0.0, "z": 0.0}
+        assert frame["linear_acceleration"] == [0.0, 0.0, 9.81] * 17  # at rest: +g up
+        assert frame["orientation"] == [0.0, 0.0, 0.0, 1.0] * 17
+        assert frame["angular_velocity"] == [0.0] * 51
 
 
 @pytest.mark.graph

@@ -37,19 +37,19 @@ def test_torque_estimator_node_matches_core():
     from exo_estimation.estimation.estimator import Estimator
     from exo_estimation.estimation.params import EstimatorParams, Payload
     from exo_estimation.model.human_model import HumanModel
-    from exo_estimation.nodes.convert import case_frame_to_msgs
+    from exo_estimation.convert import case_frame_to_msgs, link_wrench_arrays_from_msg
 
     from exo_estimation.model.resolve import resolve_urdf
 
     hm = HumanModel.from_urdf(resolve_urdf(URDF))
     case = generate_case(hm, 3, payload_point=PAYLOAD_POINT)
     f = 2
-    core = Estimator(hm, EstimatorParams(payloads=(Payload("RightHand", 0.66, PAYLOAD_POINT),)))
+    core = Estimator(hm, EstimatorParams().replace(payloads=(Payload("RightHand", 0.66, PAYLOAD_POINT),)))
     expected = core.estimate(list(case_frames(case))[f])
 
     proc = subprocess.Popen(
         [_executable("torque_estimator"), "--ros-args", "-p", f"urdf_path:={URDF}", "-p", "mode:=sot",
-         "-p", "session:=WE", "-p", "payload_point:=[0.0, 0.0, -0.05]", "-p", "diagnostic_period_s:=0.0",
+         "-p", "session:=WE", "-p", "payload_points:=[0.0, 0.0, -0.05]", "-p", "diagnostic_period_s:=0.0",
          "-p", "stale_timeout_s:=5.0"],
         env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rclpy.init()
@@ -71,7 +71,9 @@ def test_torque_estimator_node_matches_core():
                 s.level == s.ERROR for d in diags for s in d.status)):
             good = case_frame_to_msgs(hm, case, f, float(sec))
             bad = case_frame_to_msgs(hm, case, f, float(sec) + 0.5)
-            bad[1].imus[3].linear_acceleration.y = float("nan")
+            acc = np.array(bad[1].linear_acceleration)
+            acc[3 * 3 + 1] = float("nan")
+            bad[1].linear_acceleration = acc.tolist()
             for pub, m in zip(pubs[::-1], good[::-1]):  # sensors first, then the state
                 pub.publish(m)
             for pub, m in zip(pubs[::-1], bad[::-1]):
@@ -88,8 +90,8 @@ def test_torque_estimator_node_matches_core():
         np.testing.assert_allclose(m.variance, expected.tau_var, rtol=1e-9)
         assert np.sqrt(np.mean((np.array(m.torque) - case["tau_true"][f]) ** 2)) < 1e-3
         np.testing.assert_allclose(states[0].effort, expected.tau, atol=1e-9)
-        est_w = {w.link_name: [w.wrench.force.x, w.wrench.force.y, w.wrench.force.z] for w in wrenches[0].wrenches}
-        np.testing.assert_allclose(est_w["LeftHand"], expected.ext_wrenches[expected.ext_wrench_links.index("LeftHand")][:3],
+        names, W, _ = link_wrench_arrays_from_msg(wrenches[0])
+        np.testing.assert_allclose(W[names.index("LeftHand")][:3], expected.ext_wrenches[expected.ext_wrench_links.index("LeftHand")][:3],
                                    atol=1e-9)
         assert efforts[0].whole_body == pytest.approx(expected.effort_whole_body, rel=1e-12)
         errors = [s for d in diags for s in d.status if s.level == s.ERROR]

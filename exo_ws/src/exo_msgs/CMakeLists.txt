@@ -12,7 +12,6 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SegmentKinematics.msg"
   "msg/HumanState.msg"
   "msg/JointTorques.msg"
-  "msg/LinkWrench.msg"
   "msg/LinkWrenches.msg"
   "msg/PaexoForces.msg"
   "msg/EffortSummary.msg"

@@ -1,9 +1,9 @@
 """`exo reestimate BAG --out BAG2`: human_state + the torque estimator over a bag, without DDS.
 
 Reads BAG (MCAP or SQLite3, ``exo_bag.reader``) in storage order and drives the nodes' own logic
-(``exo_bag.estimation_pipeline``: ``HumanStatePipeline`` = the human_state node, ``EstimatorPipeline``
-= the torque_estimator node; same cores, parameters, defaults, synchronization by stamp and
-message conversions) message by message:
+(``exo_bag.estimation_pipeline``: the human_state and torque_estimator cores, the nodes' own
+objects, with the nodes' parameter schemas, synchronization by stamp and message conversions)
+message by message:
 
 - ``xsens/segments`` (+ ``xsens/imu_frame`` gyros) -> ``human_state``, ``joint_states``
   (recomputed; ``--state-from-bag`` uses the bag's recorded ``human_state`` instead);
@@ -21,14 +21,16 @@ Parallel (``--jobs N``, default the number of cores): human_state stays sequenti
 (warm-started IK, causal filters) together with the reading, the synchronization and the writing;
 the estimator's frames are independent given their synchronized inputs, so they are solved in
 chunks by ``N`` worker processes (multiprocessing 'forkserver', one Estimator each, built once;
-``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with compact jobs
-(the chosen serialized payloads, no rclpy message), results written in stamp order: the output bag
-is byte-identical for every N (test_reestimate.py). The bag is written under a temporary name and
+``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with the assembled
+estimator frames, results written in stamp order: the output bag is byte-identical for every N
+(test_reestimate.py). The bag is written under a temporary name and
 renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
 ``OUT.partial``, said on stderr (exit code 130).
 
 Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
-``torque_estimator:`` sections; absent = the nodes' defaults), ``--mode sot|task2``,
+``torque_estimator:`` sections, the nodes' parameter names: ``HumanStateParams``,
+``TorqueEstimatorParams`` + ``EstimatorParams``; an unknown name is an error; absent = the
+nodes' defaults), ``--mode sot|task2``,
 ``--session NE|WE`` (default: the bag's ``session`` metadata, else the recorded
 ``joint_torques`` / ``game/status`` session, else WE if ``paexo/forces`` is in the bag, else NE),
 ``--urdf`` (both models), ``--greedy-sync`` (the live node's first-arrived rule, see
@@ -50,7 +52,7 @@ import time
 from pathlib import Path
 
 from .errors import BagError
-from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError, cdr_stamp, node_parameters
+from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError
 
 COPIED_TOPICS = ("game/status", "game/target", "sim/truth/joint_torques", "sim/truth/wrenches")
 OUT_TYPES = {
@@ -83,19 +85,16 @@ def bag_session(reader, paexo_topic: str = "/paexo/forces") -> str:
 
 
 class _ShoePairs:
-    """shoes/left + shoes/right WrenchStamped of equal stamp -> serialized LinkWrenches (link frame)."""
+    """shoes/left + shoes/right WrenchStamped of equal stamp -> LinkWrenches (link frame)."""
 
     def __init__(self):
         self.open: dict[float, dict] = {}
 
-    def push(self, raw: bytes):
+    def push(self, m):
         import numpy as np
-        from geometry_msgs.msg import WrenchStamped
-        from rclpy.serialization import deserialize_message
 
-        from exo_estimation.nodes import convert
+        from exo_estimation import convert
 
-        m = deserialize_message(raw, WrenchStamped)
         t = convert.stamp_from_msg(m.header.stamp)
         d = self.open.setdefault(t, {})
         d[m.header.frame_id or ("LeftFoot" if not d else "RightFoot")] = np.array(
@@ -105,7 +104,9 @@ class _ShoePairs:
         del self.open[t]
         for old in [k for k in self.open if k < t]:
             del self.open[old]
-        return convert.link_wrenches_to_cdr(dict(sorted(d.items())), "shoes", t)
+        from .typestore import bag_kit
+
+        return convert.link_wrenches_to_msg(dict(sorted(d.items())), "shoes", t, kit=bag_kit())
 
 
 class _Progress:
@@ -131,7 +132,7 @@ class _Progress:
 
 def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = None, session: str | None = None,
                urdf: str | None = None, state_from_bag: bool = False, complete: bool = True,
-               copy_inputs: bool = False, fast: bool = True, progress_stream=sys.stderr, jobs: int = 1,
+               copy_inputs: bool = False, progress_stream=sys.stderr, jobs: int = 1,
                chunk: int = 48) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
 
@@ -139,9 +140,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     human_state, reading and writing stay sequential here), results written in stamp order,
     bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
     at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
-    and left as ``<out>.partial`` (said on stderr), ``out`` is not created.
-    ``fast=False``: inputs deserialized by rclpy and every output built as a message (the node's
-    exact path, always sequential; the fast path gives the same fields, see test_reestimate.py)."""
+    and left as ``<out>.partial`` (said on stderr), ``out`` is not created."""
     from .reader import BagReader
     from .writer import BagWriter
 
@@ -149,17 +148,26 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if out.exists():
         from .errors import BagExistsError
         raise BagExistsError(f"output bag {out} exists already, not overwriting", out)
+    from exo_estimation.estimation.estimator_core import TorqueEstimatorParams
+    from exo_estimation.estimation.params import EstimatorParams
+    from exo_estimation.kinematics.state_assembler import HumanStateParams
+    from exo_runtime.parameters import ParameterError, from_ros_yaml, read_ros_yaml
+
     reader = BagReader(bag)
-    hs_params = node_parameters(params_file, "human_state")
-    te_params = node_parameters(params_file, "torque_estimator")
+    try:
+        hs_params = from_ros_yaml(params_file, "human_state", HumanStateParams)
+        te_params, est_params = from_ros_yaml(params_file, "torque_estimator", TorqueEstimatorParams, EstimatorParams)
+    except ParameterError as exc:
+        raise ReestimateError(f"--params: {exc}", params_file) from None
+    te_session_given = params_file is not None and "session" in read_ros_yaml(params_file, "torque_estimator")
     if urdf:
-        hs_params["urdf_path"] = te_params["urdf_path"] = urdf
-    seg_t = _n(str(hs_params.get("segments_topic", "xsens/segments")))
-    imu_hs_t = _n(str(hs_params.get("imu_topic", "xsens/imu_frame")))
-    state_t = _n(str(te_params.get("state_topic", "human_state")))
-    imu_t = _n(str(te_params.get("imu_topic", "xsens/imu_frame")))
-    shoes_t = _n(str(te_params.get("shoes_topic", "shoes/wrenches")))
-    paexo_t = _n(str(te_params.get("paexo_topic", "paexo/forces")))
+        hs_params, te_params = hs_params.replace(urdf_path=urdf), te_params.replace(urdf_path=urdf)
+    seg_t = _n(hs_params.segments_topic)
+    imu_hs_t = _n(hs_params.imu_topic)
+    state_t = _n(te_params.state_topic)
+    imu_t = _n(te_params.imu_topic)
+    shoes_t = _n(te_params.shoes_topic)
+    paexo_t = _n(te_params.paexo_topic)
     have = set(reader.topics)
     if not state_from_bag and seg_t not in have:
         if state_t in have:
@@ -176,7 +184,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         else:
             raise ReestimateError(f"bag {bag} has no {shoes_t} (exo_msgs/LinkWrenches) nor /shoes/left + "
                                   f"/shoes/right (geometry_msgs/WrenchStamped): no foot wrenches", bag)
-    session = session or te_params.get("session") or bag_session(reader, paexo_t)
+    session = session or (te_params.session if te_session_given else None) or bag_session(reader, paexo_t)
     if session not in ("NE", "WE"):
         raise ReestimateError(f"--session must be NE or WE, got {session!r}")
     if session == "WE" and paexo_t not in have:
@@ -185,14 +193,15 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
 
     hs = None if state_from_bag else HumanStatePipeline(hs_params)
-    est = EstimatorPipeline(te_params, mode=mode, session=session, complete=complete, fast=fast)
+    est = EstimatorPipeline(te_params.replace(session=session, mode=mode or te_params.mode), est_params,
+                            complete=complete)
     custom = dict(reader.custom_data)
     custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
     copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have]
     inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
               if copy_inputs and t in have and (t != state_t)]
     wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
-    from rclpy.serialization import serialize_message
+    from .typestore import serialize
 
     total = reader.counts.get(state_t if state_from_bag else seg_t, 0)
     prog = _Progress(total, progress_stream) if progress_stream is not None else None
@@ -223,31 +232,25 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
 
         def write_outputs(r, ts):
             nonlocal n_est
-            for topic, msg in r.items():
-                writer.write(topic, ts, msg if isinstance(msg, bytes) else serialize_message(msg))
+            for topic, data in r.items():
+                writer.write(topic, ts, data)
             n_est += 1
 
-        if fast:
-            disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
-            write = disp.write
+        disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
+        write = disp.write
 
-            def emit(results, ts):
-                for r in results:
-                    disp.submit(r, ts)
-        else:
-            def emit(results, ts):
-                for r in results:
-                    write_outputs(r, ts)
-            write = writer.write
+        def emit(jobs_done, ts):
+            for job in jobs_done:
+                disp.submit(job, ts)
 
         def states(results, ts):
             """human_state's outputs: written, then fed to the estimator's synchronization."""
             nonlocal n_states
-            for _, state_cdr, js_cdr in results:
+            for _, state, js in results:
                 n_states += 1
-                write(hs.topics["state_topic"], ts, state_cdr)
-                write(hs.topics["joint_states_topic"], ts, js_cdr)
-                emit(est.on_state(state_cdr), ts)
+                write(hs.topics["state_topic"], ts, serialize(state))
+                write(hs.topics["joint_states_topic"], ts, serialize(js))
+                emit(est.on_state(state), ts)
                 if prog:
                     prog.step()
 
@@ -259,28 +262,28 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                 continue
             if topic in inputs:
                 write(topic, ts, raw)
+            msg = m.decode()
             if hs is not None and topic == imu_hs_t:
-                states(hs.on_imu(raw), ts)
+                states(hs.on_imu(msg), ts)
             if topic == imu_t:
-                emit(est.on_group("imu", raw), ts)
+                emit(est.on_group("imu", msg), ts)
             elif topic == shoes_t:
-                emit(est.on_group("shoes", raw), ts)
+                emit(est.on_group("shoes", msg), ts)
             elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
-                lw = shoe_pairs.push(raw)
+                lw = shoe_pairs.push(msg)
                 if lw is not None:
                     emit(est.on_group("shoes", lw), ts)
             elif topic == paexo_t:
-                emit(est.on_group("exo", raw), ts)
+                emit(est.on_group("exo", msg), ts)
             elif hs is not None and topic == seg_t:
-                states(hs.on_segments(raw), ts)
+                states(hs.on_segments(msg), ts)
             elif hs is None and topic == state_t:
                 n_states += 1
-                emit(est.on_state(raw), ts)
+                emit(est.on_state(msg), ts)
                 if prog:
                     prog.step()
         emit(est.finish(), ts)
-        if disp is not None:
-            disp.finish()
+        disp.finish()
         ok = True
     finally:
         if disp is not None:

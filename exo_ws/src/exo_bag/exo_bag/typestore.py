@@ -72,3 +72,18 @@ def message_definition(store: Typestore, msgtype: str) -> tuple[str, str]:
         raise MissingDefinitionError(f"type {msgtype!r} has no definition in the typestore")
     text, _ = store.generate_msgdef(msgtype, ros_version=2)
     return text, store.hash_rihs01(msgtype)
+
+
+@functools.lru_cache(maxsize=1)
+def bag_kit():
+    """The message kit of the bag tools (`exo_estimation.convert`): rosbags classes of
+    `exo_typestore()`, serialized with :func:`serialize` (deterministic bytes: exact length,
+    zeroed padding)."""
+    from exo_estimation.convert import rosbags_kit
+
+    return rosbags_kit(exo_typestore())
+
+
+def serialize(msg) -> bytes:
+    """CDR bytes (little endian, as rosbag2 stores them) of a rosbags message of `bag_kit()`."""
+    return bytes(exo_typestore().serialize_cdr(msg, msg.__msgtype__))

@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from exo_estimation import convert
 
 AREAS = ("torso", "left_arm", "right_arm", "left_leg", "right_leg")
 TOPICS = {"est": "/joint_torques", "truth": "/sim/truth/joint_torques", "state": "/human_state",
@@ -102,11 +103,11 @@ def load_session(bag, name: str = "") -> Session:
             cols["st_b"].append([p.x, p.y, p.z, o.x, o.y, o.z, o.w])
         elif m.topic == TOPICS["paexo"]:
             msg = m.decode()
-            for lw in msg.wrenches:
-                if lw.link_name == "RightUpperArm":
-                    f, t = lw.wrench.force, lw.wrench.torque
+            links, W, frames = convert.link_wrench_arrays_from_msg(msg.wrenches)
+            for link, w, frame in zip(links, W, frames):
+                if link == "RightUpperArm":
                     cols["px_t"].append(_ns(msg.header))
-                    cols["px_w"].append(_link_axes(lw.frame, [f.x, f.y, f.z, t.x, t.y, t.z]))
+                    cols["px_w"].append(_link_axes(frame, list(w)))
         elif m.topic == TOPICS["diag"]:
             for st in m.decode().status:
                 diag[st.name] = {kv.key: kv.value for kv in st.values}

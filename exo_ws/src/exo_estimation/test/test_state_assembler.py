@@ -3,36 +3,35 @@ segment frames wait for the ImuFrame of their sample counter, at most max_wait o
 joint angles come out of the tracker as from the model's forward kinematics."""
 import numpy as np
 import pytest
+from exo_runtime.parameters import ParameterError
 
-pytest.importorskip("rclpy")  # the decoders of nodes.convert use the exo_msgs types
-
-from exo_estimation.errors import ExoEstimationError  # noqa: E402
-from exo_estimation.ingest import fake_mvn  # noqa: E402
-from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn  # noqa: E402
-from exo_estimation.kinematics.state_assembler import HumanStateAssembler  # noqa: E402
+from exo_estimation import convert
+from exo_estimation.errors import ExoEstimationError
+from exo_estimation.ingest import fake_mvn
+from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn
+from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
 from exo_estimation.model.resolve import project_urdf
-from exo_estimation.nodes import convert  # noqa: E402
 
 URDF = str(project_urdf("exoSubject05"))
 
 
-def _getter(values):
-    return lambda name, default: values.get(name, default)
+def _asm(**kw):
+    return HumanStateAssembler.from_params(HumanStateParams(urdf_path=URDF, **kw))
 
 
 @pytest.fixture(scope="module")
 def stream():
-    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0}))
+    asm = _asm(rate_hz=120.0)
     motion = list(fake_mvn.builtin_motion(asm.model, 120.0, 0.2))
     frames = list(fake_mvn.model_frames(asm.model, motion))
-    segs = [convert.segment_kinematics_from_cdr(convert.segment_kinematics_to_cdr(f, t))
+    segs = [convert.segment_kinematics_from_msg(convert.segment_kinematics_to_msg(f, t))
             for f, (t, *_) in zip(frames, motion)]
     return motion, segs, [imu_frame_from_mvn(f) for f in frames]
 
 
 def test_segments_wait_for_their_imu_frame_then_pair(stream):
     motion, segs, imus = stream
-    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0, "max_wait_frames": 3}))
+    asm = _asm(rate_hz=120.0, max_wait_frames=3)
     assert asm.add_imu(imus[0]) == []                  # gyros kept, nothing to pair yet
     out = asm.add_segments(segs[0])
     assert [s["sample_counter"] for s, _ in out] == [0] and asm.with_gyros == 1
@@ -50,19 +49,32 @@ def test_segments_wait_for_their_imu_frame_then_pair(stream):
 
 def test_without_gyros_every_segment_frame_goes_at_once(stream):
     _, segs, imus = stream
-    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0, "use_gyros": False}))
+    asm = _asm(rate_hz=120.0, use_gyros=False)
     assert asm.add_imu(imus[0]) == []
     assert [len(asm.add_segments(s)) for s in segs[:3]] == [1, 1, 1] and asm.with_gyros == 0
 
 
 def test_bad_parameters_and_inputs_are_named(stream):
     _, segs, _ = stream
-    with pytest.raises(ExoEstimationError, match="velocity_source"):
-        HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "velocity_source": "magic"}))
+    with pytest.raises(ParameterError, match="velocity_source"):
+        _asm(velocity_source="magic")
+    with pytest.raises(ParameterError, match="rate_hz"):
+        _asm(rate_hz=-1.0)
     with pytest.raises(ExoEstimationError, match="segment_calibration_rpy"):
-        HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "segment_calibration_rpy": [0.1, 0.2]}))
-    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "use_gyros": False}))
+        _asm(segment_calibration_rpy=[0.1, 0.2])
+    asm = _asm(use_gyros=False)
     bad = dict(segs[0], names=list(segs[0]["names"])[1:])
     assert asm.add_segments(bad) == [] and asm.errors == 1 and "segment_names" in asm.last_error
     asm.decode_error("xsens/segments", ValueError("short"))
     assert asm.errors == 2 and asm.last_error == "xsens/segments: undecodable message: short"
+
+
+def test_warm_up_leaves_the_assembler_untouched(stream):
+    motion, segs, imus = stream
+    warm, cold = _asm(rate_hz=120.0), _asm(rate_hz=120.0)
+    assert warm.warm_up() > 0
+    assert warm.frames == 0 and warm.pending == 0
+    for s, i in zip(segs[:5], imus[:5]):
+        a = warm.add_imu(i) + warm.add_segments(s)
+        b = cold.add_imu(i) + cold.add_segments(s)
+        assert [np.array_equal(x[1].position, y[1].position) for x, y in zip(a, b)] == [True] * len(a)

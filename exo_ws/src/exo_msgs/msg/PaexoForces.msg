@@ -11,4 +11,4 @@ float64[3] u_prime_right                 # rad, ZXY angles [u'x, u'y, u'z] of th
 float64[3] u_prime_left                  # rad, ZXY angles of the left shoulder
 bool clamped                             # true when beta fell outside the force table (values clamped)
 float64 support_level                    # dimensionless support setting (lever arm; 1 = nominal)
-exo_msgs/LinkWrench[] wrenches           # pure forces on RightUpperArm, LeftUpperArm, Pelvis
+exo_msgs/LinkWrenches wrenches           # on RightUpperArm, LeftUpperArm, Pelvis (source "paexo")

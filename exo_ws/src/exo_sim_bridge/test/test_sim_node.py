@@ -49,12 +49,12 @@ def test_sim_human_streams_direct_topics_and_truth():
     # a sanity bound only (the machine may be loaded): the stream runs near its 60 Hz clock
     assert 40.0 < rate < 75.0
     assert len(taus[0].joint_names) == 48 and taus[0].mode == "truth"
-    assert {w.link_name for w in wrenches[0].wrenches} >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
+    assert set(wrenches[0].link_names) >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
     # the readings of sample k are those of the core with the same seed (noise included)
     core = SimStreamer(SessionConfig(seed=4, n_trials=120))
     msg = imus[5]
     samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
-    got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
+    got = np.array(msg.linear_acceleration).reshape(-1, 3)
     np.testing.assert_array_equal(got, samples[-1].imu_acc)
 
 
@@ -118,7 +118,7 @@ def test_sim_human_over_udp_through_the_real_ingest_nodes():
     core = SimStreamer(SessionConfig(seed=2, n_trials=120))
     msg = imus[10]
     samples = [core.next_sample() for _ in range(msg.sample_counter + 1)]
-    got = np.array([[m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z] for m in msg.imus])
+    got = np.array(msg.linear_acceleration).reshape(-1, 3)
     np.testing.assert_allclose(got, samples[-1].imu_acc, atol=1e-5)  # MXTP carries float32
 
 

@@ -17,7 +17,7 @@ import rclpy
 from exo_runtime.node_runner import run_node
 from exo_msgs.msg import ImuFrame
 from rclpy.node import Node
-from sensor_msgs.msg import Imu
+from exo_estimation.convert import f64
 
 from exo_bringup.graph_tools.synthetic_imu import SUIT_LINKS, sensor_name, synthetic_imu_sample
 
@@ -60,17 +60,9 @@ class FakeImuPublisher(Node):
         msg.sample_counter = self._counter
         msg.link_names = list(SUIT_LINKS)
         msg.sensor_names = [sensor_name(link) for link in SUIT_LINKS]
-        for k, name in enumerate(msg.sensor_names):
-            imu = Imu()
-            imu.header.stamp = msg.header.stamp
-            imu.header.frame_id = name
-            q = sample.orientation[k]
-            imu.orientation.x, imu.orientation.y, imu.orientation.z, imu.orientation.w = map(float, q)
-            w = sample.angular_velocity[k]
-            imu.angular_velocity.x, imu.angular_velocity.y, imu.angular_velocity.z = map(float, w)
-            a = sample.proper_acceleration[k]
-            imu.linear_acceleration.x, imu.linear_acceleration.y, imu.linear_acceleration.z = map(float, a)
-            msg.imus.append(imu)
+        msg.orientation = f64(sample.orientation)
+        msg.angular_velocity = f64(sample.angular_velocity)
+        msg.linear_acceleration = f64(sample.proper_acceleration)
         self._publisher.publish(msg)
         self._counter += 1
 

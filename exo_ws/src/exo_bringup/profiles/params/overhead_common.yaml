@@ -25,9 +25,18 @@ torque_estimator:
   ros__parameters:
     urdf_path: exoSubject01
     session: NE
-    # covariances, the tool payload (0.66 kg at [0, -0.09180864, 0] in RightHand) and the unmeasured
-    # left-hand contact
-    params_file: package://exo_bringup/profiles/params/overhead_estimator.yaml
+    # the peer covariances (estimator_default.yaml) with the tool of sim_human (0.66 kg at the hand
+    # CoM, 0.0918 m along -y of RightHand in exoSubject01) and only the left hand (resting on the
+    # screen frame) as an unmeasured contact: the right hand carries the known tool only, so the
+    # two hand wrenches are not confounded
+    accelerometer_cov: 1.1e-3
+    joint_acc_cov: 6.66e-6
+    foot_ft_cov: [0.059, 0.059, 0.036, 2.25e-3, 2.25e-3, 5.6e-4]
+    exo_force_cov: 1.0e-2
+    unknown_wrench_links: [LeftHand]
+    payload_links: [RightHand]
+    payload_masses: [0.66]
+    payload_points: [0.0, -0.09180864, 0.0]
 bag_recorder:
   ros__parameters:
     # everything exo reestimate needs (/xsens/segments for human_state's IK) and the analysis reads

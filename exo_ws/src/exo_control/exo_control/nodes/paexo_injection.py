@@ -29,13 +29,15 @@ from __future__ import annotations
 
 import sys
 
+import numpy as np
 import rclpy
 from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from exo_msgs.msg import HumanState, LinkWrench, PaexoForces
+from exo_msgs.msg import HumanState, PaexoForces
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
+from exo_estimation import convert
 from exo_estimation.errors import ModelError
 from exo_estimation.model.resolve import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
@@ -98,16 +100,13 @@ def to_message(result, cfg: PaexoConfig, header) -> PaexoForces:
     out.u_prime_left = [float(v) for v in result.u_prime_left]
     out.clamped = result.clamped
     out.support_level = result.support_level
-    for lf in result.links:
-        lw = LinkWrench()
-        lw.link_name = lf.link
-        lw.frame = "link"
-        lw.application_point.x, lw.application_point.y, lw.application_point.z = (float(v) for v in lf.point)
-        w = lf.wrench
-        lw.wrench.force.x, lw.wrench.force.y, lw.wrench.force.z = (float(v) for v in w[:3])
-        lw.wrench.torque.x, lw.wrench.torque.y, lw.wrench.torque.z = (float(v) for v in w[3:])
-        lw.covariance = [float(v) for v in lf.covariance(cfg.force_variance).ravel()]
-        out.wrenches.append(lw)
+    links = list(result.links)
+    out.wrenches = convert.link_wrenches_to_msg(
+        ([lf.link for lf in links], np.array([lf.wrench for lf in links]).reshape(-1, 6)), "paexo",
+        convert.stamp_from_msg(header.stamp), frame="link",
+        covariances=np.array([lf.covariance(cfg.force_variance) for lf in links]).reshape(-1, 6, 6),
+        application_points=np.array([lf.point for lf in links]).reshape(-1, 3))
+    out.wrenches.header = header
     return out
 
 

@@ -17,9 +17,12 @@ from __future__ import annotations
 
 import time
 from collections import OrderedDict, deque
-from typing import Callable
 
 import numpy as np
+
+from dataclasses import dataclass
+
+from exo_runtime.parameters import ParamsBase, param
 
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
@@ -28,6 +31,35 @@ from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTr
 
 VELOCITY_SOURCES = ("segments", "gyros")
 KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
+
+
+@dataclass(frozen=True)
+class HumanStateParams(ParamsBase):
+    """The human_state node's parameters (one schema: the node, `exo reestimate`, the tests)."""
+
+    urdf_path: str = param("exoSubject01", "human model: a path, a package:// URI or a subject name")
+    models_dir: str = param("", "folder where third-party model names (humanSubjectNN) resolve; "
+                                "empty: EXO_HUMAN_MODELS, else the optional data")
+    use_gyros: bool = param(True, "use the IMU gyros (rotated to world) for the instrumented links' rates")
+    velocity_source: str = param("gyros", "angular velocities from the gyros or the segments' twists",
+                                 choices=VELOCITY_SOURCES)
+    acceleration_source: str = param("segments", "accelerations exact from the segment kinematics, or the "
+                                     "causal filter", choices=("segments", "filter"))
+    max_wait_frames: int = param(10, "segment frames held while waiting for their ImuFrame", low=0, high=10000)
+    rate_hz: float = param(240.0, "suit sample rate (sets the filter delay)", unit="Hz", low=1.0, high=10000.0)
+    accel_window: int = param(5, "samples of the causal acceleration filter (delay (N-1)/2 periods)",
+                              low=3, high=101)
+    ik_tolerance: float = param(1e-7, "IK convergence tolerance", unit="rad", low=1e-15, high=1.0)
+    ik_max_iterations: int = param(30, "IK iterations at most per frame", low=1, high=10000)
+    segment_calibration_rpy: tuple[float, ...] = param((), "seg_R_link per MVN segment in ID order, 23 x 3 "
+                                                       "roll-pitch-yaw values; empty: identity", unit="rad")
+    segments_topic: str = param("xsens/segments", "input: exo_msgs/SegmentKinematics")
+    imu_topic: str = param("xsens/imu_frame", "input: exo_msgs/ImuFrame (gyros)")
+    state_topic: str = param("human_state", "output: exo_msgs/HumanState")
+    joint_states_topic: str = param("joint_states", "output: sensor_msgs/JointState")
+    executor: str = param("single", "rclpy executor", choices=("single", "events"))
+    diagnostic_period_s: float = param(1.0, "period of /diagnostics (0: none)", unit="s", low=0.0, high=3600.0)
+    queue_depth: int = param(1000, "reliable QoS history (~4 s at 240 Hz)", low=1, high=100000)
 
 
 class HumanStateAssembler:
@@ -49,41 +81,50 @@ class HumanStateAssembler:
         self.last_error = ""
 
     @classmethod
-    def from_parameters(cls, P: Callable, resolve: Callable[[str], str] | None = None) -> "HumanStateAssembler":
-        """Built from the human_state node's parameters: ``P(name, default)`` returns a value
-        (the node's ``declare_parameter``, or a parameter-file getter); `resolve` maps
-        ``urdf_path`` to a file (default: `model.resolve.resolve_urdf` with the ``models_dir``
-        parameter, which also takes a subject name). Raises ExoEstimationError naming a bad parameter."""
+    def from_params(cls, p: "HumanStateParams", model=None) -> "HumanStateAssembler":
+        """Built from the human_state node's parameters (`HumanStateParams`: the node declares
+        them, `exo reestimate` reads them from a ROS 2 parameter file). Raises
+        ExoEstimationError naming a bad parameter."""
         import pinocchio as pin
 
-        from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
         from exo_estimation.model.human_model import HumanModel
-        from exo_estimation.model.resolve import resolve_urdf
 
-        urdf = str(P("urdf_path", DEFAULT_URDF))
-        models_dir = str(P("models_dir", "")) or None
-        use_gyros = bool(P("use_gyros", True))
-        velocity_source = str(P("velocity_source", "gyros"))
-        if velocity_source not in VELOCITY_SOURCES:
-            raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{velocity_source}'")
-        acc_source = str(P("acceleration_source", "segments"))
-        max_wait = int(P("max_wait_frames", 10))
-        rate = float(P("rate_hz", 240.0))
-        window = int(P("accel_window", 5))
-        calib = list(P("segment_calibration_rpy", [0.0]))
-        if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
+        calib = list(p.segment_calibration_rpy)
+        if len(calib) not in (0, 1, 3 * len(SEGMENT_NAMES)):
             raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
         seg_R_link = None
         if len(calib) > 1:
             rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
             seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
-        model = HumanModel.from_urdf(resolve(urdf) if resolve else resolve_urdf(urdf, models_dir))
-        tracker = HumanStateTracker(model, SEGMENT_NAMES, rate, window, seg_R_link,
-                                    float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
-                                    acc_source)  # MeasurementError (an ExoEstimationError) names it
-        asm = cls(model, tracker, use_gyros, velocity_source, max_wait)
-        asm.urdf = urdf
+        model = model if model is not None else HumanModel.from_urdf(p.urdf_path, p.models_dir or None)
+        args = (SEGMENT_NAMES, p.rate_hz, p.accel_window, seg_R_link, p.ik_tolerance, p.ik_max_iterations,
+                p.acceleration_source)
+        tracker = HumanStateTracker(model, *args)  # MeasurementError (an ExoEstimationError) names it
+        asm = cls(model, tracker, p.use_gyros, p.velocity_source, p.max_wait_frames)
+        asm.urdf = p.urdf_path
+        asm._tracker_args = args
         return asm
+
+    def warm_up(self, frames: int = 3) -> float:
+        """Run a throwaway tracker of the same model and settings on a few frames of the model's
+        own motion (ideal suit, `ingest.fake_mvn`), so that the first real frame does not pay the
+        first-call costs; this assembler's state is untouched. Returns the seconds it took."""
+        from exo_estimation.ingest.fake_mvn import builtin_motion, frame_from_model
+
+        t0 = time.perf_counter()
+        args = getattr(self, "_tracker_args", None)
+        if args is None:  # built without from_params: nothing to copy the settings from
+            return 0.0
+        tr = twin = HumanStateTracker(self.model, *args)
+        rate = args[1]
+        for t, q, v, a in builtin_motion(self.model, rate, frames / rate):
+            f = frame_from_model(self.model, q, v, a)
+            rows = [list(f.segment_names).index(s) for s in tr.segments]
+            base = rows[tr.segments.index(self.model.base_link)]
+            twin.update(t, f.position[rows], f.orientation_xyzw[rows], f.velocity[base],
+                        {s: f.angular_velocity[r] for s, r in zip(tr.segments, rows)},
+                        f.acceleration[base], f.angular_acceleration[rows])
+        return time.perf_counter() - t0
 
     # ---------------------------------------------------------------- input
     def decode_error(self, topic: str, exc: Exception) -> None:

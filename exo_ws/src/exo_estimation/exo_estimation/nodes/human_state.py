@@ -8,8 +8,8 @@ delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 Per SegmentKinematics message, angular velocities (`velocity_source`):
 - "segments": the segments' twists (MVN type 22 angular velocity, all 23 segments) when the
   message has them; a message without twists falls back on the gyros (the simulated sessions,
-  profiles/params/overhead_common.yaml: MuJoCo's exact segment kinematics);
-- "gyros" (default, the issue-4 behaviour whose gyro pairing tests/test_ingest_graph.py checks):
+  exo_bringup's overhead_common.yaml: MuJoCo's exact segment kinematics);
+- "gyros" (default; tests/test_ingest_graph.py checks its gyro pairing):
   the ImuFrame with the same sample counter (`use_gyros`, sensor gyro rotated to world
   with the sensor orientation) for the instrumented links, the segments' twists for the others.
 Whenever the gyros are to be used and IMU frames flow, segments messages wait in arrival order
@@ -24,12 +24,9 @@ frames of each source (`frames_acc_segments`, `frames_acc_filter`).
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
 
-Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
-use_gyros (true), velocity_source (gyros | segments), acceleration_source (segments | filter),
-max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
-ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
-23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
-executor (single | events: rclpy experimental EventsExecutor), diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
+Parameters: the fields of `kinematics.state_assembler.HumanStateParams` (model, sources, rates,
+IK, calibration, topics), each declared with its unit, range and description. The IK and the
+tracker are warmed up on the model's zero posture before the subscriptions open.
 """
 from __future__ import annotations
 
@@ -39,13 +36,14 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
+from exo_runtime.parameters import ParameterError, declare
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from exo_estimation import convert
 from exo_estimation.errors import ExoEstimationError
-from exo_estimation.kinematics.state_assembler import HumanStateAssembler
-from exo_estimation.nodes import convert
+from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
 
 NODE_NAME = "human_state"
 
@@ -53,40 +51,37 @@ NODE_NAME = "human_state"
 class HumanStateNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
-        P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
-        P("executor", "single")
+        self.params = p = declare(self, HumanStateParams)
         # the pairing rule and the tracker (kinematics/state_assembler.py, shared with exo reestimate)
-        self.asm = HumanStateAssembler.from_parameters(P)  # ExoEstimationError names a bad parameter
+        self.asm = HumanStateAssembler.from_params(p)  # ExoEstimationError names a bad parameter
         self.model, self.tracker, urdf = self.asm.model, self.asm.tracker, self.asm.urdf
-        qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
-        self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
-        self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
+        warm = self.asm.warm_up()
+        qos = QoSProfile(depth=p.queue_depth, reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_state = self.create_publisher(HumanState, p.state_topic, qos)
+        self.pub_js = self.create_publisher(JointState, p.joint_states_topic, qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        # raw subscriptions decoded by convert.*_from_cdr (rclpy's message conversion costs ~2 ms a frame)
-        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
-        self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos,
-                                 raw=True)
-        period = float(P("diagnostic_period_s", 1.0))
-        if period > 0:
-            self.create_timer(period, self.publish_diagnostics)
+        self.create_subscription(ImuFrame, p.imu_topic, self.on_imu, qos)
+        self.create_subscription(SegmentKinematics, p.segments_topic, self.on_segments, qos)
+        if p.diagnostic_period_s > 0:
+            self.create_timer(p.diagnostic_period_s, self.publish_diagnostics)
         self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), velocities from "
                                f"{self.asm.velocity_source}, accelerations from {self.tracker.acceleration_source} (filter delay "
-                               f"{self.tracker.diff.delay * 1e3:.2f} ms when used)")
+                               f"{self.tracker.diff.delay * 1e3:.2f} ms when used), warmed up in {warm * 1e3:.0f} ms")
 
-    def on_imu(self, raw: bytes) -> None:
+    def on_imu(self, msg: ImuFrame) -> None:
         if not self.asm.use_gyros:
             return
         try:
-            _, data = convert.imu_frame_from_cdr(raw)
-        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            _, data = convert.imu_frame_from_msg(msg)
+        except ExoEstimationError as exc:
             self.asm.decode_error("xsens/imu_frame", exc)
             return
         self._publish(self.asm.add_imu(data))
 
-    def on_segments(self, raw: bytes) -> None:
+    def on_segments(self, msg: SegmentKinematics) -> None:
         try:
-            seg = convert.segment_kinematics_from_cdr(raw)
-        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            seg = convert.segment_kinematics_from_msg(msg)
+        except ExoEstimationError as exc:
             self.asm.decode_error("xsens/segments", exc)
             return
         self._publish(self.asm.add_segments(seg))
@@ -94,8 +89,8 @@ class HumanStateNode(Node):
     def _publish(self, states) -> None:
         names, base = self.model.joint_names, self.model.base_link
         for seg, st in states:
-            self.pub_state.publish(convert.human_state_to_cdr(st, names, base, seg["t"]))
-            self.pub_js.publish(convert.joint_state_to_cdr(names, st.position, st.velocity, seg["t"]))
+            self.pub_state.publish(convert.human_state_to_msg(st, names, base, seg["t"]))
+            self.pub_js.publish(convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"]))
 
     def timing(self) -> tuple[float, float]:
         t = np.asarray(self.asm.ik_time) * 1e3
@@ -135,11 +130,11 @@ def main(args=None) -> int:
     rclpy.init(args=args)
     try:
         node = HumanStateNode()
-    except ExoEstimationError as exc:
+    except (ExoEstimationError, ParameterError) as exc:
         print(f"human_state: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    executor = _make_executor(str(node.get_parameter("executor").value))
+    executor = _make_executor(node.params.executor)
     executor.add_node(node)
     try:
         while rclpy.ok():  # (EventsExecutor.spin() does not return on SIGINT)

@@ -26,6 +26,7 @@ import sys
 import threading
 import time
 
+import numpy as np
 import pinocchio as pin
 import rclpy
 from exo_runtime.node_runner import run_node
@@ -38,7 +39,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from exo_estimation.errors import ExoEstimationError, ParseError
 from exo_estimation.ingest import shoe_stream as ss
 from exo_estimation.ingest.shoes import FEET, SENSORS, Decimator, SensorPose, ShoeGeometry, WrenchLowPass
-from exo_estimation.nodes import convert
+from exo_estimation import convert
 
 NODE_NAME = "insole_ingest"
 
@@ -188,13 +189,14 @@ class InsoleIngest(Node):
             feet = {f: self.filters[f].update(w) for f, w in feet.items()}
         if not self.decimator.keep():
             return
-        # serialized publishing (convert.*_to_cdr): 4 messages per sample at 1 kHz
-        frames = {key: (key[0], f"{key[0]}_{key[1]}_ft") for key in s.raw}
-        points = {key: self.geometry.pose(*key).p for key in s.raw}
-        self.pub_raw.publish(convert.link_wrenches_to_cdr(s.raw, "shoe_sensors", t, frames, points))
-        self.pub_w.publish(convert.link_wrenches_to_cdr(feet, "shoes", t))
-        self.pub_l.publish(convert.wrench_stamped_to_cdr(feet["LeftFoot"], "LeftFoot", t))
-        self.pub_r.publish(convert.wrench_stamped_to_cdr(feet["RightFoot"], "RightFoot", t))
+        keys = list(s.raw)  # (foot, sensor): the sensor wrench in its own frame, about its origin
+        raw = ([k[0] for k in keys], np.array([s.raw[k] for k in keys]))
+        self.pub_raw.publish(convert.link_wrenches_to_msg(
+            raw, "shoe_sensors", t, frame=[f"{k[0]}_{k[1]}_ft" for k in keys],
+            application_points=np.array([self.geometry.pose(*k).p for k in keys])))
+        self.pub_w.publish(convert.link_wrenches_to_msg(feet, "shoes", t))
+        self.pub_l.publish(convert.wrench_stamped_to_msg(feet["LeftFoot"], "LeftFoot", t))
+        self.pub_r.publish(convert.wrench_stamped_to_msg(feet["RightFoot"], "RightFoot", t))
         self.published += 1
 
     def publish_diagnostics(self) -> None:

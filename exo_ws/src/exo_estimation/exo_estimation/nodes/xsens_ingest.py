@@ -39,7 +39,7 @@ from exo_estimation.errors import ExoEstimationError, MeasurementError, ParseErr
 from exo_estimation.ingest.imu_from_mvn import StampMapper, imu_frame_from_mvn
 from exo_estimation.ingest.mvn_assembler import FrameAssembler
 from exo_estimation.ingest.mvn_stream import MAX_DATAGRAM
-from exo_estimation.nodes import convert
+from exo_estimation import convert
 
 NODE_NAME = "xsens_ingest"
 
@@ -156,11 +156,11 @@ class XsensIngest(Node):
         if frame.tracker_segment_ids is not None:
             try:
                 imu = imu_frame_from_mvn(frame, gyro_source=self.gyro_source)
-                self.pub_imu.publish(convert.imu_frame_to_cdr(imu, t))  # serialized: 10x cheaper
+                self.pub_imu.publish(convert.imu_frame_to_msg(imu, t))
             except MeasurementError as exc:
                 self.imu_errors += 1
                 self.last_imu_error = str(exc)
-        self.pub_seg.publish(convert.segment_kinematics_to_cdr(frame, t))
+        self.pub_seg.publish(convert.segment_kinematics_to_msg(frame, t))
         self.published += 1
 
     def publish_diagnostics(self) -> None:

@@ -229,38 +229,36 @@ class SimHuman(Node):
                             for s, w in zip(sensors, readings))
             self.shoe_sock.sendto(lines.encode("ascii"), self.shoe_addr)
 
-    # Published serialized (the CDR encoders of exo_estimation.nodes.convert, checked field-equal
-    # to the message path in test_ingest_convert.py): building the Python messages cost ~8 ms of the
-    # 16.7 ms period at 60 Hz, which made the simulation fall behind the wall clock (56 Hz).
+    # Flat messages (exo_estimation.convert): building and publishing the three costs well under
+    # a millisecond (bench_codec.py), a small part of the 16.7 ms period at 60 Hz.
     def _publish_direct(self, sample, stamp: float) -> None:
+        from exo_estimation.convert import imu_frame_to_msg, link_wrenches_to_msg, segment_kinematics_to_msg
         from exo_estimation.ingest.imu_from_mvn import ImuFrameData
-        from exo_estimation.nodes.convert import imu_frame_to_cdr, link_wrenches_to_cdr, segment_kinematics_to_cdr
         from exo_sim_bridge.sim.streamer import mvn_frame
         s = self.sim.subject
         data = ImuFrameData(sample.index, s.imu_names, s.imu_links, sample.imu_quat_xyzw,
                             sample.imu_gyro, sample.imu_acc)
-        self.pub_imu.publish(imu_frame_to_cdr(data, stamp))
-        self.pub_seg.publish(segment_kinematics_to_cdr(mvn_frame(sample, s), stamp))
+        self.pub_imu.publish(imu_frame_to_msg(data, stamp))
+        self.pub_seg.publish(segment_kinematics_to_msg(mvn_frame(sample, s), stamp))
         feet = sample.foot_wrenches_measured(s.shoe_sensors)
-        self.pub_shoes.publish(link_wrenches_to_cdr({f: feet[k] for k, f in enumerate(FEET)}, "shoes", stamp))
+        self.pub_shoes.publish(link_wrenches_to_msg((FEET, feet), "shoes", stamp))
 
     def _publish_truth(self, sample, stamp: float) -> None:
         from types import SimpleNamespace
 
-        from exo_estimation.nodes.convert import joint_torques_to_cdr, link_wrenches_to_cdr, stamp_to_msg
+        from exo_estimation.convert import joint_torques_to_msg, link_wrenches_to_msg
         tr = sample.truth
-        st = stamp_to_msg(stamp)
         truth = SimpleNamespace(joint_names=self.sim.subject.joint_names, tau=np.asarray(tr.tau, dtype=float),
                                 tau_var=np.zeros(len(tr.tau)), body_area=self.body_area, mode="truth",
                                 session=self.session)
-        self.pub_tau.publish(joint_torques_to_cdr(truth, st.sec, st.nanosec))
+        self.pub_tau.publish(joint_torques_to_msg(truth, stamp))
         wr = {f: tr.foot_wrenches[k] for k, f in enumerate(FEET)}
         wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
         if self.session == "WE":
             pts = self.sim.config.exo(sample.frame.t, sample.frame.q)[1]
             wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k]) + tr.exo_moments_link[k]]
                        for k, e in enumerate(EXO_LINKS)})
-        self.pub_wr.publish(link_wrenches_to_cdr(wr, "ground_truth", stamp))
+        self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
 
     def publish_diagnostics(self) -> None:
         st = DiagnosticStatus(name="sim_human", hardware_id="sim_human")

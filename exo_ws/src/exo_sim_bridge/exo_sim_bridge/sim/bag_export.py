@@ -15,7 +15,8 @@ def write_simulated_bag(path, seconds: float, *, rate: float = 60.0, seed: int =
     once and repeat the block with shifted stamps and sample counters (long benchmark bags).
     Returns the number of frames. For tests and benchmarks."""
     from exo_estimation.ingest.imu_from_mvn import ImuFrameData
-    from exo_estimation.nodes import convert
+    from exo_bag.typestore import bag_kit, serialize
+    from exo_estimation import convert
     from exo_sim_bridge.sim.noise import NoiseParams
     from exo_sim_bridge.sim.session import SessionConfig
     from exo_sim_bridge.sim.streamer import SimStreamer, mvn_frame
@@ -44,9 +45,10 @@ def write_simulated_bag(path, seconds: float, *, rate: float = 60.0, seed: int =
             ts = int(round(t * 1e9))
             mvn.sample_counter = k
             data = ImuFrameData(k, s.imu_names, s.imu_links, smp.imu_quat_xyzw, smp.imu_gyro, smp.imu_acc)
-            w.write("/xsens/imu_frame", ts, convert.imu_frame_to_cdr(data, t))
-            w.write("/xsens/segments", ts, convert.segment_kinematics_to_cdr(mvn, t))
-            w.write("/shoes/wrenches", ts, convert.link_wrenches_to_cdr(feet, "shoes", t))
+            kit = bag_kit()
+            w.write("/xsens/imu_frame", ts, serialize(convert.imu_frame_to_msg(data, t, kit)))
+            w.write("/xsens/segments", ts, serialize(convert.segment_kinematics_to_msg(mvn, t, kit)))
+            w.write("/shoes/wrenches", ts, serialize(convert.link_wrenches_to_msg(feet, "shoes", t, kit=kit)))
             if progress and k % 600 == 0:
                 progress(k, n)
     return n
