@@ -49,8 +49,8 @@ def test_game_targets_node_calibrates_publishes_and_times_out():
         node.create_subscription(GameStatus, "game/status", statuses.append, 10)
         pub = node.create_publisher(HumanState, "human_state", qos_profile_sensor_data)
         msg = HumanState()
-        msg.base_pose.position.x, msg.base_pose.position.y, msg.base_pose.position.z = base
-        msg.base_pose.orientation.w = 1.0
+        msg.base_position = [float(v) for v in base]
+        msg.base_orientation = [0.0, 0.0, 0.0, 1.0]
         msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
         msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
         deadline = time.monotonic() + 20.0

@@ -1,8 +1,11 @@
 """In the graph: simulated NE and WE overhead sessions on the same subject.
 
-Runs profiles/overhead_ne.yaml then profiles/overhead_we.yaml through the launcher (as
-``exo demo`` does, same code: exo_bringup.demo.run_session and exo_bringup.demo_eval),
-12 s of simulated time each, default noise, and checks against the MuJoCo truth of sim_human:
+Runs the overhead_ne then the overhead_we profile through the launcher (as ``exo demo`` does,
+same code: exo_bringup.demo.run_session and exo_bringup.demo_eval), 12 s of simulated time
+each, default noise; NE in the default deployment (one process per node), WE with sim_human,
+human_state, paexo_injection and torque_estimator in one process (`--one-process`: the direct
+hand-off of exo_runtime.composition), so that the same assertions cover both deployments. It
+checks against the MuJoCo truth of sim_human:
 - joint-torque RMSE <= 1 N m over all joints (NE; WE over the frames that had their
   paexo/forces message, the frames without it are counted and bounded separately);
 - during the holds, the right-shoulder flexion moment drops by the injected PAEXO support
@@ -37,7 +40,7 @@ def sessions(tmp_path_factory):
     loaded = {}
     for name in ("NE", "WE"):
         bag = demo.run_session(name, demo.SESSION_PROFILES[name], out / name, DURATION, env,
-                               progress=print, wall_limit=60.0)
+                               progress=print, wall_limit=60.0, one_process=(name == "WE"))
         loaded[name] = de.load_session(bag, name)
     cmp = de.compare_sessions(loaded["NE"], loaded["WE"], demo.URDF)
     evals = {n: de.evaluate_session(s) for n, s in loaded.items()}

@@ -28,9 +28,8 @@ def _state(model, q, stamp_sec):
     msg.header.stamp.sec = stamp_sec
     msg.header.frame_id = "world"
     msg.base_link = "Pelvis"
-    msg.base_pose.position.x, msg.base_pose.position.y, msg.base_pose.position.z = (float(v) for v in q[:3])
-    (msg.base_pose.orientation.x, msg.base_pose.orientation.y, msg.base_pose.orientation.z,
-     msg.base_pose.orientation.w) = (float(v) for v in q[3:7])
+    msg.base_position = [float(v) for v in q[:3]]
+    msg.base_orientation = [float(v) for v in q[3:7]]
     msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
     msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
     msg.velocity = [0.0] * len(msg.position)

@@ -25,6 +25,7 @@ setup(
             "exo = exo_bringup.cli:main",
             "fake_imu_publisher = exo_bringup.nodes.fake_imu_publisher:main",
             "rate_listener = exo_bringup.nodes.rate_listener:main",
+            "compose = exo_bringup.nodes.compose:main",
         ],
     },
 )

@@ -73,12 +73,20 @@ def _dataflow(duration: float, profile: Path | str = PROFILE) -> int:
 
 
 # ----------------------------------------------------------------------------- sessions
-def run_profile(profile: Path | str, session_dir: Path, duration: float) -> Path:
-    """Write the run profile of a session (absolute params, the demo's overrides); its path."""
+#: the nodes of the overhead profiles that `--one-process` runs together (upstream first)
+ONE_PROCESS = ("sim_human", "human_state", "paexo_injection", "torque_estimator")
+
+
+def run_profile(profile: Path | str, session_dir: Path, duration: float, one_process: bool = False) -> Path:
+    """Write the run profile of a session (absolute params, the demo's overrides); its path.
+    `one_process`: the estimation chain in one process (the profile's `one_process:` list)."""
     from .graph_tools.profile import find_profile
 
     profile = find_profile(profile)
     data = yaml.safe_load(profile.read_text(encoding="utf-8"))
+    if one_process:
+        present = {n["name"] for n in data["nodes"]}
+        data["one_process"] = [n for n in ONE_PROCESS if n in present]
     bag = session_dir / "bag"
     overrides = {"sim_human": {"duration": float(duration)},
                  "bag_recorder": {"bag_path": str(bag), "profile": profile.name}}
@@ -100,10 +108,10 @@ class SessionError(RuntimeError):
 
 
 def run_session(name: str, profile: Path | str, session_dir: Path, duration: float, env: dict,
-                progress=print, wall_limit: float | None = None) -> Path:
+                progress=print, wall_limit: float | None = None, one_process: bool = False) -> Path:
     """Run one session through ``exo launch``; the bag path. Raises SessionError (naming the node)."""
     session_dir.mkdir(parents=True, exist_ok=True)
-    run = run_profile(profile, session_dir, duration)
+    run = run_profile(profile, session_dir, duration, one_process)
     wall_limit = wall_limit if wall_limit is not None else STARTUP_S + 3.0 * duration
     log = open(session_dir / "launch.log", "w", encoding="utf-8")
     cmd = [sys.executable, "-m", "exo_bringup.cli", "launch", str(run), "--timeout", "8"]
@@ -118,10 +126,11 @@ def run_session(name: str, profile: Path | str, session_dir: Path, duration: flo
             log.flush()
             if "FAILED" in line or "died unexpectedly" in line:
                 state["failed"] = line.strip()
-            if "[sim_human]" in line and "target (screen centre)" in line:
+            label = line.split("]", 1)[0]  # "[sim_human" or "[sim_human+human_state+..." (one process)
+            if "sim_human" in label and "target (screen centre)" in line:
                 state["started"] = time.monotonic()
                 progress(f"  {name}: simulation started after {state['started'] - t0:.1f} s")
-            if "[sim_human]" in line and "duration" in line and "reached" in line:
+            if "sim_human" in label and "duration" in line and "reached" in line:
                 state["done"] = time.monotonic()
             if "Traceback" in line or " ERROR" in line or "[ERROR]" in line:
                 progress(f"  {name}: {line.rstrip()}")
@@ -175,6 +184,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--sessions", default="NE,WE", help="sessions to run, in order (default NE,WE)")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the demo graph")
     p.add_argument("--dataflow", action="store_true", help="run the synthetic IMU data-flow check instead")
+    p.add_argument("--one-process", action="store_true",
+                   help="run sim_human, human_state, paexo_injection and torque_estimator in one process "
+                        "(direct hand-off, lowest latency); default: one process per node")
     p.add_argument("--profile", default=PROFILE, help=argparse.SUPPRESS)
     return p
 
@@ -214,7 +226,8 @@ def main(argv: list[str]) -> int:
     for name in sessions:
         say(f"== {name}: exo launch {SESSION_PROFILES[name]}")
         try:
-            bags[name] = run_session(name, SESSION_PROFILES[name], out / name, duration, env, progress=say)
+            bags[name] = run_session(name, SESSION_PROFILES[name], out / name, duration, env, progress=say,
+                                     one_process=args.one_process)
         except SessionError as exc:
             say(f"exo demo: error: {exc}")
             (out / "summary.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -99,8 +99,8 @@ def load_session(bag, name: str = "") -> Session:
             msg = m.decode()
             cols["st_t"].append(_ns(msg.header))
             cols["st_q"].append((list(msg.joint_names), np.asarray(msg.position, float), np.asarray(msg.velocity, float)))
-            p, o = msg.base_pose.position, msg.base_pose.orientation
-            cols["st_b"].append([p.x, p.y, p.z, o.x, o.y, o.z, o.w])
+            p, o = convert.base_pose_from_msg(msg)
+            cols["st_b"].append([*p, *o])
         elif m.topic == TOPICS["paexo"]:
             msg = m.decode()
             links, W, frames = convert.link_wrench_arrays_from_msg(msg.wrenches)

@@ -187,7 +187,7 @@ def test_state_conversion_errors_name_the_field(model):
     i = names.index("jLeftShoulder_rotz")
     with pytest.raises(StateError, match=r"joint_names\[jLeftShoulder_rotz\].*missing"):
         K.configuration_from_state(model, names[:i] + names[i + 1:], np.delete(pos, i), [0, 0, 1], [0, 0, 0, 1], req)
-    with pytest.raises(StateError, match="base_pose.orientation"):
+    with pytest.raises(StateError, match="base_orientation"):
         K.configuration_from_state(model, names, pos, [0, 0, 1], [0, 0, 0, 2], req)
     with pytest.raises(ControlModelError, match="bracelet_right"):
         PaexoConfig(bracelet_right=(0, 0.18, 0))

@@ -220,16 +220,14 @@ def _legacy_segment_arrays(msg) -> dict:
 # ------------------------------------------------------------------ HumanState, JointState
 def human_state_to_msg(state, joint_names, base_link: str, t: float, kit: MessageKit = RCLPY):
     """`kinematics.state_tracker.HumanStateData` -> exo_msgs/HumanState."""
-    F, V = kit.float_array, lambda v: kit.vec("geometry_msgs/msg/Vector3", v)  # noqa: E731
-    q = state.base_orientation_xyzw
-    tw, ac = state.base_twist, state.base_acceleration
-    pose = kit.T("geometry_msgs/msg/Pose")(
-        position=kit.vec("geometry_msgs/msg/Point", state.base_position),
-        orientation=kit.T("geometry_msgs/msg/Quaternion")(x=float(q[0]), y=float(q[1]), z=float(q[2]), w=float(q[3])))
+    F = kit.float_array
+    fixed = np.ascontiguousarray  # float64[N] fields: numpy arrays for rclpy and rosbags alike
     return kit.T("exo_msgs/msg/HumanState")(
-        header=kit.header(t, "world"), base_link=base_link, base_pose=pose,
-        base_twist=kit.T("geometry_msgs/msg/Twist")(linear=V(tw[:3]), angular=V(tw[3:6])),
-        base_acceleration=kit.T("geometry_msgs/msg/Accel")(linear=V(ac[:3]), angular=V(ac[3:6])),
+        header=kit.header(t, "world"), base_link=base_link,
+        base_position=fixed(state.base_position, dtype=np.float64),
+        base_orientation=fixed(state.base_orientation_xyzw, dtype=np.float64),
+        base_twist=fixed(state.base_twist, dtype=np.float64),
+        base_acceleration=fixed(state.base_acceleration, dtype=np.float64),
         joint_names=list(joint_names), position=F(state.position), velocity=F(state.velocity),
         acceleration=F(state.acceleration), filter_delay=float(state.filter_delay))
 
@@ -237,15 +235,27 @@ def human_state_to_msg(state, joint_names, base_link: str, t: float, kit: Messag
 def human_state_from_msg(msg) -> dict:
     """exo_msgs/HumanState -> dict: t, base_link, joint_names, base_position, base_orientation_xyzw,
     base_twist (6,), base_acceleration (6,), position, velocity, acceleration (n,), filter_delay."""
-    bp = msg.base_pose
-    return {
-        "t": stamp_from_msg(msg.header.stamp), "base_link": msg.base_link, "joint_names": tuple(msg.joint_names),
-        "base_position": _a3(bp.position), "base_orientation_xyzw": _a4(bp.orientation),
-        "base_twist": np.r_[_a3(msg.base_twist.linear), _a3(msg.base_twist.angular)],
-        "base_acceleration": np.r_[_a3(msg.base_acceleration.linear), _a3(msg.base_acceleration.angular)],
-        "position": arr(msg.position), "velocity": arr(msg.velocity),
-        "acceleration": arr(msg.acceleration), "filter_delay": float(msg.filter_delay),
-    }
+    out = {"t": stamp_from_msg(msg.header.stamp), "base_link": msg.base_link, "joint_names": tuple(msg.joint_names),
+           "position": arr(msg.position), "velocity": arr(msg.velocity),
+           "acceleration": arr(msg.acceleration), "filter_delay": float(msg.filter_delay)}
+    if hasattr(msg, "base_pose"):  # the former definition (nested Pose / Twist / Accel)
+        bp = msg.base_pose
+        out.update(base_position=_a3(bp.position), base_orientation_xyzw=_a4(bp.orientation),
+                   base_twist=np.r_[_a3(msg.base_twist.linear), _a3(msg.base_twist.angular)],
+                   base_acceleration=np.r_[_a3(msg.base_acceleration.linear), _a3(msg.base_acceleration.angular)])
+    else:
+        out.update(base_position=np.array(msg.base_position, dtype=float),
+                   base_orientation_xyzw=np.array(msg.base_orientation, dtype=float),
+                   base_twist=np.array(msg.base_twist, dtype=float),
+                   base_acceleration=np.array(msg.base_acceleration, dtype=float))
+    return out
+
+
+def base_pose_from_msg(msg) -> tuple[np.ndarray, np.ndarray]:
+    """(base position (3,), base orientation x, y, z, w (4,)) of a HumanState (either definition)."""
+    if hasattr(msg, "base_pose"):
+        return _a3(msg.base_pose.position), _a4(msg.base_pose.orientation)
+    return np.array(msg.base_position, dtype=float), np.array(msg.base_orientation, dtype=float)
 
 
 def joint_state_to_msg(joint_names, position, velocity, t: float, effort=None, kit: MessageKit = RCLPY):

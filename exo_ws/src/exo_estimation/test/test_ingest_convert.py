@@ -122,6 +122,10 @@ OLD_DEFS = {
     "exo_msgs/msg/LinkWrench": "string link_name\nstring frame\ngeometry_msgs/Point application_point\n"
                                "geometry_msgs/Wrench wrench\nfloat64[36] covariance\n",
     "exo_msgs/msg/LinkWrenches": "std_msgs/Header header\nstring source\nexo_msgs/LinkWrench[] wrenches\n",
+    "exo_msgs/msg/HumanState": "std_msgs/Header header\nstring base_link\ngeometry_msgs/Pose base_pose\n"
+                               "geometry_msgs/Twist base_twist\ngeometry_msgs/Accel base_acceleration\n"
+                               "string[] joint_names\nfloat64[] position\nfloat64[] velocity\nfloat64[] acceleration\n"
+                               "float64 filter_delay\n",
 }
 
 
@@ -169,3 +173,13 @@ def test_messages_of_the_former_nested_definitions_still_read(frame):
     assert names == ("LeftFoot", "RightFoot") and frames == ("world", "world")
     assert np.array_equal(Wa, [[0, 2, 3, 4, 5, 6], [1, 2, 3, 4, 5, 6]])
     assert convert.exo_fields(back.wrenches)["exo_links"] == ("LeftFoot", "RightFoot")  # PaexoForces.wrenches list
+
+    old_st = T["exo_msgs/msg/HumanState"](
+        header=header, base_link="Pelvis", base_pose=poses[0], base_twist=twists[0], base_acceleration=accs[0],
+        joint_names=["a", "b"], position=np.array([0.1, 0.2]), velocity=np.zeros(2), acceleration=np.ones(2),
+        filter_delay=0.0)
+    st = convert.human_state_from_msg(store.deserialize_cdr(
+        store.serialize_cdr(old_st, "exo_msgs/msg/HumanState"), "exo_msgs/msg/HumanState"))
+    assert np.array_equal(st["base_position"], frame.position[0])
+    assert np.array_equal(st["base_twist"], np.r_[frame.velocity[0], frame.angular_velocity[0]])
+    assert np.array_equal(st["position"], [0.1, 0.2])

@@ -75,3 +75,17 @@ def test_lowpass_keeps_dc_and_attenuates_above_cutoff_and_decimation():
     assert abs(y[-500:].mean() - 100.0) < 0.05 and np.ptp(y[-500:]) < 0.3  # 200 Hz: -40 dB
     d = Decimator(4)
     assert [d.keep() for _ in range(9)] == [True, False, False, False, True, False, False, False, True]
+
+
+def test_arrival_clock_takes_the_smallest_delay_and_restarts():
+    from exo_estimation.ingest.arrival_clock import ArrivalClock
+
+    c = ArrivalClock()
+    # first sample processed 8 s late (a start-up backlog): the offset is wrong by 8 s ...
+    assert c.stamp(100.0, 1008.0) == 1008.0
+    # ... until samples arrive with their real delay (0.5 ms): the offset drops to it
+    assert c.stamp(100.001, 1000.0015) == pytest.approx(1000.0015)
+    assert c.stamp(100.002, 1000.004) == pytest.approx(1000.0025)  # a later, slower one keeps the offset
+    assert c.offset == pytest.approx(900.0005)
+    # the sender restarts (its clock back to 0): a new origin, counted
+    assert c.stamp(0.0, 2000.0) == 2000.0 and c.restarts == 1

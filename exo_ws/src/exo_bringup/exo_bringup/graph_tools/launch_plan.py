@@ -48,9 +48,45 @@ def build_plan(
     base = dict(os.environ if base_env is None else base_env)
     executables = [find_executable(n.package, n.executable, prefixes) for n in profile.nodes]
     plans = []
+    composed = [n for n in profile.nodes if n.name in profile.one_process]
     for node, exe in zip(profile.nodes, executables):
+        if node in composed:
+            if node is composed[0]:
+                plans.append(_composed_plan(composed, profile, override_dir, base, prefixes))
+            continue
         plans.append(_plan(node, exe, profile, override_dir, base))
     return plans
+
+
+def _composed_plan(nodes: list[NodeSpec], profile: Profile, override_dir: Path, base: dict,
+                   prefixes: list[Path]) -> ProcessPlan:
+    """One `compose` process for the profile's `one_process` nodes (in the list's order)."""
+    from exo_bringup.nodes.compose import component
+
+    from .errors import ProfileError
+
+    order = {name: k for k, name in enumerate(profile.one_process)}
+    nodes = sorted(nodes, key=lambda n: order[n.name])
+    exe = find_executable("exo_bringup", "compose", prefixes)
+    argv = [str(exe)]
+    ros = ["--ros-args"]
+    extra = dict(profile.env)
+    for node in nodes:
+        try:
+            comp = component(node.package, node.executable)
+        except ValueError as exc:
+            raise ProfileError(f"{profile.source}: one_process: {exc}") from None
+        argv.append(f"{node.package}/{node.executable}")
+        if node.name != comp.default_name:
+            ros += ["-r", f"{comp.default_name}:__node:={node.name}"]
+        for f in params_files(node, override_dir):
+            ros += ["--params-file", str(f)]
+        for src, dst in node.remappings:
+            ros += ["-r", f"{comp.default_name}:{src}:={dst}"]
+        extra.update(node.env)
+    env = {**OUTPUT_ENV, **base, **extra}
+    return ProcessPlan(name="+".join(n.name for n in nodes), argv=tuple(argv + ros), env=env, extra_env=extra,
+                       required=any(n.required for n in nodes))
 
 
 def _plan(node: NodeSpec, exe: Path, profile: Profile, override_dir: Path, base: dict) -> ProcessPlan:

@@ -26,6 +26,12 @@ ROS 2 params YAML (``<node>: {ros__parameters: {...}}``)::
 Errors are :class:`ProfileError` / :class:`ParamsFileError` naming the file and the field
 (``demo.yaml: nodes[1].parameters[0]: params file 'x.yaml' does not exist``).
 
+Deployment: ``one_process: [sim_human, human_state, torque_estimator]`` (optional) runs those
+nodes of the profile in one process (the ``compose`` executable of exo_bringup: one executor, the
+messages between them handed over as objects, no serialization); the others stay processes of
+their own. Composed nodes keep their profile names, parameter files and remappings; namespaces,
+``arguments`` and ``respawn`` are not supported for them.
+
 The project's profiles are installed in exo_bringup's share folder (`profiles_dir()`, found
 through the ament index); `find_profile` takes a path or the name of one of them
 (``exo launch overhead_ne``).
@@ -49,7 +55,7 @@ NODE_KEYS = {
     "package", "executable", "name", "namespace", "parameters", "remappings", "env",
     "arguments", "respawn", "respawn_delay", "required",
 }
-PROFILE_KEYS = {"nodes", "env"}
+PROFILE_KEYS = {"nodes", "env", "one_process"}
 
 ParamValue = Union[bool, int, float, str, list, dict]
 
@@ -125,6 +131,7 @@ class Profile:
     source: Path
     nodes: tuple[NodeSpec, ...]
     env: dict[str, str] = field(default_factory=dict)
+    one_process: tuple[str, ...] = ()  # names of the nodes run together by `compose` (in this order)
 
 
 def load_profile(path: str | Path) -> Profile:
@@ -161,7 +168,20 @@ def parse_profile(data: Any, source: Path) -> Profile:
         if fq in seen:
             raise ProfileError(f"{where}: nodes[{i}].name: node '{fq}' is also {seen[fq]}")
         seen[fq] = f"nodes[{i}]"
-    return Profile(source=source, nodes=nodes, env=env)
+    one = data.get("one_process", []) or []
+    if not isinstance(one, list) or not all(isinstance(n, str) for n in one):
+        raise ProfileError(f"{where}: one_process: a list of node names of the profile")
+    names = {n.name: n for n in nodes}
+    for k, name in enumerate(one):
+        if name not in names:
+            raise ProfileError(f"{where}: one_process[{k}]: '{name}' is not a node of the profile "
+                               f"({', '.join(names)})")
+        if names[name].namespace or names[name].arguments or names[name].respawn:
+            raise ProfileError(f"{where}: one_process[{k}]: '{name}' has a namespace, arguments or respawn: "
+                               "not supported in one process")
+    if len(set(one)) != len(one):
+        raise ProfileError(f"{where}: one_process: a node is listed twice")
+    return Profile(source=source, nodes=nodes, env=env, one_process=tuple(one))
 
 
 def _parse_node(item: Any, base: Path, where: str, at: str) -> NodeSpec:

@@ -23,10 +23,11 @@ import rclpy
 from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, HumanState
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
+from exo_estimation import convert
 from exo_estimation.errors import ModelError
 from exo_estimation.model.resolve import resolve_urdf
 from exo_control.errors import ExoControlError, StateError
@@ -40,9 +41,8 @@ TARGET_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durabil
 
 def tool_tip_from_state(model, data, offset, required, msg: HumanState):
     """World tool-tip position (m) of one HumanState (StateError names a bad field)."""
-    o, p = msg.base_pose.orientation, msg.base_pose.position
-    q = K.configuration_from_state(model, list(msg.joint_names), list(msg.position),
-                                   [p.x, p.y, p.z], [o.x, o.y, o.z, o.w], required)
+    p, o = convert.base_pose_from_msg(msg)
+    q = K.configuration_from_state(model, list(msg.joint_names), list(msg.position), p, o, required)
     return q, G.tool_tip_position(model, data, q, offset)
 
 
@@ -73,7 +73,7 @@ def status_message(status, stamp, block=None, trial=None, target_id=None, result
     return out
 
 
-class GameTargets(Node):
+class GameTargets(ExoNode):
     """Thin adapter: HumanState -> tool tip -> OverheadGame -> GameTarget / GameStatus."""
 
     def __init__(self) -> None:

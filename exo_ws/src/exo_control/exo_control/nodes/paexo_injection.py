@@ -34,7 +34,7 @@ import rclpy
 from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, PaexoForces
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_estimation import convert
@@ -82,9 +82,8 @@ def build_config(urdf_path: str, table_right: str = "", table_left: str = "", su
 
 def compute_frame(model, data, cfg: PaexoConfig, required, msg: HumanState):
     """Core call for one HumanState message (StateError names a bad field)."""
-    o, p = msg.base_pose.orientation, msg.base_pose.position
-    q = K.configuration_from_state(model, list(msg.joint_names), list(msg.position),
-                                   [p.x, p.y, p.z], [o.x, o.y, o.z, o.w], required)
+    p, o = convert.base_pose_from_msg(msg)
+    q = K.configuration_from_state(model, list(msg.joint_names), list(msg.position), p, o, required)
     placements = K.paexo_link_placements(model, data, q)
     return paexo_forces(K.shoulder_angles(model, q, "right"), K.shoulder_angles(model, q, "left"),
                         placements, cfg)
@@ -110,7 +109,7 @@ def to_message(result, cfg: PaexoConfig, header) -> PaexoForces:
     return out
 
 
-class PaexoInjection(Node):
+class PaexoInjection(ExoNode):
     """Thin adapter: HumanState -> paexo_forces -> PaexoForces (+ diagnostics)."""
 
     def __init__(self) -> None:

@@ -61,12 +61,12 @@ def configuration_from_state(model, joint_names: Sequence[str], positions: Seque
     p = np.asarray(base_position, dtype=float)
     quat = np.asarray(base_quat_xyzw, dtype=float)
     if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise StateError("base_pose.position", f"not 3 finite numbers: {p.tolist()}")
+        raise StateError("base_position", f"not 3 finite numbers: {p.tolist()}")
     if quat.shape != (4,) or not np.all(np.isfinite(quat)):
-        raise StateError("base_pose.orientation", f"not 4 finite numbers: {quat.tolist()}")
+        raise StateError("base_orientation", f"not 4 finite numbers: {quat.tolist()}")
     n = float(np.linalg.norm(quat))
     if abs(n - 1.0) > 1e-3:
-        raise StateError("base_pose.orientation", f"quaternion norm {n:.6f} is not 1")
+        raise StateError("base_orientation", f"quaternion norm {n:.6f} is not 1")
     q = pin.neutral(m)
     q[:3] = p
     q[3:7] = quat / n

@@ -37,7 +37,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
 from exo_runtime.parameters import ParameterError, declare
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
@@ -48,7 +48,7 @@ from exo_estimation.kinematics.state_assembler import HumanStateAssembler, Human
 NODE_NAME = "human_state"
 
 
-class HumanStateNode(Node):
+class HumanStateNode(ExoNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         self.params = p = declare(self, HumanStateParams)
@@ -113,6 +113,15 @@ class HumanStateNode(Node):
         self.pub_diag.publish(arr)
 
 
+def _report(node: HumanStateNode) -> None:
+    """The session's counts (read by operators and the demo)."""
+    mean, mx = node.timing()
+    a = node.asm
+    print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, "
+          f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
+          f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
+
+
 def _make_executor(kind: str):
     """"single" (default): rclpy's SingleThreadedExecutor; "events": the experimental
     EventsExecutor (less overhead per callback, but in a loaded 240 Hz run it paired fewer
@@ -146,11 +155,7 @@ def main(args=None) -> int:
             raise  # a real crash while running
         # a stop signal shut the context down while a callback was publishing: a clean stop
     finally:
-        mean, mx = node.timing()
-        a = node.asm
-        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, "
-              f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
-              f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
+        _report(node)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0

@@ -17,7 +17,7 @@ in `decimation`):
 - `/diagnostics` (readings, samples, bad lines, incomplete, gaps, out of order).
 Sensor poses: parameters `<LeftFoot|RightFoot>_<front|rear>_xyz` (m) and `_rpy` (rad); their
 defaults are the `<foot>_<sensor>_ft` frames of the `urdf_path` model when it is set and has them
-(the project's subjects do; `models_dir` for third-party names), else the table of ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: ROS time at the first sample + (t - t_first) of the sender's `t`.
+(the project's subjects do; `models_dir` for third-party names), else the table of ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: the sender's `t` plus the smallest arrival offset seen (ROS time - t): ingest/arrival_clock.py.
 """
 from __future__ import annotations
 
@@ -33,11 +33,12 @@ from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import LinkWrenches
 from geometry_msgs.msg import WrenchStamped
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_estimation.errors import ExoEstimationError, ParseError
 from exo_estimation.ingest import shoe_stream as ss
+from exo_estimation.ingest.arrival_clock import ArrivalClock
 from exo_estimation.ingest.shoes import FEET, SENSORS, Decimator, SensorPose, ShoeGeometry, WrenchLowPass
 from exo_estimation import convert
 
@@ -48,7 +49,7 @@ class StartupError(Exception):
     pass
 
 
-class InsoleIngest(Node):
+class InsoleIngest(ExoNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
@@ -86,7 +87,7 @@ class InsoleIngest(Node):
         self.pub_raw = self.create_publisher(LinkWrenches, str(P("raw_topic", "shoes/raw")), qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.published = 0
-        self._t_origin: tuple[float, float] | None = None
+        self.clock = ArrivalClock()
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self.sock = None
@@ -130,8 +131,13 @@ class InsoleIngest(Node):
             if errors:
                 self.assembler.stats.bad_lines += len(errors)
                 self.assembler.stats.last_error = errors[-1]
-            for r in readings:
-                self._push(r)
+            try:
+                for r in readings:
+                    self._push(r)
+            except Exception:
+                if self._stop.is_set() or not rclpy.ok():
+                    return  # stopped (Ctrl-C / SIGTERM) while publishing: a clean end
+                raise
 
     def _csv_loop(self) -> None:
         start, t_first = time.perf_counter(), None
@@ -167,10 +173,8 @@ class InsoleIngest(Node):
 
     # ------------------------------------------------------------------ publishing
     def _stamp(self, t: float) -> float:
-        now = self.get_clock().now().nanoseconds * 1e-9
-        if self._t_origin is None or t < self._t_origin[1]:
-            self._t_origin = (now, t)
-        return self._t_origin[0] + (t - self._t_origin[1])
+        """ROS time of the sender's time `t` (ingest.arrival_clock: minimum-delay offset)."""
+        return self.clock.stamp(t, self.get_clock().now().nanoseconds * 1e-9)
 
     def _push(self, reading) -> None:
         try:

@@ -29,7 +29,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
 from exo_runtime.node_runner import run_node
 from exo_runtime.parameters import ParameterError, declare
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
@@ -40,7 +40,7 @@ from exo_estimation.estimation.params import EstimatorParams
 DEFAULT_URDF = TorqueEstimatorParams.urdf_path
 
 
-class TorqueEstimatorNode(Node):
+class TorqueEstimatorNode(ExoNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         p, est_params = declare(self, TorqueEstimatorParams, EstimatorParams)

@@ -32,7 +32,7 @@ from exo_runtime.node_runner import run_node
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import ImuFrame, SegmentKinematics
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from exo_estimation.errors import ExoEstimationError, MeasurementError, ParseError
@@ -48,7 +48,7 @@ class StartupError(Exception):
     """A configuration the node cannot start with (bad bind address, port in use, bad file)."""
 
 
-class XsensIngest(Node):
+class XsensIngest(ExoNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
@@ -111,8 +111,13 @@ class XsensIngest(Node):
                 continue
             except OSError:
                 break
-            for frame in self.assembler.push(data):
-                self._publish(frame, self.stamps.stamp(frame.sample_counter, frame.time_code_ms, self._now()))
+            try:
+                for frame in self.assembler.push(data):
+                    self._publish(frame, self.stamps.stamp(frame.sample_counter, frame.time_code_ms, self._now()))
+            except Exception:
+                if self._stop.is_set() or not rclpy.ok():
+                    return  # stopped (Ctrl-C / SIGTERM) while publishing: a clean end
+                raise
 
     def _replay_loop(self) -> None:
         rate = self.mvnx_info.frame_rate or 60.0

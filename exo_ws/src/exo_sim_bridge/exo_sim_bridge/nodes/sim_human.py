@@ -37,7 +37,7 @@ import rclpy
 import rclpy.exceptions
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
-from rclpy.node import Node
+from exo_runtime.composition import ExoNode
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from exo_sim_bridge.errors import SimError, SimParameterError, TargetOutOfReach
@@ -52,7 +52,7 @@ OUTPUTS = ("direct", "udp")
 MAX_CATCH_UP = 3  # samples emitted at most per timer call when behind the wall clock
 
 
-class SimHuman(Node):
+class SimHuman(ExoNode):
     def __init__(self):
         super().__init__("sim_human")
         d = self.declare_parameter

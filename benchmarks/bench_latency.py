@@ -1,0 +1,209 @@
+"""Benchmark: sensor-to-torque latency of the live graph, one process per node vs one process.
+
+For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the same run:
+
+- the graph of a lab session with the real ingestion path: `fake_mvn_sender` (MVN datagrams of
+  the model's motion, UDP) -> xsens_ingest -> human_state -> torque_estimator, shoes from
+  `fake_shoe_sender` (1 kHz lines, UDP) -> insole_ingest (decimated to 250 Hz), and bag_recorder
+  taking /xsens/imu_frame, /human_state, /joint_torques;
+- deployments: `separate` (one process per node, the default) and `one_process` (the profile's
+  `one_process:` list: ingestion, human_state and torque_estimator in one process, direct hand-off);
+- the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
+
+From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
+(imu_frame -> human_state -> joint_torques) and end to end (imu_frame -> joint_torques),
+median / p99 / max, in the first 3 s and after; drops (frames sent by the suit that miss a
+state or an estimate); CPU per process (psutil, user + system over the run). The baseline is the
+separate deployment at the same rate: the one-process p99 is printed as a ratio against it.
+Targets: end-to-end p99 <= 5 ms at 60 Hz, 240 Hz sustained with 0 drops, first 3 s no worse
+than the rest.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+TOPICS = ("/xsens/imu_frame", "/human_state", "/joint_torques")
+CHAIN = ("xsens_ingest", "insole_ingest", "human_state", "torque_estimator")
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: int, bag: Path) -> Path:
+    urdf = "exoSubject01"
+    params = {
+        "xsens_ingest": {"port": mvn_port, "mvn_rate_hz": rate},
+        "insole_ingest": {"port": shoe_port, "input_rate_hz": 1000.0, "decimation": 4, "urdf_path": urdf},
+        "human_state": {"urdf_path": urdf, "rate_hz": rate},
+        # two independent streams, each stamped on arrival: their stamps may be a few ms apart
+        "torque_estimator": {"urdf_path": urdf, "session": "NE", "sync_tolerance_s": 0.02},
+        "bag_recorder": {"bag_path": str(bag), "topics": [*TOPICS, "/shoes/wrenches"], "discovery_period": 0.2},
+    }
+    pf = tmp / "params.yaml"
+    pf.write_text(yaml.safe_dump({k: {"ros__parameters": v} for k, v in params.items()}))
+    nodes = [{"package": "exo_estimation", "executable": n, "name": n, "parameters": [str(pf)]} for n in CHAIN]
+    nodes.append({"package": "exo_bag", "executable": "bag_recorder", "name": "bag_recorder", "parameters": [str(pf)]})
+    data = {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}, "nodes": nodes}
+    if deployment == "one_process":
+        data["one_process"] = list(CHAIN)
+    path = tmp / f"latency_{deployment}_{rate:g}.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _cpu(procs) -> dict:
+    out = {}
+    for p in procs:
+        try:
+            t = p.cpu_times()
+            out[p.pid] = (" ".join(p.cmdline()[:2]), t.user + t.system)
+        except Exception:  # noqa: BLE001 - a process that ended
+            pass
+    return out
+
+
+def run_one(rate: float, deployment: str, seconds: float, env: dict) -> dict:
+    import psutil
+
+    tmp = Path(tempfile.mkdtemp(prefix=f"bench-latency-{deployment}-"))
+    mvn_port, shoe_port = _free_port(), _free_port()
+    bag = tmp / "bag"
+    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag)
+    launch = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "launch", str(prof), "--timeout", "10"],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                              start_new_session=True)
+    log = []
+    import threading
+
+    def reader():
+        for line in launch.stdout:
+            log.append(line.rstrip())
+    th = threading.Thread(target=reader, daemon=True)
+    th.start()
+    deadline = time.monotonic() + 90
+    # ready: every estimator has warmed up and the recorder has subscribed (it logs its topics)
+    while time.monotonic() < deadline:
+        text = "\n".join(log)
+        if (text.count("warmed up") >= 2 and text.count("listening on UDP") >= 2 and "recording /joint_torques" in text
+                and "recording /xsens/imu_frame" in text):
+            break
+        if launch.poll() is not None:
+            raise RuntimeError("graph failed:\n" + "\n".join(log[-30:]))
+        time.sleep(0.2)
+    time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
+    parent = psutil.Process(launch.pid)
+    kids = parent.children(recursive=True)
+    cpu0 = _cpu(kids)
+    senders = [subprocess.Popen(["fake_mvn_sender", "--port", str(mvn_port), "--rate", str(rate),
+                                 "--duration", str(seconds)], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True),
+               subprocess.Popen(["fake_shoe_sender", "--port", str(shoe_port), "--rate", "1000",
+                                 "--duration", str(seconds + 1.0)], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)]
+    for s in senders:
+        s.wait(timeout=seconds + 60)
+    time.sleep(1.5)
+    cpu1 = _cpu(kids)
+    import signal
+    os.killpg(launch.pid, signal.SIGINT)
+    launch.wait(timeout=60)
+    th.join(timeout=5)
+    wall = seconds
+    cpu = {cpu1[p][0]: 100.0 * (cpu1[p][1] - cpu0.get(p, (None, cpu1[p][1]))[1]) / wall for p in cpu1}
+    sent = int(round(seconds * rate))
+    try:
+        res = analyse(bag, rate, sent)
+    except RuntimeError:
+        print("\n".join(line for line in log[-60:] if "recording /" not in line), file=sys.stderr)
+        raise
+    return res | {"cpu": cpu, "deployment": deployment, "rate": rate, "log": log}
+
+
+def analyse(bag: Path, rate: float, sent: int) -> dict:
+    from exo_bag.reader import BagReader
+
+    arrival = {t: {} for t in TOPICS}
+    for m in BagReader(bag).messages(list(TOPICS)):
+        st = m.decode().header.stamp
+        arrival[m.topic][st.sec * 10**9 + st.nanosec] = m.timestamp
+    imu, hs, tau = (arrival[t] for t in TOPICS)
+    stamps = sorted(set(imu) & set(tau))
+    if not stamps:
+        raise RuntimeError(f"{bag}: no joint_torques matching an imu_frame stamp")
+    t0 = stamps[0]
+    lat = {"imu->state": [], "state->torques": [], "end to end": []}
+    early = []
+    for s in stamps:
+        e = (tau[s] - imu[s]) * 1e-6
+        lat["end to end"].append(e)
+        early.append(s - t0 < 3e9)
+        if s in hs:
+            lat["imu->state"].append((hs[s] - imu[s]) * 1e-6)
+            lat["state->torques"].append((tau[s] - hs[s]) * 1e-6)
+    e2e, early = np.array(lat["end to end"]), np.array(early)
+    stats = {k: _stats(np.array(v)) for k, v in lat.items()}
+    return {"stats": stats, "first3": _stats(e2e[early]), "rest": _stats(e2e[~early]), "sent": sent,
+            "imu": len(imu), "states": len(hs), "torques": len(tau), "matched": len(stamps),
+            "drops": sent - len(stamps)}
+
+
+def _stats(a: np.ndarray) -> tuple:
+    if len(a) == 0:
+        return (float("nan"),) * 3
+    return float(np.median(a)), float(np.percentile(a, 99)), float(a.max())
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--rates", default="60,240")
+    ap.add_argument("--deployments", default="separate,one_process")
+    args = ap.parse_args(argv)
+    env = dict(os.environ)
+    env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    rates = [float(r) for r in args.rates.split(",")]
+    deps = [d.strip() for d in args.deployments.split(",")]
+    results = []
+    print(f"load average at start: {os.getloadavg()}", flush=True)
+    for rate in rates:
+        for dep in deps:
+            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s ...", flush=True)
+            r = run_one(rate, dep, args.seconds, env)
+            results.append(r)
+            s = r["stats"]
+            print(f"   frames sent {r['sent']}, imu_frame {r['imu']}, human_state {r['states']}, joint_torques "
+                  f"{r['torques']}, matched {r['matched']}: drops {r['drops']}")
+            for k, (med, p99, mx) in s.items():
+                print(f"   {k:<15} median {med:6.2f} ms  p99 {p99:6.2f} ms  max {mx:7.2f} ms")
+            print(f"   end to end first 3 s: median {r['first3'][0]:.2f} p99 {r['first3'][1]:.2f} max {r['first3'][2]:.2f} ms;"
+                  f" after: median {r['rest'][0]:.2f} p99 {r['rest'][1]:.2f} max {r['rest'][2]:.2f} ms")
+            for name, pct in sorted(r["cpu"].items(), key=lambda kv: -kv[1]):
+                print(f"   CPU {pct:5.1f} %  {name}")
+    print(f"\nload average at end: {os.getloadavg()}")
+    print(f"{'rate':>5} {'deployment':<12} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} {'drops':>6} "
+          f"{'ratio p99 vs separate':>22}")
+    for r in results:
+        base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"), None)
+        ratio = r["stats"]["end to end"][1] / base["stats"]["end to end"][1] if base else float("nan")
+        med, p99, mx = r["stats"]["end to end"]
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} "
+              f"{r['drops']:>6d} {ratio:>22.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
