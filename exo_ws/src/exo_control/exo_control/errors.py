@@ -60,3 +60,26 @@ class WexosParameterError(ExoControlError):
     def __init__(self, field: str, message: str):
         super().__init__(f"{field}: {message}")
         self.field = field
+
+
+# --- Exoskeleton model interface (exo_model/) and the devices of seeds 000, 001, 002 -------------
+
+
+class ExoParameterError(ExoControlError):
+    """A device parameter that cannot be used (wrong type, non-finite, out of range, unknown key).
+
+    ``parameter`` names it as the registry and the node spell it (e.g. ``pressure_kpa``).
+    """
+
+    def __init__(self, parameter: str, message: str):
+        super().__init__(f"{parameter}: {message}")
+        self.parameter = parameter
+        self.field = parameter
+
+
+class UnknownExoModel(ExoParameterError):
+    """An ``exo_model`` name that is not registered; the message lists the registered names."""
+
+    def __init__(self, name: str, known):
+        super().__init__("exo_model", f"unknown exoskeleton model {name!r}; known: {', '.join(sorted(known))}")
+        self.name = name
