@@ -15,8 +15,8 @@ theta1 = 0, 30, 80, 140, 180 deg:
 
 Decision: Table 2.1 prints the Delta alpha and Delta eta columns swapped; the thesis's own code
 (Appendix D.3) uses the assignment above, which is also seed 000's eq. 1.2-1.3 (alpha = 0.13
-theta1 + 99 ... 114 deg) and the only one that keeps the invariant
-``alpha + beta + eta - 360 = theta1`` (the humerus angle closes the chain). The code's x has the
+theta1 + 99 ... 114 deg; printed, alpha would reach 220 deg). Either way the chain closes,
+``alpha + beta + eta - 360 = theta1`` (tested). The code's x has the
 opposite sign (a mirrored lateral axis); eq. 2.2 is used as printed. ``l_c``: the code's 0.14999 m
 is taken as a typing slip for the text's 149.4 mm (seed 000: 14.94 cm).
 """
