@@ -53,9 +53,16 @@ def test_registry_names_defaults_and_errors(human):
     with pytest.raises(ExoParameterError) as e:
         params_for("cam", {"anchor_shares": [0.7, 0.7]})
     assert e.value.parameter == "anchor_links"
-    # lists from ROS parameters / YAML become tuples
+    # lists from ROS parameters / YAML become tuples; points may come flat (no nested ROS arrays)
     p = params_for("paexo", {"bracelet_right": [0.0, -0.2, 0.0], "device_mass": 1.8})
     assert p.bracelet_right == (0.0, -0.2, 0.0) and p.device_mass == 1.8
+    for name in NAMES:
+        ros = parameter_defaults(name)
+        assert all(not isinstance(v, tuple) and not (isinstance(v, list) and v and isinstance(v[0], list))
+                   for v in ros.values())
+        assert params_for(name, ros) == default_params(name)          # the ROS form round-trips
+    p = params_for("pam", {"anchor_links": ["Pelvis"], "anchor_points": [-0.1, 0.0, 0.05], "anchor_shares": [1.0]})
+    assert p.anchor_points == ((-0.1, 0.0, 0.05),)
 
 
 def test_paexo_adapter_is_paexo_forces_unchanged(human):

@@ -34,6 +34,27 @@ def vec3(name: str, value) -> tuple:
     return tuple(float(x) for x in a)
 
 
+def points3(name: str, value) -> tuple:
+    """A tuple of 3-D points (m) from nested ``((x, y, z), ...)`` or flat ``(x, y, z, x, ...)``
+    (ROS 2 parameters have no nested arrays)."""
+    vals = tuple(value)
+    if vals and not isinstance(vals[0], (tuple, list, np.ndarray)):
+        if len(vals) % 3:
+            raise ExoParameterError(name, f"a flat list of points needs 3k numbers, got {len(vals)}")
+        vals = tuple(vals[i:i + 3] for i in range(0, len(vals), 3))
+    return tuple(vec3(name, p) for p in vals)
+
+
+def flat(value):
+    """A parameter value as a ROS 2 parameter: nested tuples of numbers flattened into a list,
+    tuples into lists, scalars unchanged."""
+    if isinstance(value, (tuple, list)):
+        if value and isinstance(value[0], (tuple, list)):
+            return [float(x) for p in value for x in p]
+        return list(value)
+    return value
+
+
 def sides(name: str, value) -> tuple:
     """A non-empty subset of ("right", "left"), order kept, no repeats."""
     vals = (value,) if isinstance(value, str) else tuple(value)

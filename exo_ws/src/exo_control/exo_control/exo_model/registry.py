@@ -13,7 +13,7 @@ import importlib
 from typing import Mapping
 
 from ..errors import ExoParameterError, UnknownExoModel
-from .params import params_from_mapping
+from .params import flat, params_from_mapping
 
 _BUILTIN = {
     "paexo": "exo_control.paexo.model:PaexoModel",
@@ -52,8 +52,10 @@ def params_for(name: str, overrides: Mapping | None = None, prefix: str = ""):
 
 
 def parameter_defaults(name: str) -> dict:
-    """``{field: default}`` of a model's parameters (what a node declares)."""
-    return {f.name: getattr(default_params(name), f.name) for f in dataclasses.fields(exo_model_class(name).Params)}
+    """``{field: default}`` of a model's parameters as ROS 2 parameter values (what a node
+    declares): tuples as lists, lists of points flattened (``params_for`` takes them back)."""
+    p = default_params(name)
+    return {f.name: flat(getattr(p, f.name)) for f in dataclasses.fields(exo_model_class(name).Params)}
 
 
 def create_exo_model(name: str, human, params=None):

@@ -14,7 +14,7 @@ forward kinematics once, then ``placement(link)`` (world ``pin.SE3`` of a URDF l
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Iterable, Sequence
+from typing import Iterable
 
 import numpy as np
 import pinocchio as pin

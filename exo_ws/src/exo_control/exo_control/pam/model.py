@@ -22,10 +22,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..actuators.mckibben import law
+from ..errors import ExoParameterError
 from ..exo_model.arm import UPPER_ARM, arm_frame
 from ..exo_model.balance import Anchor, check_anchors
 from ..exo_model.base import ExoModel
-from ..exo_model.params import finite, sides, vec3
+from ..exo_model.params import finite, points3, sides, vec3
 from .pressure import PamDesign
 from .pulley import PulleyGeometry
 
@@ -65,10 +66,9 @@ class PamParams:
         object.__setattr__(self, "sides", sides("sides", self.sides))
         object.__setattr__(self, "com_point", vec3("com_point", self.com_point))
         object.__setattr__(self, "anchor_links", tuple(self.anchor_links))
-        object.__setattr__(self, "anchor_points", tuple(vec3("anchor_points", p) for p in self.anchor_points))
+        object.__setattr__(self, "anchor_points", points3("anchor_points", self.anchor_points))
         object.__setattr__(self, "anchor_shares", tuple(float(s) for s in self.anchor_shares))
         if not (len(self.anchor_links) == len(self.anchor_points) == len(self.anchor_shares)):
-            from ..errors import ExoParameterError
             raise ExoParameterError("anchor_links", "anchor_links, anchor_points, anchor_shares differ in length")
         self.anchors()
         self.design()

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..actuators.springs import seed_spring_force, torsional_torque
+from ..actuators.springs import torsional_torque
 from .parameters import ALUMINIUM, INITIAL_DEG, LinearSprings, SeesGeometry, SeesMasses, TorsionalSprings
 from .statics import G
 
