@@ -196,7 +196,7 @@ def test_device_on_human_is_mirror_symmetric_and_applies_its_joint_torques(human
         assert out.channels[f"tau{i}_left"] == pytest.approx(out.channels[f"tau{i}_right"], abs=1e-9)
     # the elbow torque tau5 is the forearm force's moment about the elbow flexion axis
     kin = model.kin
-    ua, fa, _ = ARM_LINKS["right"]
+    ua, fa = ARM_LINKS["right"]
     elbow = kin.placement(fa).translation
     w5 = out.wrench(fa)
     axis = -kin.joint_axis_world("jRightElbow_rotz")     # the device's +y (R5 axis) is minus the flexion axis

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..paexo.angles import arm_direction, elevation_angle, elevation_direction, urdf_shoulder_rotation, zxy_angles
+from .loads import cross3
 
 UPPER_ARM = {"right": "RightUpperArm", "left": "LeftUpperArm"}
 
@@ -61,5 +62,5 @@ def arm_frame(kin, side: str) -> ArmFrame:
     n = to_world @ elevation_direction(up)
     down = to_world @ np.array([0.0, 0.0, -1.0])
     h = np.sin(beta) * d + np.cos(beta) * n
-    return ArmFrame(side, float(beta), np.asarray(X.translation, float).copy(), d, n, down, h, np.cross(d, n),
+    return ArmFrame(side, float(beta), np.asarray(X.translation, float).copy(), d, n, down, h, cross3(d, n),
                     np.asarray(X.rotation, float).copy(), up)

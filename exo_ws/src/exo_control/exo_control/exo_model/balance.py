@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ExoParameterError
+from .loads import cross3
 
 
 @dataclass(frozen=True)
@@ -61,8 +62,8 @@ def anchor_loads(applied, anchor_points_world, shares, mass: float, com_world, g
     a = np.asarray(anchor_points_world, dtype=float).reshape(-1, 3)
     W = float(mass) * np.asarray(gravity, dtype=float)
     F = W.copy()
-    M = np.cross(np.asarray(com_world, float) - a[0], W)
+    M = cross3(np.asarray(com_world, float) - a[0], W)
     for p, f, m in applied:
         F -= f
-        M -= np.cross(np.asarray(p, float) - a[0], f) + m
-    return [(s * F, s * (M - np.cross(aj - a[0], F))) for aj, s in zip(a, shares)]
+        M -= cross3(np.asarray(p, float) - a[0], f) + m
+    return [(s * F, s * (M - cross3(aj - a[0], F))) for aj, s in zip(a, shares)]

@@ -31,6 +31,11 @@ import numpy as np
 GRAVITY_WORLD = np.array([0.0, 0.0, -9.81])
 
 
+def cross3(a, b) -> np.ndarray:
+    """a x b of two 3-vectors (numpy's cross costs ~10x more on single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def skew(p) -> np.ndarray:
     """[p]x, the matrix of ``p x (.)``."""
     p = np.asarray(p, dtype=float)
@@ -61,11 +66,11 @@ class SupportWrench:
     @property
     def wrench(self) -> np.ndarray:
         """[f; p x f + m] in link axes about the link origin (N, N m)."""
-        return np.concatenate([self.force, np.cross(self.point, self.force) + self.moment])
+        return np.concatenate([self.force, cross3(self.point, self.force) + self.moment])
 
     def world_about(self, o) -> tuple[np.ndarray, np.ndarray]:
         """(force, moment about the world point ``o``) in world axes."""
-        return self.force_world, np.cross(self.point_world - np.asarray(o, float), self.force_world) + self.moment_world
+        return self.force_world, cross3(self.point_world - np.asarray(o, float), self.force_world) + self.moment_world
 
 
 def support_wrench(link: str, placement, point, force_world, moment_world=None, force_variance: float = 0.0,
@@ -164,4 +169,4 @@ class ExoLoads:
         o = np.asarray(o, dtype=float)
         F, M = self.net_on_human(o)
         W = self.weight.force
-        return -F + W, -M + np.cross(self.weight.com_world - o, W)
+        return -F + W, -M + cross3(self.weight.com_world - o, W)

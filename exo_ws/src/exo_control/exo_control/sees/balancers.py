@@ -62,22 +62,32 @@ def linear_r5(theta, d0: float = 0.0, g: SeesGeometry = SeesGeometry(), m: SeesM
 
 def _rx(t):
     c, s = np.cos(t), np.sin(t)
-    o, z = np.ones_like(t), np.zeros_like(t)
-    return np.stack([np.stack([o, z, z], -1), np.stack([z, c, -s], -1), np.stack([z, s, c], -1)], -2)
+    R = np.zeros((len(t), 3, 3))
+    R[:, 0, 0] = 1.0
+    R[:, 1, 1], R[:, 1, 2], R[:, 2, 1], R[:, 2, 2] = c, -s, s, c
+    return R
 
 
 def _rz(t):
     c, s = np.cos(t), np.sin(t)
-    o, z = np.ones_like(t), np.zeros_like(t)
-    return np.stack([np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2)
+    R = np.zeros((len(t), 3, 3))
+    R[:, 2, 2] = 1.0
+    R[:, 0, 0], R[:, 0, 1], R[:, 1, 0], R[:, 1, 1] = c, -s, s, c
+    return R
 
 
 def _mv(R, v):
-    return np.einsum("nij,nj->ni", R, v)
+    return (R @ v[:, :, None])[:, :, 0]
 
 
 def _mtv(R, v):
-    return np.einsum("nji,nj->ni", R, v)
+    return (np.swapaxes(R, 1, 2) @ v[:, :, None])[:, :, 0]
+
+
+def _cross(a, b):
+    """Row-wise a x b of (N, 3) arrays (numpy's cross is slow on small arrays)."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], -1)
 
 
 def _spring(P, H, k, d0):
@@ -118,17 +128,17 @@ def three_dof(theta, springs: LinearSprings, point4, d0: float = 0.0, model: int
         F2 = _spring(P["P2"], H2, springs.k2, d0)
         F3 = _spring(P["P3"], H3, springs.k3, d0)
         F4 = _spring(P["P4"], H4, springs.k4, d0)
-        M2 = sum(np.cross(Pi, Fi)[:, 0] for Pi, Fi in ((P["P2"], F2), (P["P3"], F3), (P["P4"], F4)))
+        M2 = sum(_cross(Pi, Fi)[:, 0] for Pi, Fi in ((P["P2"], F2), (P["P3"], F3), (P["P4"], F4)))
         F3_cs3, F4_cs3 = _mtv(P["R2"], F3), _mtv(P["R2"], F4)
-        M3 = np.cross(P["P3_cs3"], F3_cs3)[:, 2] + np.cross(P["P4_cs3"], F4_cs3)[:, 2]
-        M4 = np.cross(P["P4_cs4"], _mtv(P["R3"], F4_cs3))[:, 1]
+        M3 = _cross(P["P3_cs3"], F3_cs3)[:, 2] + _cross(P["P4_cs3"], F4_cs3)[:, 2]
+        M4 = _cross(P["P4_cs4"], _mtv(P["R3"], F4_cs3))[:, 1]
     elif model == 2:
         F2 = _spring(P["P2"], H2, springs.k2, d0)
         F3 = _spring(P["P3_cs3"], H3, springs.k3, d0)
         F4 = _spring(P["P4_cs4"], H4, springs.k4, d0)
-        M2 = np.cross(P["P2"], F2)[:, 0]
-        M3 = np.cross(P["P3_cs3"], F3)[:, 2]
-        M4 = np.cross(P["P4_cs4"], F4)[:, 1]
+        M2 = _cross(P["P2"], F2)[:, 0]
+        M3 = _cross(P["P3_cs3"], F3)[:, 2]
+        M4 = _cross(P["P4_cs4"], F4)[:, 1]
     else:
         raise ValueError(f"model must be 1 or 2, got {model}")
     out = {2: M2, 3: M3, 4: M4}

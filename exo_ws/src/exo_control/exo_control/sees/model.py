@@ -3,7 +3,7 @@
 **Human -> device angles.** The chassis (link 2a's frame GCS2: x forward, y left, z up) is
 fixed to ``T8`` with T8's axes; the right arm is the thesis's, the left one its mirror image
 (y -> -y). From the human upper arm (``<Side>UpperArm`` origin -> ``<Side>ForeArm`` origin), forearm
-(-> ``<Side>Hand`` origin) and elbow flexion axis (``j<Side>Elbow_rotz``),
+(the ``<Side>ForeArm`` long axis, -+y as in the T-pose) and elbow flexion axis (``j<Side>Elbow_rotz``),
 ``kinematics.angles_from_arm`` gives theta2..theta5; theta0 plays no role (vertical axis) and
 theta1 is the parameter ``theta1_deg`` (the thesis's initial -38.29 deg). Decision: R1's
 parallelogram, which follows the shoulder girdle's translation in the thesis, is held at that
@@ -34,6 +34,7 @@ import numpy as np
 from ..errors import ExoParameterError, StateError
 from ..exo_model.balance import Anchor, check_anchors
 from ..exo_model.base import ExoModel
+from ..exo_model.loads import cross3
 from ..exo_model.params import choice, finite, sides, vec3
 from .balancers import linear_r1, linear_r5, three_dof, torsional
 from .kinematics import angles_from_arm, joint_frames
@@ -41,7 +42,8 @@ from .parameters import (ALUMINIUM, ARM_HOLDER_POINT, CARBON, CASE_STUDY_2, CASE
                          SeesGeometry, TorsionalSprings)
 from .statics import exact_gravity_moments, mass_points
 
-ARM_LINKS = {s: (f"{s.capitalize()}UpperArm", f"{s.capitalize()}ForeArm", f"{s.capitalize()}Hand") for s in ("right", "left")}
+ARM_LINKS = {s: (f"{s.capitalize()}UpperArm", f"{s.capitalize()}ForeArm") for s in ("right", "left")}
+LONG_AXIS = {"right": np.array([0.0, -1.0, 0.0]), "left": np.array([0.0, 1.0, 0.0])}   # T-pose: arms along -+y
 MIRROR = {"right": np.eye(3), "left": np.diag([1.0, -1.0, 1.0])}
 
 
@@ -103,6 +105,7 @@ class SeesModel(ExoModel):
         self.anchors = check_anchors((Anchor(self.params.anchor_link, self.params.anchor_point, 1.0),), "anchor_link")
         self.lin = LinearSprings.from_vector(self.params.linear_springs)
         self.tor = TorsionalSprings(self.params.torsional_k, self.params.torsional_theta_load_deg)
+        self._device_masses = self.params.masses.without_human()
 
     @property
     def links(self) -> tuple:
@@ -112,10 +115,9 @@ class SeesModel(ExoModel):
         return tuple(out) + (self.params.anchor_link,)
 
     def kinematic_links(self) -> tuple:
-        extra = tuple(ARM_LINKS[s][2] for s in self.params.sides) + ("T8",)
-        return tuple(dict.fromkeys(self.links + extra))
+        return tuple(dict.fromkeys(self.links + ("T8",)))
 
-    def device_torques(self, theta, gravity_dev) -> dict:
+    def device_torques(self, theta, gravity_dev, frames=None) -> dict:
         """{1..5: tau_i = G_dev,i - M_i,s} in N m (generalized forces per rad of each joint) at the
         device angles ``theta`` (rad), gravity ``gravity_dev`` (m/s^2) in device coordinates."""
         g, m, P = self.geometry, self.params.masses, self.params
@@ -125,7 +127,7 @@ class SeesModel(ExoModel):
             S[1], S[5] = linear_r1(th, P.free_length_mm, g, m), linear_r5(th, P.free_length_mm, g, m)
         else:
             S = torsional(th, self.tor, g)
-        G = exact_gravity_moments(theta, g, m.without_human(), gravity_dev)
+        G = exact_gravity_moments(theta, g, self._device_masses, gravity_dev, frames)
         # R1: generalized gravity force of everything beyond R1 along link 2a's translation
         t1 = theta[1]
         t = g.l1 * np.array([0.0, np.sin(t1), -np.cos(t1)])
@@ -138,18 +140,19 @@ class SeesModel(ExoModel):
         R_T = kin.placement("T8").rotation
         limb, channels, com_acc, mass_acc = [], {}, np.zeros(3), 0.0
         for side in P.sides:
-            ua, fa, hand = ARM_LINKS[side]
+            ua, fa = ARM_LINKS[side]
             S = MIRROR[side]
             det = np.linalg.det(S)
             to_dev = S @ R_T.T                      # world vector -> device coordinates
-            gh, elbow, wrist = (kin.placement(l).translation for l in (ua, fa, hand))
-            d_w, f_w = _unit(elbow - gh), _unit(wrist - elbow)
+            gh, elbow = kin.placement(ua).translation, kin.placement(fa).translation
+            d_w, f_w = _unit(elbow - gh), kin.placement(fa).rotation @ LONG_AXIS[side]
             z_ua = kin.joint_axis_world(f"j{side.capitalize()}Elbow_rotz")
             flex_dev = R_T.T @ z_ua if side == "right" else S @ R_T.T @ z_ua
             t2, t3, t4, t5 = angles_from_arm(to_dev @ d_w, to_dev @ f_w, flex_dev)
             theta = np.array([0.0, np.deg2rad(P.theta1_deg), t2, t3, t4, t5])
-            tau = self.device_torques(theta, to_dev @ np.array([0.0, 0.0, -9.81]))
             F = joint_frames(theta, g)
+            pts = mass_points(theta, g, self._device_masses, F)
+            tau = self.device_torques(theta, to_dev @ np.array([0.0, 0.0, -9.81]), (F, pts))
             to_world_f = R_T @ S                    # device force/position -> world
             to_world_m = det * R_T @ S              # device moment (pseudovector) -> world
             t = g.l1 * 1e-3 * np.array([0.0, np.sin(theta[1]), -np.cos(theta[1])])
@@ -158,16 +161,16 @@ class SeesModel(ExoModel):
             M_el = to_world_m @ (tau[5] * F["x5"])
             L4, L5 = g.a4 * 1e-3, g.a5 * 1e-3
             p5 = elbow + L5 * f_w
-            f5 = np.cross(M_el, f_w) / L5
-            tau_ua = M_sh - np.cross(p5 - gh, f5)
+            f5 = cross3(M_el, f_w) / L5
+            tau_ua = M_sh - cross3(p5 - gh, f5)
             axial = (tau_ua @ d_w) * d_w
             p4 = gh + L4 * d_w
-            f4 = np.cross(tau_ua - axial, d_w) / L4
-            couple = axial + np.cross(gh - p4, F1)
+            f4 = cross3(tau_ua - axial, d_w) / L4
+            couple = axial + cross3(gh - p4, F1)
             X4, X5 = kin.placement(ua), kin.placement(fa)
             limb.append((ua, X4.rotation.T @ (p4 - X4.translation), f4 + F1, couple))
             limb.append((fa, X5.rotation.T @ (p5 - X5.translation), f5, np.zeros(3)))
-            for mass, p_dev, _ in mass_points(theta, g, P.masses.without_human()):
+            for mass, p_dev, _ in pts:
                 com_acc += mass * (gh + to_world_f @ (p_dev - F["o4"]) * 1e-3)
                 mass_acc += mass
             base = gh + to_world_f @ (-F["o4"] * 1e-3)          # link 2a (GCS2 origin)

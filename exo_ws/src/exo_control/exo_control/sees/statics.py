@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..exo_model.loads import cross3
 from .kinematics import joint_frames, rot_x, rot_y, rot_z
 from .parameters import ALUMINIUM, SeesGeometry, SeesMasses
 
@@ -99,7 +100,7 @@ def seed_gravity_torques(theta, g: SeesGeometry = SeesGeometry(), m: SeesMasses 
     return {1: M1, 2: M2, 3: M3, 4: M4, 5: M5}
 
 
-def mass_points(theta, g: SeesGeometry = SeesGeometry(), m: SeesMasses = ALUMINIUM) -> list:
+def mass_points(theta, g: SeesGeometry = SeesGeometry(), m: SeesMasses = ALUMINIUM, frames=None) -> list:
     """[(mass kg, position mm in GCS2, first joint it lies beyond (2..5))] of the device links
     beyond R2 and the arm masses at the holders' CoM positions (kinematics of the module docstring)."""
     F = joint_frames(theta, g)
@@ -116,12 +117,19 @@ def mass_points(theta, g: SeesGeometry = SeesGeometry(), m: SeesMasses = ALUMINI
 
 
 def exact_gravity_moments(theta, g: SeesGeometry = SeesGeometry(), m: SeesMasses = ALUMINIUM,
-                          gravity=(0.0, 0.0, -G)) -> dict:
-    """{2..5: moment (N mm) of the weights beyond R_i about R_i's axis} at one configuration."""
-    F = joint_frames(theta, g)
+                          gravity=(0.0, 0.0, -G), cache=None) -> dict:
+    """{2..5: moment (N mm) of the weights beyond R_i about R_i's axis} at one configuration:
+    ``sum_k (p_k - o_i) x (m_k g) . x_i = (g x x_i) . sum_k m_k (p_k - o_i)``; ``cache``:
+    ``(joint_frames(theta), mass_points(theta))`` if already computed."""
+    F, pts = cache if cache is not None else (joint_frames(theta, g), None)
+    pts = pts if pts is not None else mass_points(theta, g, m, F)
     W = np.asarray(gravity, dtype=float)
+    mass = np.array([p[0] for p in pts])
+    pos = np.array([p[1] for p in pts])
+    first = np.array([p[2] for p in pts])
     out = {}
     for i in (2, 3, 4, 5):
-        o, x = F[f"o{i}"], F[f"x{i}"]
-        out[i] = float(sum(np.cross(p - o, mass * W) @ x for mass, p, first in mass_points(theta, g, m) if first >= i))
+        sel = first >= i
+        lever = mass[sel] @ pos[sel] - mass[sel].sum() * F[f"o{i}"]
+        out[i] = float(cross3(W, F[f"x{i}"]) @ lever)
     return out
