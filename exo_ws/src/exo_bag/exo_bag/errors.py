@@ -48,8 +48,21 @@ class UnknownTopicError(BagError):
     """A requested topic is not in the bag."""
 
 
-class MissingDefinitionError(BagError):
+class UndecodableError(BagError):
+    """A stored message cannot be decoded: ``topic``, ``msgtype`` and ``reason`` say which and why."""
+
+    def __init__(self, message: str, path: object = None, *, topic: str = "", msgtype: str = "",
+                 reason: str = ""):
+        super().__init__(message, path)
+        self.topic, self.msgtype, self.reason = topic, msgtype, reason or message
+
+
+class MissingDefinitionError(UndecodableError):
     """A message type has no definition in the bag nor in the typestore: cannot decode it."""
+
+
+class DefinitionError(BagError):
+    """A user-supplied typestore name or ``.msg`` folder is unusable (unknown, does not parse, conflicts)."""
 
 
 class AnalysisError(ExoBagError):

@@ -1,50 +1,50 @@
-"""rosbag2 bag reader (MCAP and SQLite3 storage), with named errors and SIGKILL recovery.
+"""rosbag2 bag reader: every stored message read, decoded or named as undecodable with the reason.
 
-MCAP files are read chunk by chunk in file order with the ``mcap`` library's stream reader, so
-the same code reads a complete file and a file whose summary/footer is missing (the recorder
-was killed): nothing depends on the summary section. Each chunk is checked against its CRC;
-a damaged chunk or a cut record is reported as :class:`BagCorruptError` naming the file, after
-every message before the damage has been yielded (``strict=True``), or recorded in
-``BagReader.problems`` while reading continues with the next file (``strict=False``).
-SQLite3 bags (e.g. written by rosbags or ``ros2 bag``) are read with rosbags' reader.
+Opens (``bag_layout``): a bag folder with ``metadata.yaml`` (versions 1-9), a folder of split
+storage files without it, or a lone ``.db3`` / ``.mcap`` (``.zstd`` file-compressed too). Storage
+files are read strictly read-only: SQLite3 with ``mode=ro&immutable=1`` (``storage_sqlite``),
+MCAP with the ``mcap`` library (``storage_mcap``); FILE-compressed files are decompressed into a
+temporary folder outside the bag (removed on ``close()``), MESSAGE-compressed payloads one by one.
 
-Recovery after SIGKILL (``recover_bag(path)``):
-  1. every ``*.mcap`` file of the bag directory is scanned chunk by chunk; the messages of all
-     complete chunks are kept (the recorder flushes its chunk every ``flush_period``, 1 s by
-     default, so at most that much is lost); a cut last chunk is dropped;
-  2. each damaged file is rewritten as a complete MCAP (summary + footer) with the same
-     schemas/channels; the original is kept next to it as ``<file>.mcap.damaged``;
-  3. ``metadata.yaml`` is rebuilt from the messages found, with ``custom_data`` taken from the
-     ``exo_session`` metadata record the writer puts at the start of every file.
-  The result opens with this reader, rosbags' ``Reader`` and the ``mcap`` library.
+Topics are matched between ``metadata.yaml`` and the storage files **by name**: the messages are
+the storage's (its counts are ``counts``); a type, QoS or count that differs from metadata is
+written to ``notes``, never a reason to drop a message. QoS: metadata's profiles when listed (what
+``ros2 bag play`` offers), else the storage's. Type: the storage's (its definitions are stored under
+it), metadata's spelling difference is a note.
 
-Timestamps: integer ns. Message payloads: raw CDR bytes; ``BagMessage.decode()`` gives a
-rosbags message object, the node side converts with ``rclpy.serialization``.
+Damage (``strict=True``): a cut or corrupt MCAP chunk/record raises :class:`BagCorruptError` naming
+the file after every message before it has been yielded; ``strict=False`` records it in
+``problems`` and goes on. An MCAP bag with ``metadata.yaml`` but a file without footer, or a folder
+without ``metadata.yaml`` whose MCAP files lack footers (a killed recorder), is a
+:class:`BagTruncatedError` in strict mode: ``exo recover-bag`` (``recover.recover_bag``) repairs it.
+
+Decoding (``decoding``): the bag's own definitions first, then the typestore (Jazzy + exo_msgs, or
+``typestore=`` another distribution, + ``msg_dirs``); ``decode()`` raises
+:class:`UndecodableError` (``MissingDefinitionError`` when no definition exists anywhere) naming the
+topic, type and reason. ``statuses()`` says per topic whether its messages decode (checked on its
+first message) and whether its definition is this environment's (raw CDR replayable as is).
+
+Timestamps: integer ns (reception time). Payloads: raw CDR bytes.
 """
 from __future__ import annotations
 
-import struct
-import zlib
+import shutil
+import sqlite3
+import tempfile
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Iterator
 
-from mcap.exceptions import McapError
-from mcap.reader import make_reader
-from mcap.records import Channel, Chunk, Footer, Message, Metadata, Schema
-from mcap.stream_reader import CRCValidationError, StreamReader, breakup_chunk
-from mcap.writer import CompressionType, Writer as McapWriter
-from rosbags.typesys import get_types_from_msg
-from ruamel.yaml import YAML
-from ruamel.yaml.error import YAMLError
+import zstandard
 
-from .errors import (BagCorruptError, BagNotFoundError, BagTruncatedError,
-                      MissingDefinitionError, UnknownTopicError)
-from .typestore import fresh_typestore
-from .writer import SESSION_METADATA_NAME, TopicInfo, _FileInfo, build_metadata, dump_yaml, normalize_topic
-
-MCAP_MAGIC = b"\x89MCAP0\r\n"
-_DAMAGE = (McapError, CRCValidationError, struct.error, ValueError, EOFError, zlib.error, KeyError)
+from .bag_layout import BagLayout, open_layout
+from .decoding import MessageDecoder
+from .errors import BagCorruptError, BagTruncatedError, UndecodableError, UnknownTopicError
+from .storage_mcap import McapFile, has_footer
+from .storage_sqlite import SqliteFile
+from .typestore import decoding_typestore, exo_typestore, store_name
+from .writer import normalize_topic
 
 
 @dataclass(frozen=True)
@@ -56,277 +56,335 @@ class BagMessage:
     timestamp: int
     data: bytes
     reader: "BagReader" = field(repr=False, compare=False, default=None)
+    publish_time: int = field(default=0, compare=False)
+    sequence: int = field(default=0, compare=False)
 
     def decode(self):
-        """The rosbags message object (``MissingDefinitionError`` if the type is unknown)."""
+        """The rosbags message object (:class:`UndecodableError` naming why it cannot be)."""
         return self.reader.decode(self)
 
 
 @dataclass
-class _McapChannel:
+class TopicStatus:
+    """Whether a topic's messages decode, with which definition, and why not.
+
+    ``definition``: 'bag', 'typestore' or 'msg-dir' (the one that decoded the first message, or
+    the first candidate when not tried); ``same_as_environment``: that definition is this
+    environment's (Jazzy + exo_msgs), so the raw CDR suits rclpy's class; ``checked``: 'first
+    message' or 'definition' (no message to try).
+    """
+
     topic: str
     msgtype: str
-    msgdef: str
-    rihs01: str
-    qos_yaml: str
+    decodable: bool
+    reason: str = ""
+    definition: str = ""
+    same_as_environment: bool = False
+    checked: str = "definition"
+    environment_has_type: bool = False
+
+    @property
+    def replayable(self) -> bool:
+        """Decodable with this environment's definition: publishable as raw CDR here."""
+        return self.decodable and self.same_as_environment
+
+    @property
+    def why_not_replayable(self) -> str:
+        """'' if replayable, else why its raw CDR cannot be used as this environment's type."""
+        if not self.decodable:
+            return self.reason
+        if self.same_as_environment:
+            return ""
+        if not self.environment_has_type:
+            return f"{self.msgtype} is not a type of this environment (ROS 2 Jazzy + exo_msgs)"
+        return (f"the {self.definition} definition that decodes it differs from this environment's "
+                f"{self.msgtype} (its raw CDR would not deserialize here)")
 
 
 class BagReader:
-    """Read a rosbag2 bag directory (or a single ``.mcap`` file).
+    """Read a rosbag2 bag (folder or storage file): see the module docstring.
 
-    ``strict``: raise on damage (after yielding what precedes it); otherwise collect
-    ``problems`` and go on. Topic names may be given with or without the leading ``/``.
+    Attributes: ``topics`` {name: type}, ``counts`` {name: messages in storage},
+    ``metadata_counts`` {name: metadata.yaml's count}, ``qos`` {name: QoS profiles (version-9
+    dicts)}, ``definitions`` {type: definition text stored in the bag}, ``custom_data``,
+    ``storage`` ('mcap'/'sqlite3'), ``version`` (metadata version, None without metadata.yaml),
+    ``files`` (storage files), ``time_range`` (first, last timestamp ns, or None),
+    ``problems`` (damage, ``strict=False``), ``notes`` (differences and substitutions).
     """
 
-    def __init__(self, path: str | Path, *, strict: bool = True):
+    def __init__(self, path: str | Path, *, strict: bool = True, typestore: str | None = None,
+                 msg_dirs: Iterable[str | Path] = ()):
         self.path = Path(path)
         self.strict = strict
         self.problems: list[str] = []
-        self.custom_data: dict[str, str] = {}
-        self.topics: dict[str, str] = {}       # topic -> msgtype
-        self.counts: dict[str, int] = {}       # topic -> message count (metadata or scan)
-        self.definitions: dict[str, str] = {}  # msgtype -> ros2msg definition found in the bag
-        self.qos: dict[str, list] = {}         # topic -> offered QoS profiles (rosbag2 dicts)
-        self.storage = "mcap"
-        self.files: list[Path] = []
-        self.typestore = fresh_typestore()
-        self._registered: set[str] = set()
-        if not self.path.exists():
-            raise BagNotFoundError(f"no bag at {self.path}", self.path)
-        if self.path.is_file():
-            self.files = [self.path]
-            self._scan_headers()
-            return
-        meta_path = self.path / "metadata.yaml"
-        if not meta_path.exists():
-            mcaps = sorted(self.path.glob("*.mcap"), key=_file_order)
-            if not mcaps:
-                raise BagNotFoundError(f"{self.path} has neither metadata.yaml nor .mcap files", self.path)
-            msg = (f"bag {self.path} has no metadata.yaml (recorder killed?): "
-                   f"run exo_bag.reader.recover_bag({str(self.path)!r})")
-            if strict:
-                raise BagTruncatedError(msg, self.path)
-            self.problems.append(msg)
-            self.files = mcaps
-            self._scan_headers()
-            return
-        self._read_metadata(meta_path)
+        self.layout: BagLayout = open_layout(self.path)
+        self.notes: list[str] = list(self.layout.notes)
+        self.storage = self.layout.storage
+        self.version = self.layout.version
+        self.files = list(self.layout.files)
+        self.custom_data = dict(self.layout.custom_data)
+        self.compression = (self.layout.compression_format, self.layout.compression_mode)
+        self._tmp: tempfile.TemporaryDirectory | None = None
+        self._storages: list = []
+        self._finalizer = weakref.finalize(self, _close_all, self._storages, [None])
+        self._check_complete()
+        self._open_storages()
+        self._merge_topics()
+        msg_dirs = list(msg_dirs)
+        fallback, user = decoding_typestore(typestore, msg_dirs)
+        label = f"the typestore ({store_name(typestore)} + exo_msgs{' + ' + ', '.join(map(str, msg_dirs)) if msg_dirs else ''})"
+        self.typestore = fallback
+        self.decoder = MessageDecoder(self._definitions, fallback, exo_typestore(), user_types=user,
+                                      fallback_label=label, where=self.path)
 
     # -- opening -------------------------------------------------------------------------
-    def _read_metadata(self, meta_path: Path) -> None:
-        try:
-            info = YAML(typ="safe").load(meta_path.read_text("utf8"))["rosbag2_bagfile_information"]
-            self.storage = info["storage_identifier"]
-            self.files = [self.path / Path(p).name for p in info["relative_file_paths"]]
-            for entry in info["topics_with_message_count"]:
-                tm = entry["topic_metadata"]
-                self.topics[tm["name"]] = tm["type"]
-                self.counts[tm["name"]] = int(entry["message_count"])
-                q = tm.get("offered_qos_profiles") or []
-                self.qos[tm["name"]] = _qos_list(q) if isinstance(q, str) else list(q)
-            self.custom_data = {str(k): str(v) for k, v in (info.get("custom_data") or {}).items()}
-        except (YAMLError, KeyError, TypeError) as exc:
-            raise BagCorruptError(f"{meta_path}: invalid rosbag2 metadata ({exc!r})", meta_path) from None
-        missing = [str(f) for f in self.files if not f.exists()]
-        if missing:
-            raise BagNotFoundError(f"bag {self.path}: storage files missing: {missing}", self.path)
-        if self.storage not in ("mcap", "sqlite3"):
-            raise BagCorruptError(f"{meta_path}: storage {self.storage!r} not supported", meta_path)
-        if self.storage == "mcap":
-            for f in self.files:
-                if self.strict and not _has_footer(f):
-                    raise BagTruncatedError(
-                        f"{f}: MCAP file has no footer (truncated); run recover_bag({str(self.path)!r})", f)
-            self._scan_headers(count=False)
+    def _check_complete(self) -> None:
+        if self.storage != "mcap" or self.path.is_file():
+            return
+        cut = [f for f in self.files if not f.name.endswith(".zstd") and not has_footer(f)]
+        if not cut:
+            return
+        if self.layout.metadata_path is None:
+            msg = (f"bag {self.path} has no metadata.yaml and {len(cut)} MCAP file(s) without footer "
+                   f"({', '.join(f.name for f in cut)}; recorder killed?): run `exo recover-bag {self.path}` "
+                   f"(exo_bag.recover_bag({str(self.path)!r}))")
         else:
-            self._open_sqlite_definitions()
+            msg = (f"{cut[0]}: MCAP file has no footer (truncated): run `exo recover-bag {self.path}` "
+                   f"(exo_bag.recover_bag({str(self.path)!r}))")
+        if self.strict:
+            raise BagTruncatedError(msg, cut[0])
+        self._problem(msg)
 
-    def _open_sqlite_definitions(self) -> None:
-        from rosbags.rosbag2 import Reader
-        try:
-            with Reader(self.path) as rd:
-                for c in rd.connections:
-                    if c.msgdef.data:
-                        self.definitions.setdefault(c.msgtype, c.msgdef.data)
-        except Exception as exc:  # rosbags ReaderError and sqlite3 errors
-            raise BagCorruptError(f"bag {self.path} ({self.files}): {exc}", self.path) from None
-
-    def _scan_headers(self, count: bool = True) -> None:
-        """Collect topics, types and definitions from the schema/channel records."""
-        self._channels: dict[Path, dict[int, _McapChannel]] = {}
+    def _open_storages(self) -> None:
         for f in self.files:
-            chans, _, custom = self._scan_file(f, messages=False)
-            for ch in chans.values():
-                self.topics.setdefault(ch.topic, ch.msgtype)
-                self.qos.setdefault(ch.topic, _qos_list(ch.qos_yaml))
-                if ch.msgdef:
-                    self.definitions.setdefault(ch.msgtype, ch.msgdef)
-                if count:
-                    self.counts.setdefault(ch.topic, 0)
-            if custom and not self.custom_data:
-                self.custom_data = dict(custom)
-        if count:
-            for m in self._iter_mcap(None):
-                self.counts[m.topic] += 1
+            local = self._decompressed(f) if f.name.endswith(".zstd") else f
+            st = SqliteFile(local, f) if self.storage == "sqlite3" else McapFile(local, f)
+            self._storages.append(st)
+            self.notes.extend(st.notes)
+            for d in getattr(st, "damage", []):
+                if not self.strict:
+                    self._problem(d)
+        if self.storage == "mcap" and not self.custom_data:
+            for st in self._storages:
+                if st.session:
+                    self.custom_data = dict(st.session)
+                    break
+
+    def _decompressed(self, f: Path) -> Path:
+        """Decompress a FILE-compressed storage file into the reader's temporary folder."""
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="exo_bag_")
+            self._finalizer.detach()
+            self._finalizer = weakref.finalize(self, _close_all, self._storages, [self._tmp])
+        out = Path(self._tmp.name) / f"{len(self._storages)}_{f.name[: -len('.zstd')]}"
+        try:
+            with open(f, "rb") as src, open(out, "wb") as dst:
+                zstandard.ZstdDecompressor().copy_stream(src, dst)
+        except (OSError, zstandard.ZstdError) as exc:
+            raise BagCorruptError(f"{f}: zstd file decompression failed ({exc})", f) from None
+        return out
+
+    def _merge_topics(self) -> None:
+        self.topics: dict[str, str] = {}
+        self.counts: dict[str, int] = {}
+        self.qos: dict[str, list] = {}
+        self.type_hashes: dict[str, str] = {}
+        self.topic_problems: dict[str, str] = {}
+        self.definitions: dict[str, str] = {}
+        self._definitions: dict[str, tuple[str, str]] = {}
+        self.metadata_counts: dict[str, int] = {n: t.count for n, t in self.layout.topics.items()}
+        for st in self._storages:
+            for t in st.topics.values():
+                if t.topic not in self.topics:
+                    self.topics[t.topic] = t.msgtype
+                    self.counts[t.topic] = 0
+                    self.qos[t.topic] = t.qos
+                    self.type_hashes[t.topic] = t.type_hash
+                elif t.msgtype != self.topics[t.topic]:
+                    self.notes.append(f"topic {t.topic} is {t.msgtype!r} in {st.label.name} but "
+                                      f"{self.topics[t.topic]!r} before: each message keeps its file's type")
+                self.counts[t.topic] += t.count or 0
+                if t.problem:
+                    self.topic_problems.setdefault(t.topic, t.problem)
+                if t.definition and t.msgtype not in self._definitions:
+                    self._definitions[t.msgtype] = (t.definition_encoding, t.definition)
+                    self.definitions[t.msgtype] = t.definition
+        for name, mt in self.layout.topics.items():
+            if name not in self.topics:
+                if mt.count:
+                    self.notes.append(f"metadata.yaml lists {mt.count} messages of {name} ({mt.msgtype}) but no "
+                                      "storage file has this topic")
+                self.topics[name], self.counts[name], self.qos[name] = mt.msgtype, 0, mt.qos
+                self.type_hashes[name] = mt.type_hash
+                continue
+            if mt.msgtype and mt.msgtype != self.topics[name]:
+                self.notes.append(f"topic {name}: type {mt.msgtype!r} in metadata.yaml, {self.topics[name]!r} in "
+                                  "storage: the storage's is used")
+            if mt.qos and mt.qos != self.qos[name]:
+                if self.qos[name]:
+                    self.notes.append(f"topic {name}: offered QoS in metadata.yaml differs from the storage's: "
+                                      f"metadata.yaml's used ({_qos_difference(mt.qos, self.qos[name])})")
+                self.qos[name] = mt.qos
+            if mt.count != self.counts[name]:
+                self.notes.append(f"topic {name}: metadata.yaml counts {mt.count} messages, storage has "
+                                  f"{self.counts[name]}")
+            if mt.type_hash and not self.type_hashes.get(name):
+                self.type_hashes[name] = mt.type_hash
+            if mt.serialization_format != "cdr":
+                self.topic_problems.setdefault(name, f"serialization format {mt.serialization_format!r} is not CDR")
+        if self.layout.metadata_path is not None:
+            for name in self.topics:
+                if name not in self.layout.topics:
+                    self.notes.append(f"topic {name} ({self.counts[name]} messages in storage) is not listed in "
+                                      "metadata.yaml")
+        ranges = [st.time_range for st in self._storages if st.time_range]
+        self.time_range = (min(r[0] for r in ranges), max(r[1] for r in ranges)) if ranges else None
 
     # -- reading -------------------------------------------------------------------------
     def messages(self, topics: Iterable[str] | None = None) -> Iterator[BagMessage]:
-        """Messages of ``topics`` (all if None) in storage order (file order, then time).
+        """Messages of ``topics`` (all if None) in storage order: file by file, each in time order
+        (SQLite3) or record order (MCAP).
 
         Raises ``UnknownTopicError`` for a topic not in the bag, ``BagCorruptError`` (strict)
         at the first damaged chunk/record, naming the file and how many messages were read.
         """
         wanted = None
         if topics is not None:
-            wanted = {normalize_topic(t) for t in topics}
+            wanted = {t if t in self.topics else normalize_topic(t) for t in topics}
             unknown = sorted(wanted - set(self.topics))
             if unknown:
                 raise UnknownTopicError(
                     f"topic(s) {unknown} not in bag {self.path}; it has {sorted(self.topics)}", self.path)
-        if self.storage == "sqlite3":
-            yield from self._iter_sqlite(wanted)
-        else:
-            yield from self._iter_mcap(wanted)
-
-    def _iter_sqlite(self, wanted):
-        from rosbags.rosbag2 import Reader
-        n = 0
-        try:
-            with Reader(self.path) as rd:
-                conns = [c for c in rd.connections if wanted is None or c.topic in wanted]
-                for conn, ts, data in rd.messages(connections=conns):
-                    n += 1
-                    yield BagMessage(conn.topic, conn.msgtype, ts, bytes(data), self)
-        except Exception as exc:  # rosbags ReaderError, sqlite3 errors
-            err = BagCorruptError(f"bag {self.path} ({[str(f) for f in self.files]}): {exc} "
-                                  f"after {n} messages", self.path, n)
-            if self.strict:
-                raise err from None
-            self.problems.append(str(err))
-
-    def _iter_mcap(self, wanted):
-        for f in self.files:
-            yield from self._scan_file(f, messages=True, wanted=wanted)[1]
-
-    def _scan_file(self, path: Path, *, messages: bool, wanted=None):
-        """(channels, message iterator, session custom data) of one MCAP file."""
-        if not messages:
-            chans: dict[int, _McapChannel] = {}
-            custom: dict = {}
-            if _has_footer(path) and self._summary_headers(path, chans, custom):
-                return chans, iter(()), custom
-            for _ in self._records(path, chans, custom, headers_only=True):
-                pass
-            return chans, iter(()), custom
-        chans = {}
-        return chans, self._messages_of(path, chans, wanted), None
-
-    @staticmethod
-    def _summary_headers(path: Path, chans, custom) -> bool:
-        """Channels and session data from a complete file's summary; False if unusable."""
-        try:
-            with open(path, "rb") as fh:
-                rd = make_reader(fh)
-                summary = rd.get_summary()
-                if summary is None:
-                    return False
-                for cid, r in summary.channels.items():
-                    sc = summary.schemas.get(r.schema_id)
-                    chans[cid] = _McapChannel(
-                        r.topic, sc.name if sc else "", sc.data.decode("utf8") if sc else "",
-                        r.metadata.get("topic_type_hash", ""), r.metadata.get("offered_qos_profiles", ""))
-                for rec in rd.iter_metadata():
-                    if rec.name == SESSION_METADATA_NAME:
-                        custom.update(rec.metadata)
-            return True
-        except _DAMAGE:
-            return False
-
-    def _messages_of(self, path: Path, chans, wanted):
-        for msg in self._records(path, chans, {}, headers_only=False):
-            ch = chans.get(msg.channel_id)
-            if ch is None:
-                self._damage(path, f"message on undeclared channel id {msg.channel_id}", 0)
+        state = {"n": 0}
+        unzip = zstandard.ZstdDecompressor() if self.compression[1] == "message" else None
+        for st in self._storages:
+            ids = {t.id for t in st.topics.values() if wanted is None or t.topic in wanted}
+            if not ids:
                 continue
-            if wanted is None or ch.topic in wanted:
-                yield BagMessage(ch.topic, ch.msgtype, msg.log_time, bytes(msg.data), self)
+            yield from self._messages_of(st, ids, state, unzip)
 
-    def _records(self, path: Path, chans, custom, headers_only: bool):
-        """Yield Message records of one file; fill ``chans``/``custom``; report damage."""
-        schemas: dict[int, Schema] = {}
-        n = 0
+    def _messages_of(self, st, ids, state, unzip) -> Iterator[BagMessage]:
+        damage = lambda what, n: self._damage(what, state["n"])  # noqa: E731
+        if st.storage == "sqlite3":
+            source = ((t, ts, data, ts, 0) for t, ts, data in st.messages(ids))
+        else:
+            source = st.messages(ids, on_damage=damage)
         try:
-            fh = open(path, "rb")
-        except OSError as exc:
-            raise BagNotFoundError(f"{path}: {exc.strerror}", path) from None
-        with fh:
-            reader = StreamReader(fh, skip_magic=False, emit_chunks=True, validate_crcs=False,
-                                  record_size_limit=1 << 31)
-            it = iter(reader.records)
-            while True:
-                try:
-                    rec = next(it)
-                except StopIteration:
-                    return
-                except _DAMAGE as exc:
-                    self._damage(path, f"truncated or corrupt record after {n} messages ({exc!r})", n, headers_only)
-                    return
-                if isinstance(rec, Chunk):
+            for t, ts, data, pub, seq in source:
+                if unzip is not None:
                     try:
-                        inner = breakup_chunk(rec, validate_crc=True)
-                    except _DAMAGE as exc:
-                        self._damage(path, f"corrupt chunk after {n} messages ({exc!r}), chunk skipped", n,
-                                     headers_only)
+                        data = unzip.decompressobj().decompress(data)
+                    except zstandard.ZstdError as exc:
+                        self._damage(f"{st.label}: a message of {t.topic} at {ts} ns does not zstd-decompress "
+                                     f"({exc})", state["n"])
                         continue
-                else:
-                    inner = [rec]
-                for r in inner:
-                    if isinstance(r, Schema):
-                        schemas[r.id] = r
-                    elif isinstance(r, Channel):
-                        sc = schemas.get(r.schema_id)
-                        chans[r.id] = _McapChannel(
-                            r.topic, sc.name if sc else "", sc.data.decode("utf8") if sc else "",
-                            r.metadata.get("topic_type_hash", ""), r.metadata.get("offered_qos_profiles", ""))
-                    elif isinstance(r, Metadata) and r.name == SESSION_METADATA_NAME:
-                        custom.update(r.metadata)
-                    elif isinstance(r, Message) and not headers_only:
-                        n += 1
-                        yield r
-                    elif isinstance(r, Footer):
-                        return
+                state["n"] += 1
+                yield BagMessage(t.topic, t.msgtype, ts, data, self, pub, seq)
+        except sqlite3.Error as exc:
+            self._damage(f"{st.label}: SQLite error after {state['n']} messages ({exc})", state["n"])
 
-    def _damage(self, path: Path, what: str, n: int, headers_only: bool = False) -> None:
-        if headers_only:  # reported once, by the message pass
-            return
-        msg = f"{path}: {what}"
+    def _damage(self, what: str, n: int) -> None:
         if self.strict:
-            raise BagCorruptError(msg, path, n)
-        self.problems.append(msg)
+            raise BagCorruptError(what, self.path, n)
+        self._problem(what)
+
+    def _problem(self, what: str) -> None:
+        if what not in self.problems:
+            self.problems.append(what)
 
     # -- decoding ------------------------------------------------------------------------
     def decode(self, message: BagMessage):
-        """Deserialize a message's CDR payload with the typestore (+ the bag's own definitions)."""
-        msgtype = message.msgtype
-        if msgtype not in self.typestore.fielddefs and msgtype not in self._registered:
-            text = self.definitions.get(msgtype, "")
-            if not text:
-                raise MissingDefinitionError(
-                    f"type {msgtype!r} of topic {message.topic} has no definition in bag {self.path} "
-                    "nor in the typestore", self.path)
-            try:
-                self.typestore.register(get_types_from_msg(text, msgtype))
-            except Exception as exc:
-                raise MissingDefinitionError(
-                    f"definition of {msgtype!r} in bag {self.path} does not parse: {exc}", self.path) from None
-            self._registered.add(msgtype)
-        return self.typestore.deserialize_cdr(message.data, msgtype)
+        """Deserialize a message's CDR payload (see the module docstring for the definitions used)."""
+        problem = self.topic_problems.get(message.topic)
+        if problem:
+            raise UndecodableError(f"topic {message.topic} of bag {self.path}: {problem}", self.path,
+                                   topic=message.topic, msgtype=message.msgtype, reason=problem)
+        return self.decoder.decode(message.topic, message.msgtype, message.data)[0]
+
+    def decode_with(self, message: BagMessage):
+        """(message object, the ``decoding.Decoding`` that decoded it)."""
+        problem = self.topic_problems.get(message.topic)
+        if problem:
+            raise UndecodableError(f"topic {message.topic} of bag {self.path}: {problem}", self.path,
+                                   topic=message.topic, msgtype=message.msgtype, reason=problem)
+        return self.decoder.decode(message.topic, message.msgtype, message.data)
+
+    def statuses(self, sample: bool = True) -> dict[str, TopicStatus]:
+        """Per topic: decodable or not and why (``sample``: tried on its first message)."""
+        out: dict[str, TopicStatus] = {}
+        for name, msgtype in self.topics.items():
+            problem = self.topic_problems.get(name)
+            if problem:
+                out[name] = TopicStatus(name, msgtype, False, problem)
+                continue
+            decs, reasons = self.decoder.decodings(msgtype)
+            if not decs:
+                out[name] = TopicStatus(name, msgtype, False, f"no definition of {msgtype or 'its type'}: "
+                                        + "; ".join(reasons))
+                continue
+            out[name] = TopicStatus(name, msgtype, True, "", decs[0].source, decs[0].same_as_environment,
+                                    environment_has_type=msgtype in self.decoder.environment.fielddefs)
+        if sample:
+            for m in self._first_messages([n for n, s in out.items() if s.decodable and self.counts.get(n)]):
+                s = out[m.topic]
+                s.checked = "first message"
+                try:
+                    _, used = self.decode_with(m)
+                    s.definition, s.same_as_environment = used.source, used.same_as_environment
+                except UndecodableError as exc:
+                    s.decodable, s.reason = False, exc.reason
+        return out
+
+    def _first_messages(self, topics: list[str]) -> Iterator[BagMessage]:
+        """The first stored message of each of ``topics`` (damage recorded, never raised)."""
+        todo = set(topics)
+        if not todo:
+            return
+        strict, self.strict = self.strict, False
+        try:
+            for m in self.messages(sorted(todo)):
+                if m.topic in todo:
+                    todo.discard(m.topic)
+                    yield m
+                    if not todo:
+                        return
+        finally:
+            self.strict = strict
+
+    # -- closing -------------------------------------------------------------------------
+    def close(self) -> None:
+        """Close the storage files and remove the temporary decompressed copies. Idempotent."""
+        self._finalizer()
 
     def __enter__(self) -> "BagReader":
         return self
 
     def __exit__(self, *exc) -> None:
-        pass
+        self.close()
+
+
+def _close_all(storages: list, tmp: list) -> None:
+    for st in storages:
+        try:
+            st.close()
+        except Exception:  # closing must not fail
+            pass
+    storages.clear()
+    for t in tmp:
+        if t is not None:
+            shutil.rmtree(t.name, ignore_errors=True)
+
+
+def _qos_difference(a: list, b: list) -> str:
+    """Short text of the first differing QoS keys between two profile lists."""
+    if len(a) != len(b):
+        return f"{len(a)} profile(s) vs {len(b)}"
+    diffs = []
+    for pa, pb in zip(a, b):
+        for k in pa:
+            if pa.get(k) != pb.get(k):
+                diffs.append(f"{k}: {pa.get(k)} vs {pb.get(k)}")
+    return ", ".join(diffs[:3]) + (" ..." if len(diffs) > 3 else "")
 
 
 def read_messages(path, topics=None, *, strict: bool = True) -> Iterator[BagMessage]:
@@ -334,115 +392,4 @@ def read_messages(path, topics=None, *, strict: bool = True) -> Iterator[BagMess
     return BagReader(path, strict=strict).messages(topics)
 
 
-# -- recovery ----------------------------------------------------------------------------
-@dataclass
-class RecoveryReport:
-    """What ``recover_bag`` did: files rewritten, messages kept per topic, problems found."""
-
-    path: Path
-    rewritten: list[Path]
-    counts: dict[str, int]
-    problems: list[str]
-
-    @property
-    def message_count(self) -> int:
-        return sum(self.counts.values())
-
-
-def _has_footer(path: Path) -> bool:
-    try:
-        with open(path, "rb") as fh:
-            fh.seek(0, 2)
-            if fh.tell() < 2 * len(MCAP_MAGIC) + 29:
-                return False
-            fh.seek(-len(MCAP_MAGIC), 2)
-            return fh.read() == MCAP_MAGIC
-    except OSError:
-        return False
-
-
-def _file_order(path: Path):
-    stem = path.stem
-    tail = stem.rsplit("_", 1)[-1]
-    return (int(tail) if tail.isdigit() else 1 << 30, path.name)
-
-
-def recover_bag(path: str | Path) -> RecoveryReport:
-    """Make a killed recorder's bag readable again (see the module docstring for the procedure).
-
-    Idempotent: a complete bag is left as it is (only ``metadata.yaml`` is rebuilt if missing).
-    """
-    path = Path(path)
-    if not path.is_dir():
-        raise BagNotFoundError(f"no bag directory at {path}", path)
-    mcaps = sorted(path.glob("*.mcap"), key=_file_order)
-    if not mcaps:
-        raise BagNotFoundError(f"{path}: no .mcap storage files to recover", path)
-    reader = BagReader.__new__(BagReader)
-    reader.path, reader.strict, reader.problems = path, False, []
-    topics: dict[str, TopicInfo] = {}
-    files: list[_FileInfo] = []
-    rewritten: list[Path] = []
-    custom: dict[str, str] = {}
-    for f in mcaps:
-        damaged = not _has_footer(f)
-        chans: dict[int, _McapChannel] = {}
-        file_custom: dict[str, str] = {}
-        info = _FileInfo(f)
-        msgs = []
-        before = len(reader.problems)
-        for m in reader._records(f, chans, file_custom, headers_only=False):
-            msgs.append(m)
-        damaged = damaged or len(reader.problems) > before
-        custom = custom or file_custom
-        for ch in chans.values():
-            topics.setdefault(ch.topic, TopicInfo(ch.topic, ch.msgtype, ch.msgdef, ch.rihs01,
-                                                  _qos_list(ch.qos_yaml)))
-        for m in msgs:
-            ch = chans.get(m.channel_id)
-            if ch is None:
-                continue
-            topics[ch.topic].count += 1
-            info.count += 1
-            info.start_ns = min(info.start_ns, m.log_time)
-            info.end_ns = max(info.end_ns, m.log_time)
-        if damaged:
-            _rewrite_mcap(f, chans, file_custom, msgs)
-            rewritten.append(f)
-        files.append(info)
-    meta = build_metadata(files, topics.values(), custom)
-    tmp = path / "metadata.yaml.tmp"
-    tmp.write_text(dump_yaml(meta), "utf8")
-    tmp.replace(path / "metadata.yaml")
-    return RecoveryReport(path, rewritten, {t: i.count for t, i in topics.items()}, reader.problems)
-
-
-def _qos_list(text: str) -> list:
-    if not text:
-        return []
-    try:
-        return list(YAML(typ="safe").load(text) or [])
-    except YAMLError:
-        return []
-
-
-def _rewrite_mcap(path: Path, chans: dict[int, _McapChannel], custom: dict, msgs: list) -> None:
-    """Write the salvaged records of ``path`` as a complete MCAP; keep the original aside."""
-    damaged = path.with_suffix(".mcap.damaged")
-    path.replace(damaged)
-    with open(path, "xb") as fh:
-        w = McapWriter(fh, compression=CompressionType.NONE)
-        w.start(profile="ros2", library="exo_bag.reader.recover_bag")
-        w.add_metadata(SESSION_METADATA_NAME, dict(custom))
-        schema_ids: dict[str, int] = {}
-        chan_ids: dict[int, int] = {}
-        for cid, ch in chans.items():
-            if ch.msgtype not in schema_ids:
-                schema_ids[ch.msgtype] = w.register_schema(ch.msgtype, "ros2msg", ch.msgdef.encode("utf8"))
-            chan_ids[cid] = w.register_channel(ch.topic, "cdr", schema_ids[ch.msgtype],
-                                               {"offered_qos_profiles": ch.qos_yaml, "topic_type_hash": ch.rihs01})
-        for m in msgs:
-            if m.channel_id in chan_ids:
-                w.add_message(chan_ids[m.channel_id], log_time=m.log_time, data=m.data,
-                              publish_time=m.publish_time, sequence=m.sequence)
-        w.finish()
+from .recover import RecoveryReport, recover_bag  # noqa: E402,F401  (kept importable from here)

@@ -3,6 +3,11 @@
 The .msg files are found at runtime in the installed share directory of ``exo_msgs``
 (ament index, ``$AMENT_PREFIX_PATH/.../share/exo_msgs/msg``), falling back to the source
 tree ``exo_ws/src/exo_msgs/msg``. No ROS import: plain file lookup.
+
+``decoding_typestore(store, msg_dirs)`` is what the bag reader decodes with when a bag carries no
+definition of a type: rosbags' store of the chosen distribution (``ros2_jazzy`` by default,
+``--typestore humble`` for a bag of an older distribution) + exo_msgs + the ``.msg`` files of
+user folders (``<pkg>/msg/<Name>.msg`` anywhere below each folder).
 """
 from __future__ import annotations
 
@@ -13,9 +18,10 @@ from pathlib import Path
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
-from .errors import MissingDefinitionError
+from .errors import DefinitionError, MissingDefinitionError
 
 EXO_PACKAGE = "exo_msgs"
+DEFAULT_STORE = "ros2_jazzy"
 _SOURCE_MSG_DIR = Path(__file__).resolve().parents[4] / "exo_msgs" / "msg"
 
 
@@ -72,3 +78,58 @@ def message_definition(store: Typestore, msgtype: str) -> tuple[str, str]:
         raise MissingDefinitionError(f"type {msgtype!r} has no definition in the typestore")
     text, _ = store.generate_msgdef(msgtype, ros_version=2)
     return text, store.hash_rihs01(msgtype)
+
+
+def store_name(name: str | None) -> str:
+    """rosbags store name of a distribution: ``humble`` or ``ros2_humble`` -> ``ros2_humble``."""
+    if not name:
+        return DEFAULT_STORE
+    names = [s.value for s in Stores if s.value.startswith("ros2_")]
+    key = str(name).strip().lower()
+    for candidate in (key, f"ros2_{key}"):
+        if candidate in names:
+            return candidate
+    raise DefinitionError(f"unknown typestore {name!r}: one of {', '.join(names)}")
+
+
+def msg_dir_texts(folder: str | Path) -> dict[str, str]:
+    """``{'pkg/msg/Name': text}`` of every ``<pkg>/msg/<Name>.msg`` below ``folder``."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise DefinitionError(f"message folder {folder} does not exist", folder)
+    files = sorted(p for p in folder.rglob("*.msg") if p.parent.name == "msg")
+    if folder.name == "msg":
+        files += sorted(p for p in folder.glob("*.msg") if p not in files)
+    if not files:
+        raise DefinitionError(f"no <package>/msg/<Name>.msg files below {folder}", folder)
+    return {f"{p.parent.parent.name}/msg/{p.stem}": p.read_text("utf8") for p in files}
+
+
+def decoding_typestore(store: str | None = None, msg_dirs=()) -> tuple[Typestore, set[str]]:
+    """(typestore, names of the user's types): the distribution's store + exo_msgs + ``msg_dirs``.
+
+    A user type that differs from the store's type of the same name is a ``DefinitionError``
+    (choose the distribution that has it with ``store`` instead).
+    """
+    ts = get_typestore(Stores(store_name(store)))
+    exo: dict = {}
+    for name, text in exo_msg_texts().items():
+        exo.update(get_types_from_msg(text, name))
+    ts.register({k: v for k, v in exo.items() if k not in ts.fielddefs})
+    user: dict = {}
+    for folder in msg_dirs:
+        for name, text in msg_dir_texts(folder).items():
+            try:
+                user.update(get_types_from_msg(text, name))
+            except Exception as exc:  # rosbags' parser errors
+                raise DefinitionError(f"{folder}: {name} does not parse ({exc})", folder) from None
+    for name, (_, fields) in user.items():
+        have = ts.fielddefs.get(name)
+        if have is not None and [(f[0].lower(), f[1]) for f in have[1]] != [(f[0].lower(), f[1]) for f in fields]:
+            raise DefinitionError(f"{name} of the message folders differs from {store_name(store)}'s definition: "
+                                  "choose the distribution with --typestore instead")
+    try:
+        ts.register({k: v for k, v in user.items() if k not in ts.fielddefs})
+    except Exception as exc:
+        raise DefinitionError(f"message folders {list(map(str, msg_dirs))}: {exc}") from None
+    return ts, set(user)

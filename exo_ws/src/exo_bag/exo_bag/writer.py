@@ -10,8 +10,12 @@ Layout written (the same as ``ros2 bag record -s mcap`` on Jazzy, readable by ro
 - an MCAP metadata record ``exo_session`` at the START of every file with the session data
   (subject, session, profile, git revision...): it survives a SIGKILL, and ``recover_bag``
   restores the bag's ``custom_data`` from it;
-- ``<bag>/metadata.yaml`` (rosbag2 version 9) written on :meth:`BagWriter.close`, with
-  ``custom_data`` = the session data.
+- ``<bag>/metadata.yaml`` (rosbag2 version 9, as Jazzy's ``ros2 bag record`` writes it: QoS
+  profiles as a YAML list with enum names, ``type_description_hash``, ``files``, ``custom_data``,
+  ``ros_distro``) written on :meth:`BagWriter.close`, with ``custom_data`` = the session data;
+  the same content in a ``rosbag2`` metadata record at the end of every file;
+- every file carries chunk, summary and data-section CRCs (``exo bag info`` and the ``mcap``
+  library's CRC-validating readers read it without a note: test_bag_formats.py).
 
 Crash safety: the open chunk is flushed to the file every ``flush_period`` seconds of wall time
 (and whenever it exceeds ``chunk_size`` bytes), so a killed recorder loses at most the last
@@ -142,7 +146,9 @@ class BagWriter:
     def _open_file(self) -> None:
         info = _FileInfo(self.path / f"{self.path.name}_{len(self.files)}.mcap")
         self._stream = open(info.path, "xb")
-        self._mcap = McapWriter(self._stream, chunk_size=self.chunk_size, compression=self.compression)
+        # data-section CRC on: the mcap library's StreamReader(validate_crcs=True) then checks every byte
+        self._mcap = McapWriter(self._stream, chunk_size=self.chunk_size, compression=self.compression,
+                                enable_data_crcs=True)
         self._mcap.start(profile="ros2", library="exo_bag.writer")
         self._mcap.add_metadata(SESSION_METADATA_NAME, dict(self.custom_data))
         self._schema_ids.clear()
