@@ -83,8 +83,10 @@ class McapFile:
         self.notes: list[str] = []
         if not (self.complete and self._from_summary()):
             self._scan()
-        if self.profile not in ("ros2", ""):
-            self.notes.append(f"{self.label}: MCAP profile {self.profile!r} is not 'ros2'")
+        if self.profile != "ros2":
+            self.notes.append(f"{self.label}: not a ROS 2 bag file (MCAP profile {self.profile!r}, library "
+                              f"{self.library!r}): its channels and counts are listed, only CDR channels with a "
+                              "ROS 2 type decode")
 
     # -- headers ---------------------------------------------------------------------------
     def _from_summary(self) -> bool:
