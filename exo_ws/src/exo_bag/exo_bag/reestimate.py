@@ -34,7 +34,9 @@ Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` 
 ``--urdf`` (both models), ``--greedy-sync`` (the live node's first-arrived rule, see
 estimation_pipeline), ``--jobs N``.
 
-Foreign bags (another writer, e.g. rosbags' SQLite3 storage) are read the same way; the
+Foreign bags (another writer, e.g. rosbags' SQLite3 storage) are read the same way, with the
+topics ``exo bag info`` calls decodable (with this environment's definitions; the others are named
+on stderr and not used); the
 estimator needs the joint state, so a bag with neither ``xsens/segments`` nor ``human_state``
 (e.g. only ``sensor_msgs/Imu`` + ``geometry_msgs/WrenchStamped``) stops with an error naming the
 missing topic; ``shoes/left`` + ``shoes/right`` (geometry_msgs/WrenchStamped, frame_id = foot
@@ -62,6 +64,21 @@ OUT_TYPES = {
 
 def _n(topic: str) -> str:
     return topic if topic.startswith("/") else "/" + topic
+
+
+def usable_topics(reader, stream=None) -> set[str]:
+    """The topics ``exo bag info`` calls decodable with this environment's definitions; the others
+    are named on ``stream`` (default stderr) with the reason and not used (their raw CDR is not what
+    the decoders here read)."""
+    stream = sys.stderr if stream is None else stream
+    have = set()
+    for topic, st in sorted(reader.statuses().items()):
+        if st.replayable:
+            have.add(topic)
+        else:
+            print(f"reestimate: not used: {topic} ({st.msgtype or 'no type'}, {reader.counts.get(topic, 0)} "
+                  f"messages): {st.why_not_replayable}", file=stream)
+    return have
 
 
 def bag_session(reader, paexo_topic: str = "/paexo/forces") -> str:
@@ -160,7 +177,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     imu_t = _n(str(te_params.get("imu_topic", "xsens/imu_frame")))
     shoes_t = _n(str(te_params.get("shoes_topic", "shoes/wrenches")))
     paexo_t = _n(str(te_params.get("paexo_topic", "paexo/forces")))
-    have = set(reader.topics)
+    have = usable_topics(reader)
     if not state_from_bag and seg_t not in have:
         if state_t in have:
             raise ReestimateError(f"bag {bag} has no {seg_t} (exo_msgs/SegmentKinematics) to recompute the human "

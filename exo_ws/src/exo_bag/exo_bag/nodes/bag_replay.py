@@ -2,10 +2,12 @@
 
 Parameters
 ----------
-bag_path (str)          bag directory (MCAP or SQLite3 storage, any rosbag2 writer).
+bag_path (str)          bag: a folder (MCAP or SQLite3 storage, any rosbag2 writer, metadata.yaml
+                        versions 1-9 or none) or a lone .db3 / .mcap file (``exo_bag.reader``).
 rate (float)            time factor: 2.0 plays twice as fast. > 0.
 start_offset (s)        skip the first ``start_offset`` seconds of the bag.
-topics (str[])          topics to publish (empty = all); an unknown topic is an error.
+topics (str[])          topics to publish (empty = every replayable topic); an unknown or a
+                        non-replayable topic asked for is an error.
 loop (bool)             start over at the end (otherwise the node exits by itself, code 0).
 publish_clock (bool)    publish rosgraph_msgs/Clock on /clock with each message's bag time.
 wait_for_subscribers (int)
@@ -17,7 +19,12 @@ qos_depth (int)         publisher depth. QoS reliability/durability follow the b
 Timing: message k is published at ``t0 + (stamp_k - stamp_first) / rate`` of the monotonic
 clock (sleep, then a busy wait for the last 0.5 ms), so inter-message intervals follow
 the bag's reception timestamps independently of how long publishing takes.
-Payloads are published as raw CDR bytes (no deserialization).
+Payloads are published as raw CDR bytes (no deserialization), so a topic is replayed when
+``exo bag info`` calls it decodable with this environment's definition of its type
+(``TopicStatus.replayable``: the bag's definition, if it carries one, equals Jazzy's / exo_msgs';
+an installed rclpy class exists). Every other topic is skipped and named in the log with the
+reason (no definition, a definition older than Jazzy's such as ``sensor_msgs/Range`` without
+``variance``, a type not installed here, a non-CDR MCAP channel).
 """
 from __future__ import annotations
 
@@ -71,14 +78,33 @@ class BagReplay(Node):
         if not self.bag_path:
             raise BagError("parameter bag_path is empty")
         self.reader = BagReader(self.bag_path)
-        topics = self.topic_filter or sorted(self.reader.topics)
+        statuses = self.reader.statuses()
+        self.skipped: dict[str, str] = {}
         self.publishers_: dict[str, object] = {}
-        for topic in topics:
-            t = normalize_topic(topic)
+        for topic in self.topic_filter or sorted(self.reader.topics):
+            t = topic if topic in self.reader.topics else normalize_topic(topic)
             if t not in self.reader.topics:
                 raise BagError(f"topic {t} not in bag {self.bag_path}; it has {sorted(self.reader.topics)}")
-            cls = message_class(self.reader.topics[t])
+            why = statuses[t].why_not_replayable
+            cls = None
+            if not why:
+                try:
+                    cls = message_class(self.reader.topics[t])
+                except ImportError as exc:
+                    why = str(exc)
+            if why:
+                if self.topic_filter:
+                    raise BagError(f"topic {t} ({self.reader.topics[t] or 'no type'}) of bag {self.bag_path} "
+                                   f"cannot be replayed: {why}")
+                self.skipped[t] = why
+                continue
             self.publishers_[t] = self.create_publisher(cls, t, qos_from_dicts(self.reader.qos.get(t, []), depth))
+        for t, why in self.skipped.items():
+            self.get_logger().warning(f"not replayed: {t} ({self.reader.topics[t] or 'no type'}, "
+                                      f"{self.reader.counts.get(t, 0)} messages): {why}")
+        if not self.publishers_:
+            raise BagError(f"bag {self.bag_path} has no replayable topic: "
+                           + "; ".join(f"{t}: {w}" for t, w in self.skipped.items()))
         self.clock_pub = None
         if self.publish_clock:
             from rosgraph_msgs.msg import Clock
