@@ -98,8 +98,9 @@ class McapFile:
                 if summary is None or summary.statistics is None:
                     return False
                 st = summary.statistics
-                if len(summary.channels) != st.channel_count:
-                    return False  # channels not repeated in the summary: scan the data section
+                if len(summary.channels) != st.channel_count or any(
+                        c.schema_id and c.schema_id not in summary.schemas for c in summary.channels.values()):
+                    return False  # channels or schemas not repeated in the summary: scan the data section
                 self.profile, self.library = header.profile, header.library
                 self.schemas = dict(summary.schemas)
                 self.channels = dict(summary.channels)

@@ -178,3 +178,44 @@ def test_reads_rosbags_sqlite3_bag(tmp_path):
     r = BagReader(bag)
     assert r.storage == "sqlite3" and r.counts == {"/shoes/left": 5}
     assert [m.decode().wrench.torque.z for m in r.messages()] == [0.0, 1.0, 2.0, 3.0, 4.0]
+
+
+# keys of metadata.yaml version 9 as rosbag2 (Jazzy) writes them (rosbag2_storage yaml.hpp)
+JAZZY_V9_KEYS = {"version", "storage_identifier", "duration", "starting_time", "message_count",
+                 "topics_with_message_count", "compression_format", "compression_mode", "relative_file_paths",
+                 "files", "custom_data", "ros_distro"}
+
+
+def test_written_bag_passes_the_reader_and_the_mcap_librarys_crc_checked_reading(tmp_path):
+    import yaml
+    from mcap.records import DataEnd, Message
+    from mcap.stream_reader import StreamReader
+    bag = write_bag(tmp_path / "w", split_size=3000, compression="zstd")
+    r = BagReader(bag)
+    assert r.version == 9 and r.notes == [] and r.problems == []  # metadata and storage agree in every detail
+    assert all(s.replayable and s.definition == "bag" for s in r.statuses().values())
+    info = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert set(info) == JAZZY_V9_KEYS and info["version"] == 9 and info["ros_distro"] == "jazzy"
+    for t in info["topics_with_message_count"]:
+        tm = t["topic_metadata"]
+        assert set(tm) == {"name", "type", "serialization_format", "offered_qos_profiles", "type_description_hash"}
+        assert isinstance(tm["offered_qos_profiles"], list) and tm["offered_qos_profiles"][0]["reliability"] == "reliable"
+    files = sorted(bag.glob("*.mcap"))
+    assert len(files) > 2 and info["relative_file_paths"] == [f.name for f in sorted(files, key=lambda p: int(p.stem.rsplit("_", 1)[1]))]
+    total = 0
+    for f in files:
+        with open(f, "rb") as fh:
+            recs = list(StreamReader(fh, validate_crcs=True).records)  # chunk and data-section CRCs checked
+        (end,) = [x for x in recs if isinstance(x, DataEnd)]
+        assert end.data_section_crc != 0
+        streamed = [(x.channel_id, x.log_time, x.data) for x in recs if isinstance(x, Message)]
+        with open(f, "rb") as fh:
+            rd = make_reader(fh, validate_crcs=True)
+            indexed = [(c.id, m.log_time, m.data) for _, c, m in rd.iter_messages(log_time_order=False)]
+            summary = rd.get_summary()
+            meta = {m.name: m.metadata for m in rd.iter_metadata()}
+        assert sorted(indexed) == sorted(streamed) and summary.statistics.message_count == len(streamed)
+        assert yaml.safe_load(meta["rosbag2"]["serialized_metadata"])["version"] == 9
+        assert meta["exo_session"]["subject"] == "S07"
+        total += len(streamed)
+    assert total == 80 == sum(r.counts.values())
