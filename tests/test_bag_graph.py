@@ -1,6 +1,6 @@
 """bag_recorder / bag_replay as processes: live round trip of every exo_msgs + standard type,
 SIGINT/SIGTERM close the bag, SIGKILL + recover_bag, replay of a rosbags SQLite3 bag with its
-timing. Run as a script, this file is also the publisher / subscriber helper process.
+timing, replay of a foreign bag's standard-type topics (the others named). Run as a script, this file is also the publisher / subscriber helper process.
 """
 from __future__ import annotations
 
@@ -298,6 +298,61 @@ def test_replay_sqlite3_bag_timing(tmp_path):
     # their graphs) single wake-ups of the replay are delayed by 10-100 ms, and each such event
     # spoils two intervals; the bar here is therefore the median and 3/4 of the intervals.
     assert med < 0.5 and p75 < 2.0, f"interval errors (ms) {errors[-12:]}, jitter {jitter}"
+
+
+OLD_RANGE = ("uint8 ULTRASOUND=0\nuint8 INFRARED=1\nstd_msgs/Header header\nuint8 radiation_type\n"
+             "float32 field_of_view\nfloat32 min_range\nfloat32 max_range\nfloat32 range\n")
+FOREIGN = ["sensor_msgs/msg/Imu", "geometry_msgs/msg/WrenchStamped", "sensor_msgs/msg/JointState"]
+
+
+@pytest.mark.graph
+def test_replay_foreign_bag_of_standard_types(tmp_path):
+    """A bag another writer made (rosbags, SQLite3, metadata version 8): its Imu, WrenchStamped and
+    JointState topics replay into a live subscriber; a Range of an older definition and a type
+    without definition are named in the log and not published."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import get_types_from_msg
+
+    from exo_bag.decoding import store_of
+    from exo_bag.nodes.bag_convert import from_cdr, to_cdr
+    from exo_bag.typestore import exo_typestore
+    ts = exo_typestore()
+    old = store_of(get_types_from_msg(OLD_RANGE, "sensor_msgs/msg/Range"), ts)
+    bag = tmp_path / "foreign"
+    n = 20
+    with Writer(bag, version=8, storage_plugin=StoragePlugin.SQLITE3) as w:
+        conns = {t: w.add_connection(f"/lab/{t.split('/')[-1].lower()}", t, typestore=ts) for t in FOREIGN}
+        rng = w.add_connection("/lab/range", "sensor_msgs/msg/Range", typestore=old)
+        odd = w.add_connection("/lab/mystery", "lab_msgs/msg/Thing", msgdef="", rihs01="RIHS01_unknown")
+        for i in range(n):
+            for k, t in enumerate(FOREIGN):
+                w.write(conns[t], 10**9 + (i * 3 + k) * 10**7, to_cdr(sample(t, i)))
+            R = old.types["sensor_msgs/msg/Range"]
+            w.write(rng, 10**9 + i * 3 * 10**7 + 1, bytes(old.serialize_cdr(R(
+                header=old.types["std_msgs/msg/Header"](stamp=old.types["builtin_interfaces/msg/Time"](sec=i, nanosec=0),
+                                                        frame_id="s"), radiation_type=0, field_of_view=0.1,
+                min_range=0.0, max_range=1.0, range=0.5), "sensor_msgs/msg/Range")))
+            w.write(odd, 10**9 + i * 3 * 10**7 + 2, b"\x00\x01\x00\x00\x01\x00\x00\x00")
+    out = tmp_path / "got.json"
+    spec = ",".join(f"/lab/{t.split('/')[-1].lower()}={t}" for t in FOREIGN)
+    sub = spawn([str(THIS), "subscribe", spec, str(out), str(n * len(FOREIGN)), "40"], tmp_path / "sub.log")
+    rep = None
+    try:
+        wait_for(lambda: "READY" in (tmp_path / "sub.log").read_text(), 20, "subscriber")
+        rep = spawn(["-m", "exo_bag.nodes.bag_replay", "--ros-args", "-p", f"bag_path:={bag}",
+                     "-p", "wait_for_subscribers:=1", "-p", "start_delay:=1.0"], tmp_path / "rep.log")
+        assert rep.wait(60) == 0, (tmp_path / "rep.log").read_text()
+        assert sub.wait(60) == 0, (tmp_path / "sub.log").read_text()
+    finally:
+        finish([p for p in (sub, rep) if p])
+    log = (tmp_path / "rep.log").read_text()
+    assert "not replayed: /lab/range (sensor_msgs/msg/Range, 20 messages): the bag definition" in log, log
+    assert "not replayed: /lab/mystery (lab_msgs/msg/Thing, 20 messages): no definition of lab_msgs/msg/Thing" in log
+    got = json.loads(out.read_text())
+    for t in FOREIGN:
+        topic = f"/lab/{t.split('/')[-1].lower()}"
+        msgs = [from_cdr(bytes.fromhex(g[2]), t) for g in sorted(got, key=lambda g: g[1]) if g[0] == topic]
+        assert msgs == [sample(t, i) for i in range(n)], t
 
 
 def sleep_jitter_p90(n: int = 100, period: float = 0.01) -> float:
