@@ -1,5 +1,6 @@
 """`exo bag info`: the documented JSON, the text form, MCAP files of other profiles, the command."""
 import json
+import struct
 from pathlib import Path
 
 import pytest
@@ -26,8 +27,8 @@ def string_cdr(text: str) -> bytes:
 
 
 def mixed_mcap(path: Path) -> Path:
-    """An MCAP file of no profile: a JSON channel, a schemaless channel, and a CDR String channel
-    whose schema is named as ROS 1 tools name it (``std_msgs/String``)."""
+    """An MCAP file of no profile: a JSON channel, a schemaless channel, and CDR channels whose
+    schemas are named without ``/msg/`` (``std_msgs/String``; ``lab_msgs/Thing``, not a Jazzy type)."""
     with open(path, "wb") as fh:
         w = McapWriter(fh)
         w.start(profile="", library="a test writer")
@@ -36,7 +37,11 @@ def mixed_mcap(path: Path) -> Path:
         cn = w.register_channel("/blobs", "raw", 0)
         ss = w.register_schema("std_msgs/String", "ros2msg", b"string data\n")
         cs = w.register_channel("/chatter", "cdr", ss)
+        ls = w.register_schema("lab_msgs/Thing", "ros2msg", b"float64 x\n")  # not a Jazzy type
+        cl = w.register_channel("/thing", "cdr", ls)
         for i in range(3):
+            w.add_message(cl, log_time=40 + i, publish_time=40 + i, sequence=i,
+                          data=b"\x00\x01\x00\x00" + struct.pack("<d", 0.5 * i))
             w.add_message(cj, log_time=10 + i, publish_time=9 + i, sequence=i, data=b'{"x": %d}' % i)
             w.add_message(cn, log_time=20 + i, publish_time=20 + i, sequence=i, data=bytes([i]))
             w.add_message(cs, log_time=30 + i, publish_time=30 + i, sequence=i, data=string_cdr(f"hi {i}"))
@@ -52,17 +57,19 @@ def test_non_ros_mcap_listed_with_reasons(tmp_path):
     assert info["files"][0]["profile"] == "" and info["files"][0]["library"] == "a test writer"
     assert any("not a ROS 2 bag file" in n for n in info["notes"])
     t = {x["name"]: x for x in info["topics"]}
-    assert {k: t[k]["messages"] for k in t} == {"/points": 3, "/blobs": 3, "/chatter": 3}
+    assert {k: t[k]["messages"] for k in t} == {"/points": 3, "/blobs": 3, "/chatter": 3, "/thing": 3}
     assert not t["/points"]["decodable"] and "message encoding 'json'" in t["/points"]["reason"]
     assert t["/points"]["mcap"]["schema_encoding"] == "jsonschema" and t["/points"]["mcap"]["metadata"] == {"k": "v"}
     assert not t["/blobs"]["decodable"] and "schemaless channel" in t["/blobs"]["reason"]
     assert t["/chatter"]["decodable"] and t["/chatter"]["type"] == "std_msgs/msg/String"
-    assert info["decodable_topics"] == ["/chatter"] and (info["start_ns"], info["end_ns"]) == (10, 32)
+    assert t["/thing"]["type"] == "lab_msgs/msg/Thing" and t["/thing"]["definition"] == "bag"
+    assert info["decodable_topics"] == ["/chatter", "/thing"] and (info["start_ns"], info["end_ns"]) == (10, 42)
     r = BagReader(f)
     msgs = list(r.messages())
     assert [m.data for m in msgs if m.topic == "/points"] == [b'{"x": 0}', b'{"x": 1}', b'{"x": 2}']
     assert [(m.publish_time, m.sequence) for m in msgs if m.topic == "/points"] == [(9, 0), (10, 1), (11, 2)]
     assert [m.decode().data for m in msgs if m.topic == "/chatter"] == ["hi 0", "hi 1", "hi 2"]
+    assert [m.decode().x for m in msgs if m.topic == "/thing"] == [0.0, 0.5, 1.0]
     with pytest.raises(UndecodableError, match="schemaless"):
         next(m for m in msgs if m.topic == "/blobs").decode()
 
@@ -102,10 +109,10 @@ def test_exo_bag_command(tmp_path, capsys):
     f = mixed_mcap(tmp_path / "m.mcap")
     assert bag_cli.main(["info", str(f), "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert doc["schema"] == INFO_SCHEMA and len(doc["topics"]) == 3
+    assert doc["schema"] == INFO_SCHEMA and len(doc["topics"]) == 4
     assert bag_cli.main(["info", str(f)]) == 0
     out = capsys.readouterr().out
-    assert "NOT decodable: schemaless channel" in out and "Topics (3, 1 decodable)" in out
+    assert "NOT decodable: schemaless channel" in out and "Topics (4, 2 decodable)" in out
     assert bag_cli.main(["info", str(tmp_path / "nope")]) == 1
     assert "no bag at" in capsys.readouterr().err
     assert bag_cli.main(["info", str(f), "--typestore", "kinetic"]) == 1
@@ -113,4 +120,4 @@ def test_exo_bag_command(tmp_path, capsys):
     assert bag_cli.main(["frobnicate"]) == 2
     from exo_bringup.cli import main as exo_main
     assert exo_main(["bag", "info", str(f), "--json"]) == 0
-    assert json.loads(capsys.readouterr().out)["messages"] == 9
+    assert json.loads(capsys.readouterr().out)["messages"] == 12
