@@ -92,13 +92,25 @@ def service_event_types(event_type: str, srv_text: str) -> dict:
     return {placeholder.get(k, k): _rename(v, placeholder) for k, v in types.items()}
 
 
+def _srv_message_types(msgtype: str, text: str) -> dict:
+    """Types of a ``pkg/srv/X_Event``-like message stored with its own ``.msg``-style text."""
+    pkg, _, name = msgtype.split("/")
+    base = name.rsplit("_", 1)[0]
+    placeholder = {f"{pkg}/msg/{base}_{k}": f"{pkg}/srv/{base}_{k}" for k in ("Request", "Response", "Event")}
+    placeholder.setdefault(f"{pkg}/msg/{name}", msgtype)
+    types = get_types_from_msg(text, f"{pkg}/msg/{name}")
+    return {placeholder.get(k, k): _rename(v, placeholder) for k, v in types.items()}
+
+
 def parse_definition(msgtype: str, text: str, encoding: str) -> dict:
     """rosbags typesdict of a stored definition (``ValueError`` with the reason if unusable)."""
     if not text.strip():
         raise ValueError("empty definition")
     if encoding in ("ros2msg", ""):
         if "/srv/" in msgtype:
-            return service_event_types(msgtype, text)
+            if _SRV_SEPARATOR.search(_DELIMITER.split(text, maxsplit=1)[0]):
+                return service_event_types(msgtype, text)
+            return _srv_message_types(msgtype, text)  # the X_Event / X_Request message text itself
         return get_types_from_msg(text, msgtype)
     if encoding == "ros2idl":
         return get_types_from_idl(text)

@@ -348,3 +348,16 @@ def test_service_event_types_hash_as_rosidl_generates_them():
             json.loads((share / "lifecycle_msgs/srv/GetState.json").read_text())["type_hashes"]}
     for name in ("GetState_Request", "GetState_Response", "GetState_Event"):
         assert store.hash_rihs01(f"lifecycle_msgs/srv/{name}") == want[f"lifecycle_msgs/srv/{name}"], name
+
+
+def test_service_event_stored_as_its_message_text():
+    # a writer may store the X_Event message itself (fields, then the used types) instead of the .srv
+    from exo_bag.decoding import parse_definition, service_event_types
+    srv = "int64 a\nint64 b\n---\nint64 sum\n"
+    want = service_event_types("lab_srvs/srv/AddTwo_Event", srv)
+    text = ("service_msgs/ServiceEventInfo info\nAddTwo_Request[<=1] request\nAddTwo_Response[<=1] response\n"
+            + "=" * 80 + "\nMSG: lab_srvs/AddTwo_Request\nint64 a\nint64 b\n"
+            + "=" * 80 + "\nMSG: lab_srvs/AddTwo_Response\nint64 sum\n")
+    got = parse_definition("lab_srvs/srv/AddTwo_Event", text, "ros2msg")
+    for name in ("lab_srvs/srv/AddTwo_Event", "lab_srvs/srv/AddTwo_Request", "lab_srvs/srv/AddTwo_Response"):
+        assert got[name][1] == want[name][1], name
