@@ -211,5 +211,9 @@ def main(argv: list[str] | None = None) -> int:
     except BagError as exc:
         print(f"exo bag info: {exc}", file=sys.stderr)
         return 1
-    print(json.dumps(info, indent=1, sort_keys=False) if args.json else format_info(info))
+    try:
+        print(json.dumps(info, indent=1, sort_keys=False) if args.json else format_info(info), flush=True)
+    except BrokenPipeError:  # `exo bag info BAG | head`: the reader stopped reading, not an error
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0
