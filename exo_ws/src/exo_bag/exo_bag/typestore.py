@@ -133,3 +133,18 @@ def decoding_typestore(store: str | None = None, msg_dirs=()) -> tuple[Typestore
     except Exception as exc:
         raise DefinitionError(f"message folders {list(map(str, msg_dirs))}: {exc}") from None
     return ts, set(user)
+
+
+@functools.lru_cache(maxsize=1)
+def bag_kit():
+    """The message kit of the bag tools (`exo_estimation.convert`): rosbags classes of
+    `exo_typestore()`, serialized with :func:`serialize` (deterministic bytes: exact length,
+    zeroed padding)."""
+    from exo_estimation.convert import rosbags_kit
+
+    return rosbags_kit(exo_typestore())
+
+
+def serialize(msg) -> bytes:
+    """CDR bytes (little endian, as rosbag2 stores them) of a rosbags message of `bag_kit()`."""
+    return bytes(exo_typestore().serialize_cdr(msg, msg.__msgtype__))
