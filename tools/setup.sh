@@ -61,6 +61,9 @@ src_hash="$(cd "$WS/src" && find . -type f \( -name '*.msg' -o -name 'package.xm
             | xargs -0 sha256sum | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
   step "colcon: building the workspace"
+  # a source file removed since the last build leaves a dangling symlink in build/ or install/
+  # (symlink install) that makes the next build fail: remove those first
+  find "$WS/build" "$WS/install" -xtype l -delete 2>/dev/null || true
   (
     cd "$WS"
     export PATH="$VENV/bin:$PATH" AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV" VIRTUAL_ENV="$VENV"
