@@ -255,3 +255,69 @@ def test_interrupt_stops_workers_and_names_partial_bag(sim_bag, tmp_path, monkey
     assert all(m in full for m in got)
     with pytest.raises(BagExistsError):  # a second run refuses to mix with the partial one
         reestimate(d / "in", o, params_file=str(d / "p.yaml"), progress_stream=None)
+
+
+def test_bag_of_the_former_nested_messages_reestimates_the_same(sim_bag, tmp_path):
+    """A bag recorded before the messages were flattened (ImuFrame of 17 sensor_msgs/Imu,
+    SegmentKinematics of Pose/Twist/Accel lists, LinkWrenches of LinkWrench), with those
+    definitions stored in it: read with its own definitions, re-estimated to the same torques."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    from exo_estimation import convert
+    import legacy_msg_defs as old
+
+    d, n, out, _ = sim_bag
+    store = get_typestore(Stores.ROS2_JAZZY)
+    for name, text in old.OLD_DEFS.items():
+        store.register(get_types_from_msg(text, name))
+    T = store.types
+    V3, P, Q = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Point"], T["geometry_msgs/msg/Quaternion"]
+    z9 = np.zeros(9)
+
+    def header(msg):
+        return T["std_msgs/msg/Header"](stamp=T["builtin_interfaces/msg/Time"](sec=msg.header.stamp.sec,
+                                                                             nanosec=msg.header.stamp.nanosec),
+                                        frame_id=msg.header.frame_id)
+
+    def old_msg(topic, msg):
+        h = header(msg)
+        if topic == "/xsens/imu_frame":
+            _, f = convert.imu_frame_from_msg(msg)
+            imus = [T["sensor_msgs/msg/Imu"](header=h, orientation=Q(*q), orientation_covariance=z9,
+                                             angular_velocity=V3(*w), angular_velocity_covariance=z9,
+                                             linear_acceleration=V3(*a), linear_acceleration_covariance=z9)
+                    for q, w, a in zip(f.orientation_xyzw, f.angular_velocity, f.proper_acceleration)]
+            return T["exo_msgs/msg/ImuFrame"](header=h, sample_counter=f.sample_counter,
+                                              sensor_names=list(f.sensor_names), link_names=list(f.link_names), imus=imus)
+        if topic == "/xsens/segments":
+            s = convert.segment_kinematics_from_msg(msg)
+            return T["exo_msgs/msg/SegmentKinematics"](
+                header=h, sample_counter=s["sample_counter"], segment_names=list(s["names"]),
+                poses=[T["geometry_msgs/msg/Pose"](position=P(*p), orientation=Q(*q))
+                       for p, q in zip(s["position"], s["orientation_xyzw"])],
+                twists=[T["geometry_msgs/msg/Twist"](linear=V3(*v), angular=V3(*w))
+                        for v, w in zip(s["velocity"], s["angular_velocity"])],
+                accelerations=[T["geometry_msgs/msg/Accel"](linear=V3(*v), angular=V3(*w))
+                               for v, w in zip(s["acceleration"], s["angular_acceleration"])],
+                center_of_mass=P(*s["com"]))
+        names, W, frames = convert.link_wrench_arrays_from_msg(msg)
+        lw = [T["exo_msgs/msg/LinkWrench"](link_name=nm, frame=fr, application_point=P(0.0, 0.0, 0.0),
+                                           wrench=T["geometry_msgs/msg/Wrench"](force=V3(*w[:3]), torque=V3(*w[3:])),
+                                           covariance=np.zeros(36)) for nm, w, fr in zip(names, W, frames)]
+        return T["exo_msgs/msg/LinkWrenches"](header=h, source=msg.source, wrenches=lw)
+
+    bag = tmp_path / "old"
+    types = {"/xsens/imu_frame": "exo_msgs/msg/ImuFrame", "/xsens/segments": "exo_msgs/msg/SegmentKinematics",
+             "/shoes/wrenches": "exo_msgs/msg/LinkWrenches"}
+    with Writer(bag, version=8, storage_plugin=StoragePlugin.MCAP) as w:
+        conns = {t: w.add_connection(t, typ, typestore=store) for t, typ in types.items()}
+        for m in BagReader(d / "in").messages(list(types)):
+            w.write(conns[m.topic], m.timestamp, store.serialize_cdr(old_msg(m.topic, m.decode()), types[m.topic]))
+    rd = BagReader(bag)
+    first = next(iter(rd.messages(["/xsens/imu_frame"]))).decode()
+    assert hasattr(first, "imus") and len(first.imus) == 17  # really the former layout, decoded by its definition
+    s = reestimate(bag, tmp_path / "old_out", params_file=str(d / "p.yaml"), session="NE", progress_stream=None)
+    assert s["estimates"] == n and s["dropped"] == 0
+    a, b = torques(out), torques(tmp_path / "old_out")
+    assert a.keys() == b.keys() and max(np.max(np.abs(a[k] - b[k])) for k in a) <= 1e-9

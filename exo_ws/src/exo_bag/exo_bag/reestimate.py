@@ -68,19 +68,23 @@ def _n(topic: str) -> str:
     return topic if topic.startswith("/") else "/" + topic
 
 
-def usable_topics(reader, stream=None) -> set[str]:
-    """The topics ``exo bag info`` calls decodable with this environment's definitions; the others
-    are named on ``stream`` (default stderr) with the reason and not used (their raw CDR is not what
-    the decoders here read)."""
+def usable_topics(reader, stream=None) -> tuple[set[str], set[str]]:
+    """(the topics ``exo bag info`` calls decodable, the subset whose definition is this
+    environment's). The estimation reads every decodable topic (decoded with the bag's own
+    definitions, read by exo_estimation.convert, which also reads the former nested layouts);
+    only the second set can be copied into the output as raw CDR under this environment's
+    definitions. The rest is named on ``stream`` (default stderr) with the reason."""
     stream = sys.stderr if stream is None else stream
-    have = set()
+    decodable, same = set(), set()
     for topic, st in sorted(reader.statuses().items()):
-        if st.replayable:
-            have.add(topic)
+        if st.decodable:
+            decodable.add(topic)
+            if st.replayable:
+                same.add(topic)
         else:
             print(f"reestimate: not used: {topic} ({st.msgtype or 'no type'}, {reader.counts.get(topic, 0)} "
-                  f"messages): {st.why_not_replayable}", file=stream)
-    return have
+                  f"messages): {st.reason}", file=stream)
+    return decodable, same
 
 
 def bag_session(reader, paexo_topic: str = "/paexo/forces") -> str:
@@ -185,7 +189,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     imu_t = _n(te_params.imu_topic)
     shoes_t = _n(te_params.shoes_topic)
     paexo_t = _n(te_params.paexo_topic)
-    have = usable_topics(reader)
+    have, copyable = usable_topics(reader)
     if not state_from_bag and seg_t not in have:
         if state_t in have:
             raise ReestimateError(f"bag {bag} has no {seg_t} (exo_msgs/SegmentKinematics) to recompute the human "
@@ -214,9 +218,13 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                             complete=complete)
     custom = dict(reader.custom_data)
     custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
-    copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have]
+    not_copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have and t not in copyable]
+    for t in not_copied:
+        print(f"reestimate: not copied: {t}: its definition in the bag differs from this environment's",
+              file=sys.stderr)
+    copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in copyable]
     inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
-              if copy_inputs and t in have and (t != state_t)]
+              if copy_inputs and t in copyable and (t != state_t)]
     wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
     from .typestore import serialize
 
