@@ -321,3 +321,34 @@ def test_bag_of_the_former_nested_messages_reestimates_the_same(sim_bag, tmp_pat
     assert s["estimates"] == n and s["dropped"] == 0
     a, b = torques(out), torques(tmp_path / "old_out")
     assert a.keys() == b.keys() and max(np.max(np.abs(a[k] - b[k])) for k in a) <= 1e-9
+
+
+def test_suit_only_session_without_shoes(sim_bag, tmp_path):
+    """A bag without any shoe topic re-estimates with ground_contacts: estimated (the feet from the
+    centroidal equations); without that setting the error says what to set."""
+    from exo_bag.writer import BagWriter
+    d, n, out, _ = sim_bag
+    bag = tmp_path / "suit_only"
+    rd = BagReader(d / "in")
+    with BagWriter(bag, custom_data={"subject": "sim3", "session": "NE"}) as w:
+        for t, typ in rd.topics.items():
+            if t != "/shoes/wrenches":
+                w.add_topic(t, typ)
+        for m in rd.messages(["/xsens/imu_frame", "/xsens/segments"]):
+            w.write(m.topic, m.timestamp, m.data)
+    with pytest.raises(Exception, match="ground_contacts: estimated"):
+        reestimate(bag, tmp_path / "x", params_file=str(d / "p.yaml"), progress_stream=None)
+    p = tmp_path / "suit.yaml"
+    p.write_text(PARAMS + "torque_estimator:\n  ros__parameters:\n    ground_contacts: estimated\n"
+                 "    unknown_wrench_links: []\n")
+    s = reestimate(bag, tmp_path / "suit_out", params_file=str(p), progress_stream=None)
+    assert s["estimates"] == n and s["dropped"] == 0
+    rd2 = BagReader(tmp_path / "suit_out")
+    assert rd2.custom_data["ground_contacts"] == "estimated"
+    tau = torques(tmp_path / "suit_out")
+    assert all(np.all(np.isfinite(v)) for v in tau.values())
+    a = torques(out)
+    j = list(next(m.decode() for m in rd2.messages(["joint_torques"])).joint_names).index("jRightShoulder_roty")
+    # the right arm does not depend on the feet: its torques stay close to the shoes' estimate
+    # (the left hand's 15 N on the screen is now ignored: unknown_wrench_links [])
+    assert max(abs(a[k][j] - tau[k][j]) for k in a) < 1.0

@@ -199,12 +199,15 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if state_from_bag and state_t not in have:
         raise ReestimateError(f"bag {bag} has no {state_t} (exo_msgs/HumanState) for --state-from-bag", bag)
     shoe_pairs = None
-    if shoes_t not in have:
+    if est_params.ground_contacts == "estimated":
+        shoes_t = "/"  # suit only: no shoe topic is read
+    elif shoes_t not in have:
         if {"/shoes/left", "/shoes/right"} <= have:
             shoe_pairs = _ShoePairs()
         else:
             raise ReestimateError(f"bag {bag} has no {shoes_t} (exo_msgs/LinkWrenches) nor /shoes/left + "
-                                  f"/shoes/right (geometry_msgs/WrenchStamped): no foot wrenches", bag)
+                                  f"/shoes/right (geometry_msgs/WrenchStamped): no foot wrenches (for a suit-only "
+                                  f"session set torque_estimator's ground_contacts: estimated)", bag)
     session = session or (te_params.session if te_session_given else None) or bag_session(reader, paexo_t)
     if session not in ("NE", "WE"):
         raise ReestimateError(f"--session must be NE or WE, got {session!r}")
@@ -217,7 +220,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     est = EstimatorPipeline(te_params.replace(session=session, mode=mode or te_params.mode), est_params,
                             complete=complete)
     custom = dict(reader.custom_data)
-    custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session)
+    custom.update(reestimated_from=str(Path(bag).resolve()), reestimate_mode=est.mode, session=session,
+                  ground_contacts=est_params.ground_contacts)
     not_copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in have and t not in copyable]
     for t in not_copied:
         print(f"reestimate: not copied: {t}: its definition in the bag differs from this environment's",

@@ -255,3 +255,58 @@ def test_tree_solver_equals_sparse_lu_solver():
     np.testing.assert_allclose(r2.tau_var, r1.tau_var, rtol=1e-7)
     r3 = tree.solve(kin, v[6:], a[6:], acc, w, fx, var, want_var=False)
     np.testing.assert_allclose(r3.tau, r2.tau, atol=1e-9)
+
+
+def test_without_shoes_the_ground_wrench_comes_from_the_centroidal_equations(tmp_path):
+    """No shoes (ground_contacts = estimated): the total ground wrench is exact (six centroidal
+    equations, every other wrench known), so every joint above the pelvis has the exact torque;
+    the leg torques carry only the split between the feet (the CoM-projection rule vs the truth's
+    split), and the frame is flagged as estimated contacts."""
+    import dataclasses
+
+    hm = model("01")
+    case = generate_case(hm, 8, left_hand_support=False)
+    P = EstimatorParams(ground_contacts="estimated", unknown_wrench_links=()).replace(payloads=case_payloads(case))
+    est = Estimator(hm, P, mode="sot", session="WE")
+    frames = [dataclasses.replace(f, contact_links=(), contact_wrenches=np.zeros((0, 6))) for f in case_frames(case)]
+    res = [est.estimate(f) for f in frames]
+    assert all(r.contact_source == "estimated" and set(r.feet_in_contact) == {"LeftFoot", "RightFoot"} for r in res)
+    assert all("shoes" not in r.degraded for r in res)
+    tau = np.array([r.tau for r in res])
+    legs = [k for k, j in enumerate(hm.joint_names) if hm.body_area[j] in ("left_leg", "right_leg")]
+    upper = [k for k in range(hm.n_joints) if k not in legs]
+    err = tau - case["tau_true"]
+    assert np.sqrt(np.mean(err[:, upper] ** 2)) < 1e-3
+    # the two feet together take the true total ground wrench (world axes about the CoM)
+    r0, f0 = res[0], frames[0]
+    P_true = EstimatorParams().replace(payloads=case_payloads(case))
+    truth = Estimator(hm, P_true, mode="sot", session="WE").estimate(list(case_frames(case))[0])
+    feet = [r0.ext_wrench_links.index(f) for f in ("LeftFoot", "RightFoot")]
+    k = est.kin
+    from exo_estimation.estimation.task1 import centroidal_maps
+    A = centroidal_maps(k.oR, k.op, k.data.com[0])
+    bodies = [est.body_of(f, "x") for f in ("LeftFoot", "RightFoot")]
+    tot_est = sum(A[b] @ r0.ext_wrenches[i] for b, i in zip(bodies, feet))
+    tot_true = sum(A[b] @ truth.ext_wrenches[i] for b, i in zip(bodies, feet))
+    np.testing.assert_allclose(tot_est, tot_true, atol=0.05)  # (Task 2 refines the feet within their variance)
+    # an unknown hand cannot be estimated with the feet unknown too: said, not invented
+    est2 = Estimator(hm, EstimatorParams(ground_contacts="estimated"), mode="sot", session="WE")
+    with pytest.raises(NotIdentifiable, match="LeftHand"):
+        est2.estimate(frames[0])
+
+
+def test_ground_contact_rules():
+    from exo_estimation.estimation.ground_contact import ContactDetector, foot_shares
+
+    soles = np.array([[0.0, 0.1, 0.0], [0.0, -0.1, 0.0]])
+    np.testing.assert_allclose(foot_shares(np.array([0.0, 0.0, 1.0]), soles, (True, True)), [0.5, 0.5])
+    np.testing.assert_allclose(foot_shares(np.array([0.0, 0.05, 1.0]), soles, (True, True)), [0.75, 0.25])
+    np.testing.assert_allclose(foot_shares(np.array([0.0, 0.3, 1.0]), soles, (True, True)), [1.0, 0.0])
+    np.testing.assert_allclose(foot_shares(np.array([0.0, 0.0, 1.0]), soles, (False, True)), [0.0, 1.0])
+    np.testing.assert_allclose(foot_shares(np.array([0.0, 0.0, 1.0]), soles, (False, False)), [0.0, 0.0])
+    d = ContactDetector(height_tol=0.03, speed_tol=0.3)
+    assert d.update(0.0, soles) == (True, True)
+    lifted = soles + [[0.0, 0.0, 0.10], [0.0, 0.0, 0.0]]
+    assert d.update(1.0, lifted) == (False, True)  # 10 cm up
+    swing = soles + [[0.5, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    assert d.update(1.1, swing) == (False, True)   # on the floor but moving at 5 m/s

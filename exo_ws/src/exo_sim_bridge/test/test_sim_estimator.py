@@ -58,3 +58,46 @@ def test_estimator_on_exact_we_case_with_paexo(tmp_path):
           f"WE {we['tau_true'][:, j].mean():.2f} N m")
     assert rmse <= 0.05
     assert abs(we["tau_true"][:, j].mean()) < abs(ne["tau_true"][:, j].mean())  # PAEXO supports the arm
+
+
+def test_without_shoes_against_the_mujoco_truth(tmp_path):
+    """The suit only (no shoes: ground contacts estimated from the centroidal equations and the
+    CoM-projection split, both feet on the ground), default noise, hands free, against the MuJoCo
+    truth, next to the same session estimated with the shoes. The joints above the pelvis lose
+    almost nothing; the legs carry the split between the feet, which is not observable without
+    shoes (the simulation's own split of its welded feet is a weighted minimum norm, the
+    estimator's the centre-of-pressure lever rule): measured 0.13 -> 7.0 / 7.4 N m RMSE (left /
+    right leg), torso 0.04 -> 0.03, arms 0.01 -> 0.01 (seed 2, 1 s, default noise)."""
+    import dataclasses
+
+    from exo_estimation.estimation.case_io import case_frames, case_payloads
+    from exo_estimation.estimation.estimator import Estimator
+    from exo_estimation.model import HumanModel
+
+    rec = run_session(SessionConfig(duration=1.0, seed=2, left_hand_force=(0.0, 0.0, 0.0)))
+    export_case(rec, tmp_path / "c.npz", measured=True)
+    case = read_case(str(tmp_path / "c.npz"))
+    hm = HumanModel.from_urdf(case["urdf"])
+    base = EstimatorParams(unknown_wrench_links=()).replace(payloads=case_payloads(case))
+    frames = list(case_frames(case))
+    with_shoes = Estimator(hm, base, mode="sot", session="NE")
+    without = Estimator(hm, base.replace(ground_contacts="estimated"), mode="sot", session="NE")
+    shoeless = [dataclasses.replace(f, contact_links=(), contact_wrenches=np.zeros((0, 6))) for f in frames]
+    tau_s = np.array([with_shoes.estimate(f).tau for f in frames])
+    res_n = [without.estimate(f) for f in shoeless]
+    tau_n = np.array([r.tau for r in res_n])
+    truth = rec["tau_true"]
+    areas = [hm.body_area[j] for j in hm.joint_names]
+
+    def per_area(tau):
+        e = tau - truth
+        return {a: float(np.sqrt(np.mean(e[:, [k for k, x in enumerate(areas) if x == a]] ** 2)))
+                for a in hm.body_areas} | {"all": float(np.sqrt(np.mean(e ** 2)))}
+
+    s, n = per_area(tau_s), per_area(tau_n)
+    print("torque RMSE vs MuJoCo truth (N m), with shoes / without: "
+          + "  ".join(f"{a} {s[a]:.3f}/{n[a]:.3f}" for a in s))
+    assert all(r.contact_source == "estimated" and len(r.feet_in_contact) == 2 for r in res_n)
+    for a in ("torso", "left_arm", "right_arm"):
+        assert n[a] <= s[a] + 0.2, (a, s[a], n[a])
+    assert max(n["left_leg"], n["right_leg"]) < 12.0 and np.all(np.isfinite(tau_n))

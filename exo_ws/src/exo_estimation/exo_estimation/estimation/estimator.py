@@ -23,8 +23,9 @@ from typing import Sequence
 import numpy as np
 import pinocchio as pin
 
-from exo_estimation.errors import MeasurementError, ModelError
+from exo_estimation.errors import MeasurementError, ModelError, NotIdentifiable
 from exo_estimation.estimation.frame import EstimatorFrame, validate
+from exo_estimation.estimation.ground_contact import ContactDetector, split_ground_wrench
 from exo_estimation.estimation.kinematics_terms import FrameKinematics, cross
 from exo_estimation.estimation.metrics import effort, relative_error
 from exo_estimation.estimation.params import EstimatorParams
@@ -63,6 +64,8 @@ class TorqueEstimate:
     mode: str
     session: str
     degraded: tuple[str, ...] = ()
+    contact_source: str = "shoes"          # "shoes" (measured) or "estimated" (ground_contact.py)
+    feet_in_contact: tuple[str, ...] = ()  # with estimated contacts: the feet that took the ground wrench
     solve_time_s: float = 0.0
     joint_wrenches: np.ndarray | None = field(default=None, repr=False)  # (n,6) body frames
 
@@ -133,6 +136,14 @@ class Estimator:
             self.body_of(p.link, "payloads.link")
         for u in self.params.unknown_wrench_links:
             self.body_of(u, "unknown_wrench_links")
+        self.contact_detector = None
+        if self.params.ground_contacts == "estimated":
+            self.contact_detector = ContactDetector(self.params.contact_height_tol, self.params.contact_speed_tol)
+            self._sole = []  # (foot body, sole point in the foot's joint frame): the FootSole frame if any
+            for foot in self.contact_links:
+                sole = foot + "Sole" if foot + "Sole" in model.link_names else foot
+                self._sole.append((self.body_of(foot, "contact_links"),
+                                   np.asarray(model.joint_H_link(sole).translation, dtype=float)))
 
     # ------------------------------------------------------------------ names
     def _body_link(self, joint_id: int) -> str:
@@ -260,7 +271,10 @@ class Estimator:
         needs_acc = mode == "sot" or bool(P.payloads)
         if needs_acc and a is None:
             raise MeasurementError("base_acc", "the base acceleration is required for Task 1 and the payload")
-        kin = self.kin.update(q, nu, a if needs_acc else None, centroidal=mode == "sot")
+        estimated = self.contact_detector is not None and len(frame.contact_links) == 0
+        if estimated and a is None:
+            raise MeasurementError("base_acc", "the base acceleration is required to estimate the ground contacts")
+        kin = self.kin.update(q, nu, a if (needs_acc or estimated) else None, centroidal=mode == "sot" or estimated)
         nb = self.nb
         degraded: list[str] = []
 
@@ -280,7 +294,7 @@ class Estimator:
             for k, b in enumerate(shoe_bodies):
                 self._add(Y, V, measured, b, wb[k], ft)
         missing_contacts = [c for c in self.contact_links if c not in frame.contact_links]
-        if missing_contacts:
+        if missing_contacts and not estimated:
             degraded.append("shoes")
         exo_bodies: list[int] = []
         if session == "WE":
@@ -311,6 +325,10 @@ class Estimator:
                                 _link_motion(jd.v[b + 1], self._link_dual[p.link]),
                                 _link_motion(jd.a[b + 1], self._link_dual[p.link]), self._g)
             self._add(Y, V, measured, b, self._to_body(p.link, wl), np.full(6, P.payload_cov))
+        feet_on: tuple[str, ...] = ()
+        if estimated:
+            feet_on = self._estimated_ground(frame, kin, Y, V, measured)
+            missing_contacts = []
         unknown = [self._body_of_link[c] for c in missing_contacts]
         unknown += [self._body_of_link[u] for u in P.unknown_wrench_links
                     if not measured[self._body_of_link[u]] and self._body_of_link[u] not in unknown]
@@ -359,8 +377,36 @@ class Estimator:
             body_area=self._body_area,
             ext_wrench_links=self.body_links, ext_wrenches=ext, task1_wrenches=task1_wrenches,
             effort_whole_body=wb_eff, effort_area=area_eff, relative_error=rel, mode=mode,
-            session=session, degraded=tuple(degraded), solve_time_s=time.perf_counter() - t0,
-            joint_wrenches=r2.f)
+            session=session, degraded=tuple(degraded), contact_source="estimated" if estimated else "shoes",
+            feet_in_contact=feet_on, solve_time_s=time.perf_counter() - t0, joint_wrenches=r2.f)
+
+    def _estimated_ground(self, frame, kin, Y, V, measured) -> tuple[str, ...]:
+        """Without shoes: the feet's wrenches from the centroidal equations and the contact state
+        (ground_contact.py), entered as measurements with `estimated_contact_cov`. Every other
+        external wrench must be known (NotIdentifiable names the ones that are not)."""
+        P = self.params
+        others = [u for u in P.unknown_wrench_links if u not in self.contact_links and not measured[self._body_of_link[u]]]
+        if others:
+            raise NotIdentifiable(
+                f"estimated ground contacts: the feet take Task 1's six centroidal equations, so no other "
+                f"unmeasured wrench can be estimated ({', '.join(others)}); set unknown_wrench_links to [] "
+                "or measure them")
+        d = kin.data
+        com = np.asarray(d.com[0], dtype=float)
+        A = centroidal_maps(kin.oR, kin.op, com)
+        W_g = (d.dhg.vector - self._mg6) - np.einsum("bij,bj->i", A, Y)
+        bodies = [b for b, _ in self._sole]
+        soles = np.array([kin.oR[b] @ p + kin.op[b] for b, p in self._sole])
+        if frame.foot_contacts is not None:
+            on = tuple(f in set(map(str, frame.foot_contacts)) for f in self.contact_links)
+        else:
+            on = self.contact_detector.update(float(frame.t), soles)
+        w_com = split_ground_wrench(W_g, com, soles, on)  # world axes about the CoM
+        for k, b in enumerate(bodies):
+            Y[b] = np.linalg.solve(A[b], w_com[k])  # -> the foot's body frame
+            V[b] = P.estimated_contact_cov
+            measured[b] = True
+        return tuple(f for f, c in zip(self.contact_links, on) if c)
 
     @staticmethod
     def _add(Y, V, measured, b, w, var):

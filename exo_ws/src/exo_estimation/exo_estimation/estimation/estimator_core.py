@@ -97,7 +97,9 @@ class TorqueEstimatorCore:
         self.est = Estimator(self.model, self.est_params, mode=params.mode, session=params.session)
         self.mode, self.session, self.want_var = params.mode, params.session, params.compute_variance
         self.tol, self.stale, self.startup = params.sync_tolerance_s, params.stale_timeout_s, params.startup_timeout_s
-        self.groups = {"imu": StampBuffer(), "shoes": StampBuffer()}
+        self.groups = {"imu": StampBuffer()}
+        if self.est_params.ground_contacts == "measured":  # suit only: the feet are estimated
+            self.groups["shoes"] = StampBuffer()
         if self.session == "WE":
             self.groups["exo"] = StampBuffer()
         self.pending: deque = deque()  # (t, state message, arrival)

@@ -39,6 +39,7 @@ class EstimatorFrame:
     exo_forces: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     exo_force_frame: str = "link"
     exo_wrenches: np.ndarray | None = None
+    foot_contacts: Sequence[str] | None = None  # feet touching the ground (a recording's flags); None: detect
     t: float = 0.0
 
 

@@ -68,6 +68,15 @@ class EstimatorParams(ParamsBase):
                                                   "links whose external wrench Task 1 estimates (no sensor)",
                                                   kind="str[]")
     gravity: tuple[float, ...] = param((0.0, 0.0, -9.81), "gravity in the world frame", unit="m/s^2")
+    # ground reaction without shoes (estimation/ground_contact.py)
+    ground_contacts: str = param("measured", "feet wrenches: measured by the shoes, or estimated from the "
+                                 "centroidal equations and the contact state (suit only)",
+                                 choices=("measured", "estimated"))
+    estimated_contact_cov: float = param(1e-2, "variance of an estimated foot wrench entering Task 2",
+                                         unit="N^2, (N m)^2", low=_TINY)
+    contact_height_tol: float = param(0.03, "a foot touches when its sole is this close to the floor",
+                                      unit="m", low=0.0, high=1.0)
+    contact_speed_tol: float = param(0.3, "... and moves slower than this", unit="m/s", low=0.0, high=100.0)
     # the core form of the known payloads (the node's flat payload_* parameters build it)
     payloads: tuple[Payload, ...] = (Payload("RightHand", 0.66, (0.0, 0.0, 0.0)),)
 

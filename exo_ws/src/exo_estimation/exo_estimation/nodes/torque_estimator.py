@@ -55,7 +55,8 @@ class TorqueEstimatorNode(ExoNode):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.create_subscription(HumanState, p.state_topic, self.on_state, qos)
         self.create_subscription(ImuFrame, p.imu_topic, lambda m: self.on_group("imu", m), qos)
-        self.create_subscription(LinkWrenches, p.shoes_topic, lambda m: self.on_group("shoes", m), qos)
+        if "shoes" in self.core.groups:
+            self.create_subscription(LinkWrenches, p.shoes_topic, lambda m: self.on_group("shoes", m), qos)
         if "exo" in self.core.groups:
             self.create_subscription(PaexoForces, p.paexo_topic, lambda m: self.on_group("exo", m), qos)
         self.create_timer(0.02, self.process)
@@ -111,6 +112,7 @@ class TorqueEstimatorNode(ExoNode):
             ("frames", c.frames), ("dropped", c.dropped), ("degraded", c.degraded),
             ("rate_hz", f"{self.rate():.2f}"), ("solve_time_median_ms", f"{med:.3f}"),
             ("solve_time_max_ms", f"{mx:.3f}"), ("mode", c.mode), ("session", c.session),
+            ("ground_contacts", c.est_params.ground_contacts),
             ("missing_groups", ",".join(sorted(self.missing_groups))), ("last_error", c.last_error),
             ("field", error[0] if error else ""))]
         arr = DiagnosticArray(status=[st])
