@@ -36,6 +36,8 @@ class MvnFrame:
     com_velocity: np.ndarray | None = None
     com_acceleration: np.ndarray | None = None
     time_code: str | None = None                  # type 25 "HH:MM:SS.mmm"
+    joint_angle_deg: np.ndarray | None = None     # (J, 3) deg, MVNX jointAngle (Xsens' ZXY angles), header joint order
+    foot_contacts: np.ndarray | None = None       # MVNX footContacts: 1/0 per contact definition (heel/toe of each foot)
     character_id: int = 0
     message_types: tuple[str, ...] = ()
 

@@ -12,6 +12,16 @@ instrumented links when `velocity_source` is "gyros" (or the frame has no segmen
 order for their ImuFrame, at most `max_wait` of them; beyond, the oldest goes without gyros.
 The base velocity and accelerations come from the Pelvis twist and the segment accelerations
 (`HumanStateTracker`).
+
+IK quality: a state the tracker flags (IK not converged, a segment residual or direction error
+above its threshold: state_tracker.py) is counted (`ik_flagged`, `last_flagged`) and **not**
+returned, so neither the node nor the re-estimation uses it; the per-segment residuals of the
+last `RESIDUAL_WINDOW` frames are summarized by `residual_summary()` for the diagnostics.
+
+Calibration (kinematics/calibration.py): `request_calibration(n)` averages the next `n` segment
+frames (the subject holds a T-pose or an N-pose), computes `seg_R_link` from them and gives it to
+the tracker; `calibration` then holds it (source "held pose") and `calibration_changed` is set
+once for the caller to publish it.
 """
 from __future__ import annotations
 
@@ -23,11 +33,13 @@ import numpy as np
 
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
+from exo_estimation.kinematics.calibration import PoseCalibrator, SegmentCalibration, average_frames
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
 
 VELOCITY_SOURCES = ("segments", "gyros")
 KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
+RESIDUAL_WINDOW = 240  # frames summarized by residual_summary()
 
 
 class HumanStateAssembler:
@@ -47,6 +59,14 @@ class HumanStateAssembler:
         self.acc_frames = {"segments": 0, "filter": 0}
         self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
         self.last_error = ""
+        self.ik_flagged = 0
+        self.last_flagged = ""
+        self._residuals: deque = deque(maxlen=RESIDUAL_WINDOW)
+        self._iterations: deque = deque(maxlen=RESIDUAL_WINDOW)
+        self.calibration: SegmentCalibration | None = None
+        self.calibration_changed = False
+        self._calib_frames: list | None = None
+        self._calib_needed = 0
 
     @classmethod
     def from_parameters(cls, P: Callable, resolve: Callable[[str], str] | None = None) -> "HumanStateAssembler":
@@ -54,8 +74,6 @@ class HumanStateAssembler:
         (the node's ``declare_parameter``, or a parameter-file getter); `resolve` maps
         ``urdf_path`` to a file (default: `model.resolve.resolve_urdf` with the ``models_dir``
         parameter, which also takes a subject name). Raises ExoEstimationError naming a bad parameter."""
-        import pinocchio as pin
-
         from exo_estimation.ingest.fake_mvn import DEFAULT_URDF
         from exo_estimation.model.human_model import HumanModel
         from exo_estimation.model.resolve import resolve_urdf
@@ -73,17 +91,54 @@ class HumanStateAssembler:
         calib = list(P("segment_calibration_rpy", [0.0]))
         if len(calib) not in (1, 3 * len(SEGMENT_NAMES)):
             raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
-        seg_R_link = None
-        if len(calib) > 1:
-            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
-            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
+        cal = SegmentCalibration.from_rpy(calib) if len(calib) > 1 else None
         model = HumanModel.from_urdf(resolve(urdf) if resolve else resolve_urdf(urdf, models_dir))
-        tracker = HumanStateTracker(model, SEGMENT_NAMES, rate, window, seg_R_link,
+        tracker = HumanStateTracker(model, SEGMENT_NAMES, rate, window, cal.segment_R_link if cal else None,
                                     float(P("ik_tolerance", 1e-7)), int(P("ik_max_iterations", 30)),
-                                    acc_source)  # MeasurementError (an ExoEstimationError) names it
+                                    acc_source, float(P("ik_residual_threshold_deg", 45.0)),
+                                    float(P("ik_direction_threshold_deg", 30.0)))  # MeasurementError names it
         asm = cls(model, tracker, use_gyros, velocity_source, max_wait)
         asm.urdf = urdf
+        asm.calibration = cal
         return asm
+
+    # ---------------------------------------------------------------- calibration
+    def request_calibration(self, n_frames: int) -> None:
+        """Calibrate on the next `n_frames` segment frames (module docstring)."""
+        if int(n_frames) < 1:
+            raise ExoEstimationError(f"calibration_frames: must be >= 1, got {n_frames}")
+        self._calib_frames, self._calib_needed = [], int(n_frames)
+
+    @property
+    def calibrating(self) -> bool:
+        return self._calib_frames is not None
+
+    def _collect_calibration(self, position: np.ndarray, orientation: np.ndarray) -> None:
+        self._calib_frames.append((position, orientation))
+        if len(self._calib_frames) < self._calib_needed:
+            return
+        frames, self._calib_frames = self._calib_frames, None
+        try:
+            p, q = average_frames([f[0] for f in frames], [f[1] for f in frames])
+            cal = PoseCalibrator(self.model).calibrate(p, q, f"held pose ({len(frames)} frames)")
+        except ExoEstimationError as exc:
+            self.errors += 1
+            self.last_error = f"calibration failed: {exc}"
+            return
+        self.tracker.set_calibration(cal.segment_R_link)
+        self.calibration, self.calibration_changed = cal, True
+
+    # ---------------------------------------------------------------- IK quality
+    def residual_summary(self) -> dict[str, tuple[float, float]]:
+        """{segment: (mean, max) weighted IK residual in deg} over the last frames (flagged ones included)."""
+        if not self._residuals:
+            return {}
+        R = np.degrees(np.array(self._residuals))
+        return {s: (float(R[:, k].mean()), float(R[:, k].max())) for k, s in enumerate(self.tracker.fitted)}
+
+    @property
+    def iterations_mean(self) -> float:
+        return float(np.mean(self._iterations)) if self._iterations else 0.0
 
     # ---------------------------------------------------------------- input
     def decode_error(self, topic: str, exc: Exception) -> None:
@@ -152,14 +207,23 @@ class HumanStateAssembler:
             abase = alphas = None
             if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
                 abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
+            if self._calib_frames is not None:
+                self._collect_calibration(seg["position"][rows], seg["orientation_xyzw"][rows])
             t0 = time.perf_counter()
             st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
                                      omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
             self.ik_time.append(time.perf_counter() - t0)
-            self.acc_frames[st.acceleration_source] += 1
         except ExoEstimationError as exc:
             self.errors += 1
             self.last_error = str(exc)
             return None
+        if st.ik_segment_residual_rad is not None:
+            self._residuals.append(st.ik_segment_residual_rad)
+        self._iterations.append(st.ik_iterations)
+        if st.ik_flagged:
+            self.ik_flagged += 1
+            self.last_flagged = f"t={seg['t']:.3f} s, sample {seg['sample_counter']}: {st.ik_flag_reason}"
+            return None
+        self.acc_frames[st.acceleration_source] += 1
         self.frames += 1
         return st

@@ -3,6 +3,11 @@
 Pipeline per MVN frame (one call to `update`):
 1. `SegmentIK` (ik.py): base pose and joint angles s (rad) from the segment orientations and
    the pelvis position, warm-started from the previous frame extrapolated with its velocity;
+   the frame is **flagged** (`HumanStateData.ik_flagged`, with the reason) when the IK did not
+   converge, when a segment's weighted residual exceeds `residual_threshold_deg` (45 deg), or
+   when a fitted segment points more than `direction_threshold_deg` (30 deg) away from its
+   measured child segment (a wrong calibration: docs/models/human-state.md). The callers
+   (`state_assembler.HumanStateAssembler`) count flagged frames and do not pass them on;
 2. `JointVelocitySolver` (velocity.py): base twist (LOCAL, m/s, rad/s) and s_dot (rad/s) from
    the angular velocities (gyros rotated to world for instrumented links; the segments' type-22
    angular velocities for the others, when streamed) and the pelvis origin velocity (type 21);
@@ -50,6 +55,11 @@ class HumanStateData:
     ik_iterations: int = 0
     ik_residual_rad: float = 0.0
     acceleration_source: str = "filter"   # "segments" | "filter" (this frame)
+    ik_converged: bool = True
+    ik_flagged: bool = False
+    ik_flag_reason: str = ""
+    ik_segment_residual_rad: np.ndarray | None = None  # weighted residual per `HumanStateTracker.fitted` segment
+    ik_direction_error_rad: np.ndarray | None = None   # per `HumanStateTracker.directed` segment
 
     @property
     def q(self) -> np.ndarray:
@@ -61,18 +71,28 @@ class HumanStateData:
 
 
 ACCELERATION_SOURCES = ("segments", "filter")
+RESIDUAL_THRESHOLD_DEG = 45.0
+DIRECTION_THRESHOLD_DEG = 30.0
 
 
 class HumanStateTracker:
     def __init__(self, model, segments: Sequence[str], rate_hz: float = 240.0, window: int = 5,
                  segment_R_link: Mapping[str, np.ndarray] | None = None, ik_tol: float = 1e-7,
-                 ik_max_iter: int = 30, acceleration_source: str = "segments"):
+                 ik_max_iter: int = 30, acceleration_source: str = "segments",
+                 residual_threshold_deg: float = RESIDUAL_THRESHOLD_DEG,
+                 direction_threshold_deg: float = DIRECTION_THRESHOLD_DEG):
         if acceleration_source not in ACCELERATION_SOURCES:
             raise MeasurementError("acceleration_source",
                                    f"expected one of {ACCELERATION_SOURCES}, got '{acceleration_source}'")
         self.model = model
         self.acceleration_source = acceleration_source
+        for name, v in (("residual_threshold_deg", residual_threshold_deg), ("direction_threshold_deg", direction_threshold_deg)):
+            if not float(v) > 0:
+                raise MeasurementError(name, f"must be > 0 deg, got {v}")
+        self.residual_threshold = np.radians(float(residual_threshold_deg))
+        self.direction_threshold = np.radians(float(direction_threshold_deg))
         self.ik = SegmentIK(model, segments, segment_R_link, tol=ik_tol, max_iter=ik_max_iter)
+        self.fitted, self.directed = self.ik.fitted, self.ik.directed
         self.vel = JointVelocitySolver(model, segments)
         self.acc = SegmentAccelerationSolver(model, segments)
         self.diff = CausalDifferentiator(window, rate_hz)
@@ -84,6 +104,11 @@ class HumanStateTracker:
         self.diff.reset()
         self._prev = None
         self._prev_nu = None
+        self.ik.reset()
+
+    def set_calibration(self, segment_R_link: Mapping[str, np.ndarray] | None) -> None:
+        """Use new segment-to-link rotations from the next frame on (kinematics/calibration.py)."""
+        self.ik.set_calibration(segment_R_link)
 
     def update(self, t: float, positions: np.ndarray, orientations_xyzw: np.ndarray,
                base_velocity_w: np.ndarray | None = None,
@@ -99,8 +124,22 @@ class HumanStateTracker:
         if self._prev is not None and self._prev_nu is not None and t > self._prev[0]:
             # warm start extrapolated with the last velocity: the IK then needs ~1 step
             q_init = pin.integrate(self.model.model, self._prev[1], self._prev_nu * (t - self._prev[0]))
-        r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw, q_init)
+        r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw, q_init,
+                          positions=positions if positions.shape == (len(self.segments), 3) else None)
         q = r.q
+        reason = ""
+        if not r.converged:
+            reason = f"IK did not converge in {self.ik.max_iter} iterations"
+        else:
+            k = int(np.argmax(r.weighted_segment_residual_rad))
+            if r.weighted_segment_residual_rad[k] > self.residual_threshold:
+                reason = (f"segment {self.fitted[k]}: IK residual {np.degrees(r.weighted_segment_residual_rad[k]):.1f} deg "
+                          f"> {np.degrees(self.residual_threshold):.1f} deg")
+            elif r.direction_error_rad is not None and len(r.direction_error_rad):
+                k = int(np.argmax(r.direction_error_rad))
+                if r.direction_error_rad[k] > self.direction_threshold:
+                    reason = (f"segment {self.directed[k]}: points {np.degrees(r.direction_error_rad[k]):.1f} deg away from "
+                              f"its measured child segment (> {np.degrees(self.direction_threshold):.1f} deg: calibration?)")
         if omegas_w and base_velocity_w is not None:
             full = all(seg in omegas_w for seg in self.segments)
             nu = self.vel.solve(q, base_velocity_w, omegas_w, damping=1e-12 if full else None)
@@ -120,4 +159,5 @@ class HumanStateTracker:
             acc = self.acc.solve(q, nu, base_acceleration_w, alphas_w)
             source, delay = "segments", 0.0
         return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
-                              delay, r.iterations, r.residual_rad, source)
+                              delay, r.iterations, r.residual_rad, source, r.converged, bool(reason), reason,
+                              r.weighted_segment_residual_rad, r.direction_error_rad)

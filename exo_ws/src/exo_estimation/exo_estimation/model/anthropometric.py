@@ -428,8 +428,10 @@ def _massless(robot: ET.Element, name: str) -> None:
     _inertial(ET.SubElement(robot, "link", name=name), 0.0, (0, 0, 0), (0, 0, 0))
 
 
-def urdf_from_spec(spec: BodySpec, name: str = "generated_human") -> str:
-    """The URDF text of a `BodySpec` (floats written with `repr`: the text round-trips exactly)."""
+def urdf_from_spec(spec: BodySpec, name: str = "generated_human",
+                   limits: Mapping[str, tuple[float, float]] | None = None) -> str:
+    """The URDF text of a `BodySpec` (floats written with `repr`: the text round-trips exactly).
+    `limits` {joint name: (lower, upper) rad} replaces IIT's limits of those joints."""
     if not isinstance(name, str) or not name or any(c in name for c in "<>&\"'"):
         raise ModelError(f"name must be a non-empty string without XML special characters, got {name!r}")
     robot = ET.Element("robot", name=name)
@@ -446,18 +448,22 @@ def urdf_from_spec(spec: BodySpec, name: str = "generated_human") -> str:
 
     add_link("Pelvis")
     joints = []
-    for art, parent, child, axes, limits in _ARTICULATIONS:
+    override = dict(limits or {})
+    for art, parent, child, axes, lims in _ARTICULATIONS:
         if not axes:
             add_link(child)
             joints.append((art, "fixed", parent, child, spec.joint_origins[art], None, None))
             continue
         chain = [f"{child}_f{k + 1}" for k in range(len(axes) - 1)] + [child]
         prev = parent
-        for k, (ax, lim) in enumerate(zip(axes, limits)):
+        for k, (ax, lim) in enumerate(zip(axes, lims)):
             add_link(chain[k])
             origin = spec.joint_origins[art] if k == 0 else (0.0, 0.0, 0.0)
-            joints.append((f"{art}_rot{ax}", "revolute", prev, chain[k], origin, _AXIS[ax], lim))
+            jname = f"{art}_rot{ax}"
+            joints.append((jname, "revolute", prev, chain[k], origin, _AXIS[ax], override.pop(jname, lim)))
             prev = chain[k]
+    if override:
+        raise ModelError(f"limits: unknown joint(s) {', '.join(sorted(override))}")
     for jname, jtype, parent, child, origin, axis, lim in joints:
         j = ET.SubElement(robot, "joint", name=jname, type=jtype)
         _origin(j, origin)
