@@ -5,6 +5,10 @@ Per tracker k (segment carrying it, note §1.5 type 23), in the **sensor** frame
 - proper acceleration `a_k = R_k^T (a_free_k - g)` with `g = [0, 0, -9.81]` m/s^2 and
   `a_free_k` the streamed free acceleration (world axes, gravity removed): at rest
   `a_k = R_k^T [0, 0, +9.81]`, i.e. +9.81 along the sensor's up axis (docs/conventions.md);
+  a recording without free accelerations (MVNX v3 exports: `sensorAcceleration` only) gives
+  its sensor-frame acceleration, which *is* that quantity (the accelerometer's specific force:
+  it equals `R_k^T [0, 0, 9.81]` within 0.25 m/s^2 on the near-static frames of a real MVN
+  Studio 4 export, tested) and is used as it is;
 - angular velocity (rad/s): the 68-byte form's sensor-frame gyro when streamed
   (`gyro_source="tracker"`), else the carrying segment's world angular velocity (type 22)
   rotated into the sensor frame, `omega_k = R_k^T omega_seg` (rigid mounting).
@@ -86,13 +90,18 @@ def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_sour
 
     Raises MeasurementError (field named) if the frame has no tracker data or no gyro source.
     """
-    if frame.tracker_segment_ids is None or frame.tracker_free_acceleration is None:
-        raise MeasurementError("tracker_kinematics", "the MVN frame has no motion tracker data (type 23)")
+    if frame.tracker_segment_ids is None or frame.tracker_orientation_xyzw is None or (
+            frame.tracker_free_acceleration is None and frame.tracker_acceleration is None):
+        raise MeasurementError("tracker_kinematics", "the MVN frame has no motion tracker accelerations "
+                                                     "(type 23, MVNX sensorFreeAcceleration / sensorAcceleration)")
     by_id = {int(s): k for k, s in enumerate(frame.tracker_segment_ids)}
     names = [n for n in TRACKER_SEGMENTS if SEGMENT_NAMES.index(n) + 1 in by_id]
     rows = np.array([by_id[SEGMENT_NAMES.index(n) + 1] for n in names], dtype=int)
     q = frame.tracker_orientation_xyzw[rows]
-    acc = proper_acceleration(q, frame.tracker_free_acceleration[rows], gravity)
+    if frame.tracker_free_acceleration is not None:
+        acc = proper_acceleration(q, frame.tracker_free_acceleration[rows], gravity)
+    else:  # sensor-frame specific force (MVNX v3): already the proper acceleration
+        acc = np.array(frame.tracker_acceleration[rows], dtype=float)
     use_tracker = gyro_source == "tracker" or (gyro_source == "auto" and frame.tracker_angular_velocity is not None)
     if use_tracker:
         if frame.tracker_angular_velocity is None:

@@ -12,12 +12,33 @@
    half-published.
 3. Sample counters are u32 and wrap: `counter_delta(new, old) = (new - old) mod 2^32`, read as
    forward when < 2^31. A forward jump > 1 between emitted frames counts the samples not
-   emitted (lost on the wire or dropped as incomplete) in `gap_samples` (and one `gaps` event); a backward one is `out_of_order` and dropped. Nothing is interpolated.
+   emitted (lost on the wire or dropped as incomplete) in `gap_samples` (and one `gaps` event); a
+   backward one within the reorder window is `out_of_order` and dropped. Nothing is interpolated.
+4. Streams that restart or lie (`ContinuityRule`): the counter of a datagram is compared with the
+   newest counter of the current stream and the receive time since its last datagram:
+   - more than `reorder_window` (16) samples **behind**: MVN restarted (it resets the counter
+     when a recording starts): a new stream begins with this datagram, at once, counted once in
+     `stream_restarts` (`last_stream_event` says from which counter to which); the previous
+     stream's complete pending sample is emitted first;
+   - **ahead** by more than the window plus what the elapsed receive time explains at twice the
+     highest MVN rate (`max(rate_hz, 240)` Hz): the datagram starts a *candidate* stream, which
+     never blocks the current one. If `confirm_frames` (3) complete frames follow it in sequence
+     before the current stream advances by as many samples, the stream follows it
+     (`counter_jumps`, the held frames are emitted); otherwise it is ignored
+     (`rejected_counters`, `rejected_frames`): a forged datagram, or a stray one of an old stream.
+   Before this rule, one datagram with a counter 8 s ahead made every real frame `out_of_order`
+   until the real counter caught up (unbounded for an MVN restart); now a forged datagram costs
+   no real frame and a restart none either.
+5. Type 13 (scaling: the subject's segment origins and points, sent when MVN sets up the
+   character, split at the application level over several datagrams) is decoded outside the
+   sample machinery and merged into `scale` (`mvn_stream.ScaleMessage`; model/mvn_subject.py
+   builds the subject's model from it).
 
 `StreamStats` holds the counters published in the node's diagnostics.
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field, asdict
 from typing import Iterable
 
@@ -29,6 +50,10 @@ from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import N_SEGMENTS
 
 WRAP = 1 << 32
+#: samples a counter may be behind the stream's newest and still be a late datagram of it
+REORDER_WINDOW = 16
+#: frames a far-ahead counter must be followed by (in sequence) before the stream follows it
+CONFIRM_FRAMES = 3
 
 
 def counter_delta(new: int, old: int) -> int:
@@ -53,6 +78,12 @@ class StreamStats:
     gap_samples: int = 0           # missing sample counters in total
     out_of_order: int = 0
     duplicates: int = 0
+    stream_restarts: int = 0       # backward counter jumps beyond the reorder window: a new stream
+    counter_jumps: int = 0         # far-ahead counters confirmed by the following frames: followed
+    rejected_counters: int = 0     # far-ahead counters not confirmed: ignored (a forged or stray datagram)
+    rejected_frames: int = 0       # samples of those counters
+    scale_messages: int = 0        # type-13 (scaling) datagrams decoded
+    last_stream_event: str = ""
     last_error: str = ""
     unknown_type_ids: dict = field(default_factory=dict)
 
@@ -97,6 +128,30 @@ class Reassembler:
         return mx.Datagram(header, payload)
 
 
+@dataclass(frozen=True)
+class ContinuityRule:
+    """Where a datagram's sample counter puts it (module docstring, "Streams that restart or lie").
+
+    With `d` = counter_delta(counter, newest counter of the stream) and `dt` the receive time
+    since the stream's last datagram (s):
+    - "same": `-window <= d <= window + max_rate_hz * dt` (late, repeated, next, or a gap the
+      elapsed time can explain);
+    - "restart": `d < -window` (MVN restarted: a new stream, at once);
+    - "ahead": further ahead than the time can explain (a forged datagram, or the counter of a
+      stream that really jumped: followed once `confirm_frames` frames continue from it)."""
+
+    window: int = REORDER_WINDOW
+    max_rate_hz: float = 480.0
+    confirm_frames: int = CONFIRM_FRAMES
+
+    def classify(self, d: int, dt: float) -> str:
+        if d < -self.window:
+            return "restart"
+        if d <= self.window + self.max_rate_hz * max(dt, 0.0):
+            return "same"
+        return "ahead"
+
+
 def _order(ids: np.ndarray, what: str, body: bool = False) -> np.ndarray:
     """Indices of the items sorted by segment ID; BadItems on duplicate IDs. With `body`, only the
     body segments (IDs 1..23; props 24.. and fingers are left out, note §1.6), which must be
@@ -115,25 +170,122 @@ class WrongSegmentCount(ParseError):
     """A body-segment message without exactly the 23 segments 1..23."""
 
 
-class FrameAssembler:
-    """Feed raw datagrams with `push(bytes)`; get complete `MvnFrame`s back (list, maybe empty)."""
+class _SampleStream:
+    """One stream of consecutive sample counters: the pending sample, reassembly, the last emitted
+    counter (steps 3-7 of the module docstring). `ref`/`t_ref`: the newest counter seen and the
+    receive time of its latest datagram (what the continuity rule compares with)."""
 
-    def __init__(self, expected_types: Iterable[str] = (), character_id: int = 0, quat_tolerance: float = 1e-3):
+    def __init__(self, owner: "FrameAssembler"):
+        self.owner = owner
+        self.reasm = Reassembler(owner.stats)
+        self.pending: dict[str, object] = {}
+        self.pending_sample: int | None = None
+        self.pending_tc = 0
+        self.pending_bad = False
+        self.last_emitted: int | None = None
+        self.ref: int | None = None
+        self.t_ref = 0.0
+        self.held: list[MvnFrame] = []   # a candidate stream's frames, until it is confirmed
+
+    def see(self, counter: int, now: float) -> None:
+        if self.ref is None or counter_delta(counter, self.ref) > 0:
+            self.ref = counter
+        self.t_ref = now
+
+    def push(self, dg: "mx.Datagram") -> list[MvnFrame]:
+        own, st = self.owner, self.owner.stats
+        h = dg.header
+        out: list[MvnFrame] = []
+        if self.pending_sample is not None and h.sample_counter != self.pending_sample:
+            d = counter_delta(h.sample_counter, self.pending_sample)
+            if d < 0:
+                st.out_of_order += 1
+                return []
+            out += self.finish(force=True)
+        if self.pending_sample is None:
+            if self.last_emitted is not None:
+                d = counter_delta(h.sample_counter, self.last_emitted)
+                if d <= 0:
+                    if d == 0:
+                        st.duplicates += 1
+                        if own._learn:  # the first sample may have been caught midway
+                            own.expected.add(h.message_type)
+                    else:
+                        st.out_of_order += 1
+                    return out
+            self.pending_sample = h.sample_counter
+            self.pending_tc = h.time_code_ms
+        dg = self.reasm.push(dg)
+        if dg is None:
+            return out
+        try:
+            msg = mx.decode_message(dg, own.quat_tolerance)
+        except ParseError as exc:
+            own._count_error(exc)
+            self.pending_bad = True
+            return out
+        if dg.header.message_type in self.pending:
+            st.duplicates += 1
+            return out
+        self.pending[dg.header.message_type] = msg
+        if own.expected and own.expected <= set(self.pending):
+            out += self.finish(force=False)
+        return out
+
+    def finish(self, force: bool) -> list[MvnFrame]:
+        own = self.owner
+        pending, sample, bad = self.pending, self.pending_sample, self.pending_bad
+        self.pending, self.pending_sample, self.pending_bad = {}, None, False
+        if sample is None:
+            return []
+        if own._learn and not bad and pending:
+            if not own.expected or set(pending) >= own.expected:
+                own.expected = set(pending)
+        if bad or not pending or not own.expected <= set(pending):
+            own.stats.incomplete += 1
+            return []
+        try:
+            frame = build_frame(sample, self.pending_tc, pending, own.character_id)
+        except ParseError as exc:
+            own._count_error(exc)
+            own.stats.incomplete += 1
+            return []
+        if self.last_emitted is not None:
+            d = counter_delta(sample, self.last_emitted)
+            if d > 1:
+                own.stats.gaps += 1
+                own.stats.gap_samples += d - 1
+        self.last_emitted = sample
+        return [frame]
+
+
+class FrameAssembler:
+    """Feed raw datagrams with `push(bytes)`; get complete `MvnFrame`s back (list, maybe empty).
+
+    `rate_hz`: the MVN output rate (the continuity rule allows the counter to advance at up to
+    twice max(rate_hz, 240) per second of receive time); `reorder_window` (samples): how far back
+    a counter may be and still be a late datagram of the same stream; `clock`: receive time (s)
+    when `push` is not given `now`."""
+
+    def __init__(self, expected_types: Iterable[str] = (), character_id: int = 0, quat_tolerance: float = 1e-3,
+                 rate_hz: float = 240.0, reorder_window: int = REORDER_WINDOW, confirm_frames: int = CONFIRM_FRAMES,
+                 clock=time.monotonic):
         self.stats = StreamStats()
         self.character_id = character_id
         self.quat_tolerance = quat_tolerance
         self.expected = set(expected_types)
         self._learn = not self.expected
-        self._reasm = Reassembler(self.stats)
-        self._pending: dict[str, object] = {}
-        self._pending_sample: int | None = None
-        self._pending_tc = 0
-        self._pending_bad = False
-        self._last_emitted: int | None = None
+        self.rule = ContinuityRule(int(reorder_window), 2.0 * max(float(rate_hz), 240.0), int(confirm_frames))
+        self._clock = clock
+        self._cur = _SampleStream(self)
+        self._cand: _SampleStream | None = None
+        self._cand_since: int | None = None   # the current stream's counter when the candidate appeared
+        self.scale: "mx.ScaleMessage | None" = None  # the merged type-13 message once one arrives
 
     # ------------------------------------------------------------------------------------
-    def push(self, data: bytes) -> list[MvnFrame]:
-        """One received datagram; never raises on bad bytes (errors are counted in `stats`)."""
+    def push(self, data: bytes, now: float | None = None) -> list[MvnFrame]:
+        """One received datagram (at receive time `now`, s); never raises on bad bytes (errors are
+        counted in `stats`)."""
         st = self.stats
         st.datagrams += 1
         try:
@@ -145,52 +297,76 @@ class FrameAssembler:
         if h.character_id != self.character_id:
             st.other_character += 1
             return []
+        if h.message_type == "13":
+            self._scale(dg)
+            return []
         if h.message_type not in mx.ITEM_SIZES:
             st.unknown_types += 1
             st.unknown_type_ids[h.message_type] = st.unknown_type_ids.get(h.message_type, 0) + 1
             return []
+        now = self._clock() if now is None else float(now)
+        n = h.sample_counter
         out: list[MvnFrame] = []
-        if self._pending_sample is not None and h.sample_counter != self._pending_sample:
-            d = counter_delta(h.sample_counter, self._pending_sample)
-            if d < 0:
-                st.out_of_order += 1
-                return []
-            out += self._finish(force=True)
-        if self._pending_sample is None:
-            if self._last_emitted is not None:
-                d = counter_delta(h.sample_counter, self._last_emitted)
-                if d <= 0:
-                    if d == 0:
-                        st.duplicates += 1
-                        if self._learn:  # the first sample may have been caught midway
-                            self.expected.add(h.message_type)
-                    else:
-                        st.out_of_order += 1
-                    return out
-            self._pending_sample = h.sample_counter
-            self._pending_tc = h.time_code_ms
-        dg = self._reasm.push(dg)
-        if dg is None:
-            return out
-        try:
-            msg = mx.decode_message(dg, self.quat_tolerance)
-        except ParseError as exc:
-            self._count_error(exc)
-            self._pending_bad = True
-            return out
-        if dg.header.message_type in self._pending:
-            st.duplicates += 1
-            return out
-        self._pending[dg.header.message_type] = msg
-        if self.expected and self.expected <= set(self._pending):
-            out += self._finish(force=False)
+        cur = self._cur
+        kind = "same" if cur.ref is None else self.rule.classify(counter_delta(n, cur.ref), now - cur.t_ref)
+        if kind == "restart":
+            out += cur.finish(force=True)
+            st.stream_restarts += 1
+            st.last_stream_event = f"stream restarted: sample counter {cur.ref} -> {n}"
+            self._drop_candidate()
+            cur = self._cur = _SampleStream(self)
+            kind = "same"
+        if kind == "same":
+            cur.see(n, now)
+            out += cur.push(dg)
+            if self._cand is not None and counter_delta(cur.ref, self._cand_since) >= self.rule.confirm_frames:
+                self._drop_candidate()
+        else:  # far ahead of the current stream: a candidate until it is confirmed
+            cand = self._cand
+            if cand is None or self.rule.classify(counter_delta(n, cand.ref), now - cand.t_ref) != "same":
+                self._drop_candidate()
+                cand = self._cand = _SampleStream(self)
+                self._cand_since = cur.ref
+            cand.see(n, now)
+            cand.held += cand.push(dg)
+            if len(cand.held) >= self.rule.confirm_frames:
+                out += cur.finish(force=True)
+                st.counter_jumps += 1
+                st.last_stream_event = (f"sample counter jumped {counter_delta(cand.held[0].sample_counter, cur.ref)} "
+                                        f"samples ahead ({cur.ref} -> {cand.held[0].sample_counter}): followed")
+                out += cand.held
+                cand.held = []
+                self._cur, self._cand = cand, None
+        st.frames += len(out)
         return out
 
     def flush(self) -> list[MvnFrame]:
         """Emit the pending sample if it is complete (end of a file or stream)."""
-        return self._finish(force=True)
+        self._drop_candidate()
+        out = self._cur.finish(force=True)
+        self.stats.frames += len(out)
+        return out
 
     # ------------------------------------------------------------------------------------
+    def _drop_candidate(self) -> None:
+        cand, self._cand = self._cand, None
+        if cand is not None:
+            self.stats.rejected_counters += 1
+            self.stats.rejected_frames += len(cand.held) + (1 if cand.pending_sample is not None else 0)
+            self.stats.last_stream_event = (f"ignored sample counter {cand.ref}: far ahead of the stream at "
+                                            f"{self._cur.ref} and not followed by {self.rule.confirm_frames} frames")
+
+    def _scale(self, dg: "mx.Datagram") -> None:
+        """Type 13 (scaling, sent once when the character is set up): merged into `scale`."""
+        st = self.stats
+        try:
+            msg = mx.decode_scale(dg)
+        except ParseError as exc:
+            self._count_error(exc)
+            return
+        st.scale_messages += 1
+        self.scale = msg if self.scale is None else self.scale.merged(msg)
+
     def _count_error(self, exc: ParseError) -> None:
         st = self.stats
         st.parse_errors += 1
@@ -202,31 +378,20 @@ class FrameAssembler:
         elif isinstance(exc, WrongSegmentCount):
             st.wrong_segment_count += 1
 
-    def _finish(self, force: bool) -> list[MvnFrame]:
-        pending, sample, bad = self._pending, self._pending_sample, self._pending_bad
-        self._pending, self._pending_sample, self._pending_bad = {}, None, False
-        if sample is None:
-            return []
-        if self._learn and not bad and pending:
-            if not self.expected or set(pending) >= self.expected:
-                self.expected = set(pending)
-        if bad or not pending or not self.expected <= set(pending):
-            self.stats.incomplete += 1
-            return []
-        try:
-            frame = build_frame(sample, self._pending_tc, pending, self.character_id)
-        except ParseError as exc:
-            self._count_error(exc)
-            self.stats.incomplete += 1
-            return []
-        if self._last_emitted is not None:
-            d = counter_delta(sample, self._last_emitted)
-            if d > 1:
-                self.stats.gaps += 1
-                self.stats.gap_samples += d - 1
-        self._last_emitted = sample
-        self.stats.frames += 1
-        return [frame]
+
+#: the largest distance (m) of a body segment origin from the pelvis that can be metres: a body
+#: that is wider is in other units (cm: a 1.7 m subject spans more than 50 "m")
+MAX_BODY_SPAN_M = 20.0
+
+
+def _check_metres(position: np.ndarray, what: str) -> None:
+    """Decision (docs/formats/mvn-stream.md): type 02/21 positions are metres (the spec's Z-up
+    formats, MVNX, the SDK, which scales only 01/03 by 1/100); a frame whose segments lie more
+    than `MAX_BODY_SPAN_M` from the pelvis is rejected rather than published in the wrong unit."""
+    span = float(np.max(np.linalg.norm(position - position[0], axis=1)))
+    if span > MAX_BODY_SPAN_M:
+        raise mx.BadValue(f"{what}: a segment lies {span:.1f} m from the pelvis (> {MAX_BODY_SPAN_M:g} m): "
+                          "positions are not in metres")
 
 
 def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: int = 0) -> MvnFrame:
@@ -236,8 +401,10 @@ def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: in
                  message_types=tuple(sorted(messages)))
     pose = messages.get("02") or messages.get("01")
     if pose is not None:
-        o = _order(pose.segment_ids, f"type {'02' if '02' in messages else '01'}", body=True)
+        what = f"type {'02' if '02' in messages else '01'}"
+        o = _order(pose.segment_ids, what, body=True)
         f.position = pose.position[o]
+        _check_metres(f.position, what)
         if pose.orientation_xyzw is not None:
             f.orientation_xyzw = pose.orientation_xyzw[o]
     lin = messages.get("21")
@@ -246,6 +413,7 @@ def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: in
         f.velocity, f.acceleration = lin.velocity[o], lin.acceleration[o]
         if f.position is None:
             f.position = lin.position[o]
+            _check_metres(f.position, "type 21")
     ang = messages.get("22")
     if ang is not None:
         o = _order(ang.segment_ids, "type 22", body=True)

@@ -13,8 +13,10 @@ Byte layouts: docs/formats/mvn-stream.md (big-endian, 24-byte header
 | 24 | pos [, vel, acc] (one item, 12 or 36 bytes) | centre of mass |
 | 25 | int32 length + "HH:MM:SS.mmm" | time code string |
 
-Any other type (03, 05, 12, 13, 20, obsolete 04/10/11, ...) is returned as `UnknownMessage`
-(its payload skipped by `payload_size`) so that the caller counts it.
+Type 13 (scaling: segment origins in MVN's reference pose and the segment points, variable
+layout) is decoded by `decode_scale` (the frame assembler handles it outside the samples). Any
+other type (03, 05, 12, 20, obsolete 04/10/11, ...) is returned as `UnknownMessage` (its payload
+skipped by `payload_size`) so that the caller counts it.
 
 `parse_datagram(data)` never raises anything but `ParseError` (subclasses below) on arbitrary
 bytes (fuzzed in test_ingest_mvn_fuzz.py and benchmarks/fuzz_mvn_parser.py). Quaternions whose
@@ -164,6 +166,79 @@ class TimeCodeMessage:
 
 Message = (PoseMessage | LinearKinematicsMessage | AngularKinematicsMessage | TrackerMessage
            | CenterOfMassMessage | TimeCodeMessage | UnknownMessage)
+
+
+@dataclass(frozen=True)
+class ScaleMessage:
+    """Type 13 (note §1.5), merged over its datagrams: `segment_origins` {segment name: (3,) m,
+    world Z-up, MVN's reference pose (every orientation identity)}; `points` {(segment id,
+    point id): (point name, flags, (3,) m from the segment origin, segment frame)}."""
+
+    segment_origins: dict
+    points: dict
+
+    def merged(self, other: "ScaleMessage") -> "ScaleMessage":
+        return ScaleMessage({**self.segment_origins, **other.segment_origins}, {**self.points, **other.points})
+
+
+def _string(p: bytes, off: int, what: str) -> tuple[str, int]:
+    if off + 4 > len(p):
+        raise BadItems(f"{what}: string length beyond the payload")
+    (n,) = struct.unpack_from(">i", p, off)
+    if n < 0 or off + 4 + n > len(p):
+        raise BadItems(f"{what}: string length {n} beyond the payload")
+    try:
+        return p[off + 4:off + 4 + n].decode("utf-8"), off + 4 + n
+    except UnicodeDecodeError:
+        raise BadItems(f"{what}: string is not UTF-8") from None
+
+
+def _floats3(p: bytes, off: int, what: str) -> tuple[np.ndarray, int]:
+    if off + 12 > len(p):
+        raise TruncatedDatagram(f"{what}: 3 floats beyond the payload")
+    v = np.array(struct.unpack_from(">3f", p, off), dtype=float)
+    if not np.all(np.isfinite(v)):
+        raise BadValue(f"{what}: NaN or infinite value")
+    return v, off + 12
+
+
+def decode_scale(dgram: Datagram) -> ScaleMessage:
+    """Type 13: `i32 S`, S x (string segment name, 3 f32 origin), then (if the payload goes on)
+    `i32 P`, P x (u16 segment id, u16 point id, string name, u32 flags, 3 f32 position); strings
+    are an i32 byte length + UTF-8 (note §1.1). Tolerant as the note advises: the point list may
+    be absent (the first datagram carries the segments, the next ones the points) and a point
+    with segment id 0xFFFF (a negative i16) ends it. Raises ParseError only."""
+    p = dgram.payload
+    if dgram.header.message_type != "13":
+        raise BadHeader(f"type {dgram.header.message_type} is not a scaling message")
+    if len(p) < 4:
+        raise TruncatedDatagram("type 13: payload shorter than the segment count")
+    (n_seg,) = struct.unpack_from(">i", p, 0)
+    if n_seg < 0 or n_seg > 255:
+        raise BadItems(f"type 13: segment count {n_seg} outside 0..255")
+    off, origins = 4, {}
+    for k in range(n_seg):
+        name, off = _string(p, off, f"type 13 segment {k}")
+        origins[name], off = _floats3(p, off, f"type 13 segment {name!r}")
+    points = {}
+    if off + 4 <= len(p):
+        (n_pts,) = struct.unpack_from(">i", p, off)
+        off += 4
+        if n_pts < 0 or n_pts > 65535:
+            raise BadItems(f"type 13: point count {n_pts} outside 0..65535")
+        for k in range(n_pts):
+            if off + 4 > len(p):
+                raise TruncatedDatagram(f"type 13: point {k} beyond the payload")
+            seg_id, point_id = struct.unpack_from(">HH", p, off)
+            if seg_id == 0xFFFF:
+                break
+            name, off = _string(p, off + 4, f"type 13 point {k}")
+            if off + 4 > len(p):
+                raise TruncatedDatagram(f"type 13: point {name!r} flags beyond the payload")
+            (flags,) = struct.unpack_from(">I", p, off)
+            pos, off = _floats3(p, off + 4, f"type 13 point {name!r}")
+            points[(int(seg_id), int(point_id))] = (name, int(flags), pos)
+    return ScaleMessage(origins, points)
 
 
 # --------------------------------------------------------------------------------- parsing
@@ -395,3 +470,24 @@ def encode_time_code(sample_counter: int, time_code_ms: int, text: str, **kw) ->
         raise ValueError(f"time code {text!r} must be 12 characters HH:MM:SS.mmm")
     kw.pop("max_items", None)
     return encode_datagrams("25", sample_counter, time_code_ms, [struct.pack(">i", 12) + raw], **kw)
+
+
+def _string_bytes(text: str) -> bytes:
+    raw = text.encode("utf-8")
+    return struct.pack(">i", len(raw)) + raw
+
+
+def encode_scale(sample_counter: int, time_code_ms: int, segment_origins: dict, points: Sequence[tuple],
+                 points_per_datagram: int = 40, **kw) -> list[bytes]:
+    """Type 13 as MVN sends it: one datagram with the segments (P = 0), then datagrams of at most
+    `points_per_datagram` points (S = 0). `points`: (segment id, point id, name, flags, (3,) m)."""
+    first = struct.pack(">i", len(segment_origins)) + b"".join(
+        _string_bytes(n) + struct.pack(">3f", *np.asarray(v, dtype=float)) for n, v in segment_origins.items())
+    out = encode_datagrams("13", sample_counter, time_code_ms, [first + struct.pack(">i", 0)], **kw)
+    for i in range(0, len(points), points_per_datagram):
+        chunk = points[i:i + points_per_datagram]
+        body = struct.pack(">ii", 0, len(chunk)) + b"".join(
+            struct.pack(">HH", sid, pid) + _string_bytes(name) + struct.pack(">I", flags)
+            + struct.pack(">3f", *np.asarray(pos, dtype=float)) for sid, pid, name, flags, pos in chunk)
+        out += encode_datagrams("13", sample_counter, time_code_ms, [body], **kw)
+    return out

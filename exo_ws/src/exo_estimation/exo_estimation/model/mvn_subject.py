@@ -103,6 +103,34 @@ def geometry_from_mvnx(info) -> SegmentGeometry:
     return SegmentGeometry(dict(info.segment_points), f"{info.path or 'MVNX'} <segments>")
 
 
+#: child segment of each model articulation (its origin is the articulation's joint centre)
+JOINT_CHILD = {"jL5S1": "L5", "jL4L3": "L3", "jL1T12": "T12", "jT9T8": "T8", "jT1C7": "Neck", "jC1Head": "Head"}
+for _side, _ in _SIDES:
+    JOINT_CHILD.update({f"j{_side}C7Shoulder": f"{_side}Shoulder", f"j{_side}Shoulder": f"{_side}UpperArm",
+                        f"j{_side}Elbow": f"{_side}ForeArm", f"j{_side}Wrist": f"{_side}Hand",
+                        f"j{_side}Hip": f"{_side}UpperLeg", f"j{_side}Knee": f"{_side}LowerLeg",
+                        f"j{_side}Ankle": f"{_side}Foot", f"j{_side}BallFoot": f"{_side}Toe"})
+
+
+def geometry_from_scale(scale, source: str = "MVN stream type 13 (scaling)") -> SegmentGeometry:
+    """The segment points of a stream's scaling message (`mvn_stream.ScaleMessage`): its points
+    of the 23 body segments (IDs 1..23, by name), and, for a joint centre the points lack, the
+    difference of the child's and the parent's segment origins in the reference pose (where
+    every segment frame is the world frame, so a world difference is a segment-frame offset)."""
+    from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+
+    points: dict[str, dict[str, np.ndarray]] = {}
+    for (sid, _pid), (name, _flags, pos) in scale.points.items():
+        if 1 <= sid <= len(SEGMENT_NAMES):
+            points.setdefault(SEGMENT_NAMES[sid - 1], {})[name] = np.asarray(pos, dtype=float)
+    origins = {k: np.asarray(v, dtype=float) for k, v in scale.segment_origins.items()}
+    for joint, (segment, labels, _axis) in JOINT_POINTS.items():
+        child = JOINT_CHILD[joint]
+        if not any(lab in points.get(segment, {}) for lab in labels) and segment in origins and child in origins:
+            points.setdefault(segment, {})[labels[0]] = origins[child] - origins[segment]
+    return SegmentGeometry(points, source)
+
+
 def joint_origins(geom: SegmentGeometry) -> dict[str, np.ndarray]:
     """{model joint: origin (3,) m in the parent link frame} from the points, layout checked."""
     out = {}

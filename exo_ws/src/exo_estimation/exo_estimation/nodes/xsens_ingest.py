@@ -16,7 +16,11 @@ Parameters: source (udp | mvnx), bind_address (127.0.0.1), port (9763), mvnx_fil
 replay_speed (1.0 = the file's rate, 0 = as fast as possible), replay_wait_s (5: wait up to
 this for a `segments_topic` subscriber before replaying), character_id (0),
 expected_types ("" = learned from the stream, else e.g. "02,21,22,23"), quat_tolerance (1e-3),
-mvn_rate_hz (240), stamp_mode (sample_counter), gyro_source (auto | tracker | segment),
+mvn_rate_hz (240: also bounds how far the sample counter may advance per second, see
+ingest/mvn_assembler.py "Streams that restart or lie"), stamp_mode (sample_counter),
+gyro_source (auto | tracker | segment), scale_urdf_path ("": when set, the subject model built
+from the stream's type-13 scaling message is written there, model/mvn_subject.py, with
+subject_mass_kg, 72.7),
 imu_topic, segments_topic, diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 A port in use or an address that cannot be bound: error message and exit code 2.
 """
@@ -63,8 +67,14 @@ class XsensIngest(Node):
         if isinstance(raw_types, int):
             raw_types = f"{raw_types:02d}"
         types = [t.strip().zfill(2) for t in str(raw_types or "").split(",") if t.strip()]
-        self.assembler = FrameAssembler(types, int(P("character_id", 0)), float(P("quat_tolerance", 1e-3)))
-        self.stamps = StampMapper(float(P("mvn_rate_hz", 240.0)), str(P("stamp_mode", "sample_counter")))
+        rate = float(P("mvn_rate_hz", 240.0))
+        self.assembler = FrameAssembler(types, int(P("character_id", 0)), float(P("quat_tolerance", 1e-3)), rate_hz=rate)
+        self.stamps = StampMapper(rate, str(P("stamp_mode", "sample_counter")))
+        # a stream's type-13 scaling message -> the subject's URDF (model/mvn_subject.py), when set
+        self.scale_urdf_path = str(P("scale_urdf_path", ""))
+        self.subject_mass = float(P("subject_mass_kg", 72.7))
+        self._scale_written = None
+        self._stream_events = 0
         self.gyro_source = str(P("gyro_source", "auto"))
         qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
         self.pub_imu = self.create_publisher(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), qos)
@@ -113,6 +123,33 @@ class XsensIngest(Node):
                 break
             for frame in self.assembler.push(data):
                 self._publish(frame, self.stamps.stamp(frame.sample_counter, frame.time_code_ms, self._now()))
+            self._report_stream_events()
+
+    def _report_stream_events(self) -> None:
+        """Log each stream restart / counter jump / ignored counter once; write the subject model
+        of a new type-13 scaling message (`scale_urdf_path`)."""
+        s = self.assembler.stats
+        n = s.stream_restarts + s.counter_jumps + s.rejected_counters
+        if n != self._stream_events:
+            self._stream_events = n
+            self.get_logger().warning(f"xsens_ingest: {s.last_stream_event}")
+        scale = self.assembler.scale
+        if self.scale_urdf_path and scale is not None and scale is not self._scale_written:
+            from exo_estimation.model.mvn_subject import geometry_from_scale, subject_urdf
+            try:
+                text = subject_urdf(geometry_from_scale(scale), self.subject_mass, name="mvn_stream_subject")
+            except ExoEstimationError as exc:  # points still missing: wait for the next scaling datagram
+                self.assembler.stats.last_error = f"scaling message: {exc}"
+                return
+            self._scale_written = scale
+            try:
+                with open(self.scale_urdf_path, "w", encoding="utf-8") as fh:
+                    fh.write(text)
+            except OSError as exc:
+                self.get_logger().error(f"xsens_ingest: cannot write {self.scale_urdf_path}: {exc}")
+                return
+            self.get_logger().info(f"xsens_ingest: subject model of the stream's scaling message written to "
+                                   f"{self.scale_urdf_path} ({self.subject_mass:g} kg)")
 
     def _replay_loop(self) -> None:
         rate = self.mvnx_info.frame_rate or 60.0
