@@ -71,15 +71,17 @@ if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
   echo "$src_hash" > "$WS/install/.exo-src"
 fi
 
-# 5. compile the estimator's Numba kernels into their on-disk cache (so no node compiles at start-up)
+# 5. compile the estimator's and the IK's Numba kernels into their on-disk cache (so no node compiles at start-up)
 kern="$WS/src/exo_estimation/exo_estimation/estimation/task2_kernels.py"
-kern_hash="$( (sha256sum "$kern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
+ikern="$WS/src/exo_estimation/exo_estimation/kinematics/ik_kernels.py"
+kern_hash="$( (sha256sum "$kern" "$ikern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
-  step "kernels: compiling the Numba kernels of the estimator (cached on disk)"
+  step "kernels: compiling the Numba kernels of the estimator and the IK (cached on disk)"
   (
     # shellcheck disable=SC1091
     set +u; . "$top/tools/env.sh"
     python -c 'from exo_estimation.estimation.task2_kernels import warm_up; warm_up()'
+    python -c 'from exo_estimation.kinematics.ik_kernels import warm_up; warm_up()'
   ) || fail "kernels: numba compilation"
   echo "$kern_hash" > "$WS/install/.exo-kernels"
 fi

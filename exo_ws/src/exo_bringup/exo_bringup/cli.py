@@ -19,6 +19,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "simulate": ("exo_sim_bridge.sim.session", "simulated overhead session -> estimator case .npz"),
     "reestimate": ("exo_bag.reestimate", "re-run human_state + estimator over a bag"),
     "recover-bag": ("exo_bag.recover", "make a killed recorder's bag readable again"),
+    "import-mvnx": ("exo_bag.import_mvnx", "a real Xsens MVNX recording as a bag of the graph's topics"),
     "analyze": ("exo_bag.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
     "demo": ("exo_bringup.demo", "the simulated overhead session end to end"),

@@ -10,7 +10,9 @@ Format: docs/formats/mvnx.md (versions 3 and 4, default namespace
   (every `<frame>` whose `type` is not "normal": v3 `npose`/`tpose`, v4 `identity`/`tpose`/
   `tpose-isb`), which come before the first normal frame: `MvnxInfo` is complete when
   `iter_mvnx` returns;
-- yields only `type="normal"` frames, `time` (ms) as the time code and `index` as the sample counter;
+- yields only `type="normal"` frames, `time` (ms) as the time code and `index` as the sample
+  counter; the `ms` attribute (Unix epoch, ms) of the first one is `MvnxInfo.start_epoch_ms`
+  (the recording's wall-clock start, 0 when absent);
 - checks every vector length against the counts: 4S / 3S for segment data, 4N / 3N for
   sensor data (S = segments, N = sensors), 3J for joint angles (J = joints), one value per foot
   contact, 3 or 9 for centerOfMass; a mismatch raises ParseError naming the element and the frame.
@@ -93,6 +95,9 @@ class MvnxInfo:
     foot_contact_labels: tuple[str, ...] = ()
     #: {frame type: CalibrationPose}, in file order
     calibration: dict = field(default_factory=dict)
+    #: `ms` (Unix epoch, ms) and `time` (ms) of the first normal frame (0 when absent)
+    start_epoch_ms: int = 0
+    start_time_ms: int = 0
 
     @property
     def joint_labels(self) -> tuple[str, ...]:
@@ -173,6 +178,11 @@ def iter_mvnx(path: str) -> tuple[MvnxInfo, Iterator[MvnFrame]]:
                 elif tag == "frames":
                     in_frames = True
                 elif tag == "frame" and in_frames and elem.get("type", "normal") == "normal":
+                    try:
+                        info.start_epoch_ms = int(float(elem.get("ms", "0") or 0))
+                        info.start_time_ms = int(float(elem.get("time", "0") or 0))
+                    except ValueError:
+                        pass  # the frame itself reports its bad attributes
                     break  # the data start: the header is complete
                 continue
             if tag == "segment" and not in_frames:

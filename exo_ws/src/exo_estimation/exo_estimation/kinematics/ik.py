@@ -32,8 +32,9 @@ and their direction, hence the elbow flexion, exactly.
 
 Each articulation's problem (<= 3 unknowns) is solved by the compiled bounded
 Levenberg-Marquardt of `ik_kernels.solve_tree` (exact derivative of the log residual, active
-set on the bounds), started from the warm start and from the Euler-angle decomposition of the
-target in the chain's axis order; it stops, **converged**, when the largest step is below `tol`
+set on the bounds), started from the warm start, and also from the Euler-angle decompositions
+of the target in the chain's axis order on a cold start or when the warm start ends on a bound
+or costs more than `RESTART_COST`; it stops, **converged**, when the largest step is below `tol`
 (rad, default 1e-7), otherwise at `max_iter` iterations (not converged: `IkResult.converged`
 False, flagged by the caller). The result carries each segment's residual angle `|e_c|` (rad),
 its weighted residual and the joints at a limit.
@@ -55,6 +56,9 @@ from exo_estimation.kinematics import ik_kernels
 #: independently (no pronation-supination): weighted `twist_weight` (module docstring)
 UNREPRESENTED_TWIST = {"RightForeArm": 1, "RightHand": 1, "LeftForeArm": 1, "LeftHand": 1}
 TWIST_WEIGHT = 1e-3
+#: an articulation whose warm-started optimum costs more than this (rad^2, (5.7 deg)^2) also tries
+#: the Euler-angle starts (ik_kernels): a large residual may be a wrong basin
+RESTART_COST = 1e-2
 _AXES = {"JointModelRX": (1.0, 0.0, 0.0), "JointModelRY": (0.0, 1.0, 0.0), "JointModelRZ": (0.0, 0.0, 1.0)}
 
 
@@ -76,6 +80,16 @@ class IkResult:
 def quat_xyzw_to_matrix(q: Sequence[float]) -> np.ndarray:
     """The rotation of a (not necessarily unit) quaternion (x, y, z, w)."""
     return rotation_matrices(np.asarray(q, dtype=float), normalize=True)[0]
+
+
+_WARM = []
+
+
+def _warm_up() -> None:
+    """Compile (or load from the disk cache) the kernel once per process, not on the first frame."""
+    if not _WARM:
+        ik_kernels.warm_up()
+        _WARM.append(True)
 
 
 def _axis(joint) -> tuple[float, float, float]:
@@ -105,6 +119,8 @@ class SegmentIK:
         self.base_index = self.segments.index(model.base_link)
         fids = [model.link_frame_id(s) for s in self.segments]  # raises UnknownNameError
         self.base_H_link = pm.frames[fids[self.base_index]].placement
+        self._base_R_link = np.ascontiguousarray(self.base_H_link.rotation)
+        self._base_t_link = np.ascontiguousarray(self.base_H_link.translation)
         if pm.frames[fids[self.base_index]].parentJoint != 1:
             raise MeasurementError("segments", f"link '{model.base_link}' is not carried by the free flyer")
         self.max_iter, self.tol = int(max_iter), float(tol)
@@ -121,6 +137,7 @@ class SegmentIK:
         self.w = w
         self.set_calibration(segment_R_link)
         self._q_prev: np.ndarray | None = None
+        _warm_up()
 
     # ------------------------------------------------------------------ model tables
     def _build_articulations(self, fids: list[int]) -> None:
@@ -146,7 +163,7 @@ class SegmentIK:
             arts.append((chain[-1], k, seg_of_joint[jp], chain, idx[0]))
         arts.sort()
         self.fitted = tuple(self.segments[k] for _, k, _, _, _ in arts)
-        self.fitted_rows = np.array([k for _, k, _, _, _ in arts], dtype=int)
+        self.fitted_rows = np.array([k for _, k, _, _, _ in arts], dtype=np.int64)
         pos = {k: a for a, (_, k, _, _, _) in enumerate(arts)}
         m = len(arts)
         self._parent = np.array([-1 if p == self.base_index else pos[p] for _, _, p, _, _ in arts], dtype=np.int64)
@@ -179,8 +196,8 @@ class SegmentIK:
             frm.append(p)
             to.append(k)
             off.append(Hp.rotation.T @ (Hc.translation - Hp.translation))
-        self._dir_from, self._dir_to = np.array(frm, dtype=int), np.array(to, dtype=int)
-        self._dir_offset = np.array(off)
+        self._dir_from, self._dir_to = np.array(frm, dtype=np.int64), np.array(to, dtype=np.int64)
+        self._dir_offset = np.ascontiguousarray(off, dtype=float)
         self.directed = tuple(self.segments[k] for k in frm)
         covered = np.zeros(self.model.n_joints, dtype=bool)
         for j0, k in zip(self._j0, self._k):
@@ -189,9 +206,8 @@ class SegmentIK:
 
     def set_calibration(self, segment_R_link: Mapping[str, np.ndarray] | None) -> None:
         """Replace the segment-to-link rotations (e.g. after a live calibration)."""
-        self.seg_R_link = np.array([np.asarray((segment_R_link or {}).get(s, np.eye(3)), dtype=float)
-                                    for s in self.segments])
-        self._calibrated = not np.allclose(self.seg_R_link, np.eye(3), atol=1e-15)
+        self.seg_R_link = np.ascontiguousarray([np.asarray((segment_R_link or {}).get(s, np.eye(3)), dtype=float)
+                                                for s in self.segments])
 
     def reset(self) -> None:
         """Forget the warm start (a new stream)."""
@@ -205,8 +221,7 @@ class SegmentIK:
         n = np.linalg.norm(q, axis=1)
         if np.any(n < 0.5):
             raise MeasurementError("orientations", f"segment '{self.segments[int(np.argmin(n))]}' quaternion norm {n.min():.3g}")
-        R = rotation_matrices(q, normalize=True)  # (S, 3, 3)
-        return R @ self.seg_R_link if self._calibrated else R
+        return rotation_matrices(q, normalize=True) @ self.seg_R_link
 
     # ------------------------------------------------------------------ solve
     def solve(self, pelvis_position: Sequence[float], orientations_xyzw: np.ndarray,
@@ -217,39 +232,42 @@ class SegmentIK:
         result also says how far each fitted segment points from its measured child segment
         (`direction_error_rad`): a check of the calibration and of the fit that the orientations
         alone cannot give."""
-        Rt = self.link_rotations(orientations_xyzw)
+        quats = np.ascontiguousarray(orientations_xyzw, dtype=float)
+        S = len(self.segments)
+        if quats.shape != (S, 4):
+            raise MeasurementError("orientations", f"expected {S} finite quaternions, got shape {quats.shape}")
         p = np.asarray(pelvis_position, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise MeasurementError("pelvis_position", f"expected 3 finite values, got {p}")
-        W_H_base = pin.SE3(Rt[self.base_index], p) * self.base_H_link.inverse()
-        q = np.array(q_init if q_init is not None else (self._q_prev if self._q_prev is not None else pin.neutral(self.pm)),
-                     dtype=float)
-        q[:3] = W_H_base.translation
-        q[3:7] = pin.Quaternion(W_H_base.rotation).coeffs()
-        s = np.clip(q[7:], self.lower, self.upper)
-        m = len(self.fitted)
+        if positions is not None:
+            P = np.ascontiguousarray(positions, dtype=float)
+            if P.shape != (S, 3) or not np.all(np.isfinite(P)):
+                raise MeasurementError("positions", f"expected {S} finite positions, got shape {P.shape}")
+            P = P.copy()
+        else:
+            P = np.zeros((S, 3))
+        P[self.base_index] = p
+        init = q_init if q_init is not None else self._q_prev
+        cold = init is None
+        s = np.clip(init[7:] if init is not None else np.zeros(self.model.n_joints), self.lower, self.upper)
+        m, D = len(self.fitted), len(self.directed)
+        q = np.empty(self.pm.nq)
         R_fit, res, wres = np.empty((m, 3, 3)), np.empty(m), np.empty(m)
         iters, conv = np.empty((m, 2), dtype=np.int64), np.empty(m, dtype=np.bool_)
-        ik_kernels.solve_tree(np.ascontiguousarray(Rt[self.fitted_rows]), np.ascontiguousarray(Rt[self.base_index]),
-                              self._parent, self._j0, self._k, self._pre, self._mid, self._post, self._axes,
-                              self._euler, self.w, self.lower, self.upper, s,
-                              self.max_iter if max_iter is None else int(max_iter),
-                              self.tol if tol is None else float(tol), R_fit, res, wres, iters, conv)
+        direction = np.empty(D)
+        status = ik_kernels.solve_frame(
+            quats, P, positions is not None, self.seg_R_link, self.base_index, self.fitted_rows, self._base_R_link,
+            self._base_t_link, self._parent, self._j0, self._k, self._pre, self._mid, self._post, self._axes,
+            self._euler, self.w, self.lower, self.upper, s, self.max_iter if max_iter is None else int(max_iter),
+            self.tol if tol is None else float(tol), bool(cold), RESTART_COST, self._dir_from, self._dir_to,
+            self._dir_offset, q, R_fit, res, wres, iters, conv, direction)
+        if status < 0:
+            k = -status - 1
+            raise MeasurementError("orientations", f"segment '{self.segments[k]}' quaternion "
+                                                   f"{np.round(quats[k], 4).tolist()} is not a finite rotation")
         q[7:] = s
         self._q_prev = q.copy()
-        direction = None
-        if positions is not None:
-            P = np.asarray(positions, dtype=float)
-            if P.shape != (len(self.segments), 3) or not np.all(np.isfinite(P)):
-                raise MeasurementError("positions", f"expected {len(self.segments)} finite positions, got shape {P.shape}")
-            R_all = np.empty((len(self.segments), 3, 3))
-            R_all[self.fitted_rows] = R_fit
-            R_all[self.base_index] = Rt[self.base_index]
-            a = np.einsum("kij,kj->ki", R_all[self._dir_from], self._dir_offset)
-            b = P[self._dir_to] - P[self._dir_from]
-            nb = np.linalg.norm(b, axis=1)
-            cos = np.einsum("ki,ki->k", a, b) / (np.linalg.norm(a, axis=1) * np.where(nb > 0, nb, 1.0))
-            direction = np.where(nb > 0, np.arccos(np.clip(cos, -1.0, 1.0)), np.pi)
-        at_limit = int(np.sum((s <= self.lower + 1e-9) | (s >= self.upper - 1e-9)))
-        return IkResult(q, int(iters[:, 0].max()) if m else 0, float(np.sqrt(np.mean(wres ** 2))) if m else 0.0,
-                        bool(conv.all()), res, wres, at_limit, int(iters[:, 1].sum()), iters[:, 0].copy(), direction)
+        at_limit = int(np.count_nonzero((s <= self.lower + 1e-9) | (s >= self.upper - 1e-9)))
+        return IkResult(q, int(iters[:, 0].max()) if m else 0, float(np.sqrt(np.mean(wres * wres))) if m else 0.0,
+                        bool(conv.all()), res, wres, at_limit, int(iters[:, 1].sum()), iters[:, 0],
+                        direction if positions is not None else None)

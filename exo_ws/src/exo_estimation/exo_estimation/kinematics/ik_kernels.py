@@ -16,9 +16,10 @@ Notation per articulation a (child link c, parent link p, joints 1..k, k <= 3):
 
 Bounded Levenberg-Marquardt with an active set (a joint on a bound whose gradient pushes
 outwards is held), Marquardt scaling, a step accepted only if it lowers F (else lambda x 10);
-converged when the largest step is below `tol`. Start: the warm start (clipped), and, when its
-optimum is not exact, the better of the two Euler-angle decompositions of T in the chain's axis
-order (the missing axes appended; clipped): the lower optimum is kept (the warm start on ties).
+converged when the largest step is below `tol`. Start: the warm start (clipped); then, on a cold start or
+when the warm start's optimum is on a bound, not converged or costs more than `restart_cost`
+(a possibly wrong basin), also the two Euler-angle decompositions of T in the chain's axis order
+(the missing axes appended; clipped): the lowest optimum is kept (the warm start on ties).
 """
 from __future__ import annotations
 
@@ -165,13 +166,40 @@ def _wrap(t):  # pragma: no cover - compiled
 
 
 @njit(cache=True, nogil=True)
-def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws):  # pragma: no cover - compiled
-    """Bounded LM on the k angles s[j0:j0+k] (in place). Returns (F, iterations, converged)."""
-    Rr, B, e, tmp, tmp2, tmp3 = ws[0], ws[1], ws[2, 0], ws[3], ws[4], ws[5]
-    H = np.zeros((3, 3))
-    g = np.zeros(3)
-    A = np.zeros((3, 3))
-    snew = np.zeros(3)
+def _solve_small(M, r, k, out):  # pragma: no cover - compiled
+    """out[:k] <- M[:k, :k]^-1 r[:k] by Gaussian elimination with partial pivoting (k <= 3; M, r overwritten)."""
+    for c in range(k):
+        piv = c
+        for i in range(c + 1, k):
+            if abs(M[i, c]) > abs(M[piv, c]):
+                piv = i
+        if piv != c:
+            for j in range(k):
+                M[c, j], M[piv, j] = M[piv, j], M[c, j]
+            r[c], r[piv] = r[piv], r[c]
+        d = M[c, c]
+        if d == 0.0:
+            d = 1e-300
+        for i in range(c + 1, k):
+            f = M[i, c] / d
+            for j in range(c, k):
+                M[i, j] -= f * M[c, j]
+            r[i] -= f * r[c]
+    for c in range(k - 1, -1, -1):
+        v = r[c]
+        for j in range(c + 1, k):
+            v -= M[c, j] * out[j]
+        d = M[c, c]
+        out[c] = v / (d if d != 0.0 else 1e-300)
+
+
+@njit(cache=True, nogil=True)
+def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):  # pragma: no cover - compiled
+    """Bounded LM on the k angles s[j0:j0+k] (in place). Returns (F, iterations, converged).
+    `ws` (10, 3, 3) and `vs` (8, 3): work buffers."""
+    Rr, B, tmp, tmp2, tmp3, H, A, M = ws[0], ws[1], ws[3], ws[4], ws[5], ws[6], ws[7], ws[8]
+    e, g, r, ds, old, snew = vs[0], vs[1], vs[2], vs[3], vs[4], vs[5]
+    held = vs[6]
     for jj in range(k):
         s[j0 + jj] = min(hi[j0 + jj], max(lo[j0 + jj], s[j0 + jj]))
     F = _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, e, tmp, tmp2, tmp3)
@@ -199,30 +227,27 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws):  # 
             g[p] = w[a, 0] * A[0, p] * e[0] + w[a, 1] * A[1, p] * e[1] + w[a, 2] * A[2, p] * e[2]
             for q in range(k):
                 H[p, q] = w[a, 0] * A[0, p] * A[0, q] + w[a, 1] * A[1, p] * A[1, q] + w[a, 2] * A[2, p] * A[2, q]
-        # active set: held joints get a unit row (step 0)
-        M = np.zeros((3, 3))
-        r = np.zeros(3)
+        # active set: a joint on a bound whose gradient pushes outwards is held (its row: step 0)
         for p in range(k):
             sp = s[j0 + p]
-            held = (sp <= lo[j0 + p] and g[p] < 0.0) or (sp >= hi[j0 + p] and g[p] > 0.0)
-            if held:
+            held[p] = 1.0 if ((sp <= lo[j0 + p] and g[p] < 0.0) or (sp >= hi[j0 + p] and g[p] > 0.0)) else 0.0
+        for p in range(k):
+            if held[p] > 0.0:
+                for q in range(k):
+                    M[p, q] = 0.0
                 M[p, p] = 1.0
                 r[p] = 0.0
             else:
                 for q in range(k):
-                    sq = s[j0 + q]
-                    hq = (sq <= lo[j0 + q] and g[q] < 0.0) or (sq >= hi[j0 + q] and g[q] > 0.0)
-                    if not hq:
-                        M[p, q] = H[p, q]
+                    M[p, q] = 0.0 if held[q] > 0.0 else H[p, q]
                 M[p, p] += lam * H[p, p] + 1e-12
                 r[p] = g[p]
-        ds = np.linalg.solve(M[:k, :k], r[:k])
+        _solve_small(M, r, k, ds)
         step = 0.0
         for p in range(k):
             v = min(hi[j0 + p], max(lo[j0 + p], s[j0 + p] + ds[p]))
             snew[p] = v
             step = max(step, abs(v - s[j0 + p]))
-        old = np.empty(3)
         for p in range(k):
             old[p] = s[j0 + p]
             s[j0 + p] = snew[p]
@@ -244,31 +269,35 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws):  # 
 
 @njit(cache=True, nogil=True)
 def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w, lo, hi, s,
-               max_iter, tol, R_fit, res, wres, iters, conv):  # pragma: no cover - compiled
+               max_iter, tol, cold, restart_cost, R_fit, res, wres, iters, conv):  # pragma: no cover - compiled
     """Fit the articulations in order (parents first), in place on `s`.
 
     targets (m, 3, 3): measured link orientations R_c* (world) of the articulations' child links;
     parent[a]: articulation whose child is a's parent link (-1: the base, orientation R_base);
     j0s[a], ks[a]: first joint index and count; pre/mid/post/axes: the chain (module docstring);
     euler[a, 0:3]: coordinate axis index of each joint (-1: not a coordinate axis, no Euler start);
-    w (m, 3) weights; lo/hi bounds. Outputs: R_fit (m, 3, 3) fitted child rotations (world),
+    w (m, 3) weights; lo/hi bounds; the Euler starts are tried when `cold` (no previous solution),
+    or when the warm start's optimum is on a bound, not converged or costs more than `restart_cost`. Outputs: R_fit (m, 3, 3) fitted child rotations (world),
     res (m,) |e| rad, wres (m,) sqrt(F / mean w), iters (m, 2): LM iterations of the kept start and of
     all starts, conv (m,)."""
     m = targets.shape[0]
-    ws = np.zeros((6, 3, 3))
+    ws = np.zeros((10, 3, 3))
+    vs = np.zeros((8, 3))
     T = np.zeros((3, 3))
-    sw = np.zeros(3)
     eul = np.zeros(3)
+    best = np.zeros(3)
     for a in range(m):
         j0, k = j0s[a], ks[a]
         Rp = R_base if parent[a] < 0 else R_fit[parent[a]]
         _tmul(Rp, targets[a], T)
-        for jj in range(k):
-            sw[jj] = s[j0 + jj]
-        F, it, ok = _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws)
+        F, it, ok = _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs)
         total_it = it
         kept_it = it
-        if F > 1e-12 and euler[a, 0] >= 0:
+        bound = False
+        for jj in range(k):
+            if s[j0 + jj] <= lo[j0 + jj] or s[j0 + jj] >= hi[j0 + jj]:
+                bound = True
+        if euler[a, 0] >= 0 and F > 1e-12 and (cold or bound or not ok or F > restart_cost):
             # Euler starts: the chain's axes, the missing ones appended in cyclic order
             i0 = euler[a, 0]
             i1 = euler[a, 1] if k > 1 else (i0 + 1) % 3
@@ -276,7 +305,6 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
             # T expressed between the first joint frame and the last (PRE, POST identity when euler is set)
             _euler(T, i0, i1, i2, eul)
             best_F = F
-            best = np.empty(3)
             for jj in range(k):
                 best[jj] = s[j0 + jj]
             for branch in range(2):
@@ -286,7 +314,7 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
                     eul[2] = _wrap(eul[2] + math.pi)
                 for jj in range(k):
                     s[j0 + jj] = eul[jj]
-                F2, it2, ok2 = _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws)
+                F2, it2, ok2 = _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs)
                 total_it += it2
                 if F2 < best_F - 1e-12 * (1.0 + best_F):
                     best_F, ok, kept_it = F2, ok2, it2
@@ -300,7 +328,7 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
         _relative(a, s, j0, k, pre, mid, post, axes, Rr, B, tmp, tmp2)
         _mul(Rp, Rr, R_fit[a])
         _tmul(R_fit[a], targets[a], tmp)
-        e = ws[2, 0]
+        e = vs[7]
         _log3(tmp, e)
         res[a] = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
         wres[a] = math.sqrt(F / ((w[a, 0] + w[a, 1] + w[a, 2]) / 3.0))
@@ -309,11 +337,127 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
         conv[a] = ok
 
 
+@njit(cache=True, nogil=True)
+def _quat_to_matrix(q, out):  # pragma: no cover - compiled
+    """out <- rotation of the quaternion q (x, y, z, w), normalized."""
+    x, y, z, w = q[0], q[1], q[2], q[3]
+    n = x * x + y * y + z * z + w * w
+    x, y, z, w = x / math.sqrt(n), y / math.sqrt(n), z / math.sqrt(n), w / math.sqrt(n)
+    out[0, 0] = 1.0 - 2.0 * (y * y + z * z)
+    out[0, 1] = 2.0 * (x * y - z * w)
+    out[0, 2] = 2.0 * (x * z + y * w)
+    out[1, 0] = 2.0 * (x * y + z * w)
+    out[1, 1] = 1.0 - 2.0 * (x * x + z * z)
+    out[1, 2] = 2.0 * (y * z - x * w)
+    out[2, 0] = 2.0 * (x * z - y * w)
+    out[2, 1] = 2.0 * (y * z + x * w)
+    out[2, 2] = 1.0 - 2.0 * (x * x + y * y)
+
+
+@njit(cache=True, nogil=True)
+def _matrix_to_quat(R, out):  # pragma: no cover - compiled
+    """out <- (x, y, z, w) of a rotation matrix (Shepperd), w >= 0."""
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    if tr > 0.0:
+        t = math.sqrt(tr + 1.0) * 2.0
+        w, x, y, z = 0.25 * t, (R[2, 1] - R[1, 2]) / t, (R[0, 2] - R[2, 0]) / t, (R[1, 0] - R[0, 1]) / t
+    elif R[0, 0] > R[1, 1] and R[0, 0] > R[2, 2]:
+        t = math.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2]) * 2.0
+        w, x, y, z = (R[2, 1] - R[1, 2]) / t, 0.25 * t, (R[0, 1] + R[1, 0]) / t, (R[0, 2] + R[2, 0]) / t
+    elif R[1, 1] > R[2, 2]:
+        t = math.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2]) * 2.0
+        w, x, y, z = (R[0, 2] - R[2, 0]) / t, (R[0, 1] + R[1, 0]) / t, 0.25 * t, (R[1, 2] + R[2, 1]) / t
+    else:
+        t = math.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1]) * 2.0
+        w, x, y, z = (R[1, 0] - R[0, 1]) / t, (R[0, 2] + R[2, 0]) / t, (R[1, 2] + R[2, 1]) / t, 0.25 * t
+    if w < 0.0:
+        w, x, y, z = -w, -x, -y, -z
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    out[0], out[1], out[2], out[3] = x / n, y / n, z / n, w / n
+
+
+@njit(cache=True, nogil=True)
+def solve_frame(quats, positions, has_positions, seg_R_link, base_index, fitted_rows, base_R_link, base_t_link,
+                parent, j0s, ks, pre, mid, post, axes, euler, w, lo, hi, s, max_iter, tol, cold, restart_cost,
+                dir_from, dir_to, dir_offset, q_base, R_fit, res, wres, iters, conv, direction):  # pragma: no cover
+    """One frame: measured link rotations `R(quat) seg_R_link`, the base placement from the base
+    link, `solve_tree`, and (with positions) each directed segment's angle to its measured child.
+    Returns 0, or -(1 + index) of the first segment whose quaternion is not finite or has a
+    norm below 0.5 (nothing solved then). q_base <- (p, quat xyzw) of the free flyer."""
+    S = quats.shape[0]
+    for k in range(S):
+        n = 0.0
+        for c in range(4):
+            v = quats[k, c]
+            if not math.isfinite(v):
+                return -(1 + k)
+            n += v * v
+        if n < 0.25:
+            return -(1 + k)
+    Rm = np.empty((S, 3, 3))
+    tmp = np.empty((3, 3))
+    for k in range(S):
+        _quat_to_matrix(quats[k], tmp)
+        _mul(tmp, seg_R_link[k], Rm[k])
+    m = fitted_rows.shape[0]
+    targets = np.empty((m, 3, 3))
+    for a in range(m):
+        for r in range(3):
+            for c in range(3):
+                targets[a, r, c] = Rm[fitted_rows[a], r, c]
+    # base: W_R_base = R_link base_R_link^T, p_base = p_link - W_R_base base_t_link
+    Rl = Rm[base_index]
+    Rb = np.empty((3, 3))
+    for r in range(3):
+        for c in range(3):
+            Rb[r, c] = Rl[r, 0] * base_R_link[c, 0] + Rl[r, 1] * base_R_link[c, 1] + Rl[r, 2] * base_R_link[c, 2]
+    for r in range(3):
+        q_base[r] = positions[base_index, r] - (Rb[r, 0] * base_t_link[0] + Rb[r, 1] * base_t_link[1]
+                                                + Rb[r, 2] * base_t_link[2])
+    quat = np.empty(4)
+    _matrix_to_quat(Rb, quat)
+    for c in range(4):
+        q_base[3 + c] = quat[c]
+    R_base = np.empty((3, 3))
+    for r in range(3):
+        for c in range(3):
+            R_base[r, c] = Rl[r, c]
+    solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w, lo, hi, s, max_iter, tol, cold,
+               restart_cost, R_fit, res, wres, iters, conv)
+    if has_positions:
+        for d in range(dir_from.shape[0]):
+            seg, child = dir_from[d], dir_to[d]
+            Rs = Rl if seg == base_index else R_fit[_row_of(fitted_rows, seg)]
+            ax = Rs[0, 0] * dir_offset[d, 0] + Rs[0, 1] * dir_offset[d, 1] + Rs[0, 2] * dir_offset[d, 2]
+            ay = Rs[1, 0] * dir_offset[d, 0] + Rs[1, 1] * dir_offset[d, 1] + Rs[1, 2] * dir_offset[d, 2]
+            az = Rs[2, 0] * dir_offset[d, 0] + Rs[2, 1] * dir_offset[d, 1] + Rs[2, 2] * dir_offset[d, 2]
+            bx = positions[child, 0] - positions[seg, 0]
+            by = positions[child, 1] - positions[seg, 1]
+            bz = positions[child, 2] - positions[seg, 2]
+            na = math.sqrt(ax * ax + ay * ay + az * az)
+            nb = math.sqrt(bx * bx + by * by + bz * bz)
+            if na == 0.0 or nb == 0.0 or not math.isfinite(nb):
+                direction[d] = math.pi
+            else:
+                direction[d] = math.acos(min(1.0, max(-1.0, (ax * bx + ay * by + az * bz) / (na * nb))))
+    return 0
+
+
+@njit(cache=True, nogil=True)
+def _row_of(rows, value):  # pragma: no cover - compiled
+    for i in range(rows.shape[0]):
+        if rows[i] == value:
+            return i
+    return -1
+
+
 def warm_up() -> None:
-    """Compile (or load from the cache) the kernels on a one-articulation problem."""
+    """Compile (or load from the cache) the kernels on a two-segment, one-joint problem."""
     one = np.eye(3)[None]
-    solve_tree(one.copy(), np.eye(3), np.array([-1]), np.array([0]), np.array([1]), one.copy(),
-               np.tile(np.eye(3), (1, 3, 1, 1)), one.copy(), np.array([[[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]]),
-               np.array([[0, -1, -1]]), np.ones((1, 3)), np.array([-1.0]), np.array([1.0]), np.zeros(1),
-               10, 1e-9, np.zeros((1, 3, 3)), np.zeros(1), np.zeros(1), np.zeros((1, 2), dtype=np.int64),
-               np.zeros(1, dtype=np.bool_))
+    i64 = lambda *v: np.array(v, dtype=np.int64)  # noqa: E731
+    solve_frame(np.array([[0.0, 0, 0, 1], [0.0, 0, 0, 1]]), np.zeros((2, 3)), True, np.tile(np.eye(3), (2, 1, 1)),
+                0, i64(1), np.eye(3), np.zeros(3), i64(-1), i64(0), i64(1), one.copy(), np.tile(np.eye(3), (1, 3, 1, 1)),
+                one.copy(), np.array([[[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]]), np.array([[0, -1, -1]], dtype=np.int64),
+                np.ones((1, 3)), np.array([-1.0]), np.array([1.0]), np.zeros(1), 10, 1e-9, True, 1e-2, i64(0), i64(1),
+                np.array([[0.0, 0, 1]]), np.zeros(7), np.zeros((1, 3, 3)), np.zeros(1), np.zeros(1),
+                np.zeros((1, 2), dtype=np.int64), np.zeros(1, dtype=np.bool_), np.zeros(1))

@@ -105,3 +105,37 @@ class MvnJointAngles:
     def flexion_deg(self, R_segments: np.ndarray) -> dict[str, float]:
         """{joint label: flexion/extension (deg)}, the last `jointAngle` component."""
         return dict(zip(self.labels, self.angles_deg(R_segments)[:, 2]))
+
+
+class FlexionAgreement:
+    """Accumulates the flexion of a model's fitted segments against the file's `jointAngle`.
+
+    Per frame: `add(R_segments_model, joint_angle_deg)` with the model's fitted segment
+    rotations expressed in the file's convention (`R_link seg_R_link^T`) and the frame's
+    `jointAngle`; the differences of the last component are wrapped to [-180, 180) deg.
+    `summary()` -> {joint: (RMS deg, max |difference| deg, Xsens min deg, Xsens max deg, frames)}."""
+
+    def __init__(self, angles: MvnJointAngles, joints: Sequence[str] = ("jRightKnee", "jLeftKnee", "jRightHip",
+                                                                        "jLeftHip", "jRightElbow", "jLeftElbow")):
+        self.angles = angles
+        self.joints = tuple(j for j in joints if j in angles.labels)
+        self._rows = [angles.labels.index(j) for j in self.joints]
+        self._diff: list[np.ndarray] = []
+        self._xsens: list[np.ndarray] = []
+
+    def add(self, R_segments: np.ndarray, joint_angle_deg: np.ndarray) -> None:
+        ours = self.angles.angles_deg(R_segments)[self._rows, 2]
+        theirs = np.asarray(joint_angle_deg, dtype=float)[self._rows, 2]
+        self._diff.append((ours - theirs + 180.0) % 360.0 - 180.0)
+        self._xsens.append(theirs)
+
+    @property
+    def frames(self) -> int:
+        return len(self._diff)
+
+    def summary(self) -> dict[str, tuple[float, float, float, float, int]]:
+        if not self._diff:
+            return {}
+        D, X = np.array(self._diff), np.array(self._xsens)
+        return {j: (float(np.sqrt(np.mean(D[:, k] ** 2))), float(np.max(np.abs(D[:, k]))), float(X[:, k].min()),
+                    float(X[:, k].max()), len(D)) for k, j in enumerate(self.joints)}

@@ -26,7 +26,7 @@ once for the caller to publish it.
 from __future__ import annotations
 
 import time
-from collections import OrderedDict, deque
+from collections import Counter, OrderedDict, deque
 from typing import Callable
 
 import numpy as np
@@ -61,6 +61,9 @@ class HumanStateAssembler:
         self.last_error = ""
         self.ik_flagged = 0
         self.last_flagged = ""
+        self.flag_reasons: Counter = Counter()
+        self._res_sum = self._res_max = None
+        self._res_n = 0
         self._residuals: deque = deque(maxlen=RESIDUAL_WINDOW)
         self._iterations: deque = deque(maxlen=RESIDUAL_WINDOW)
         self.calibration: SegmentCalibration | None = None
@@ -129,12 +132,18 @@ class HumanStateAssembler:
         self.calibration, self.calibration_changed = cal, True
 
     # ---------------------------------------------------------------- IK quality
-    def residual_summary(self) -> dict[str, tuple[float, float]]:
-        """{segment: (mean, max) weighted IK residual in deg} over the last frames (flagged ones included)."""
-        if not self._residuals:
+    def residual_summary(self, window: bool = True) -> dict[str, tuple[float, float]]:
+        """{segment: (mean, max) weighted IK residual in deg} over the last `RESIDUAL_WINDOW`
+        frames (`window`) or every frame so far; flagged frames included."""
+        if window:
+            if not self._residuals:
+                return {}
+            R = np.degrees(np.array(self._residuals))
+            return {s: (float(R[:, k].mean()), float(R[:, k].max())) for k, s in enumerate(self.tracker.fitted)}
+        if not self._res_n:
             return {}
-        R = np.degrees(np.array(self._residuals))
-        return {s: (float(R[:, k].mean()), float(R[:, k].max())) for k, s in enumerate(self.tracker.fitted)}
+        m, x = np.degrees(self._res_sum / self._res_n), np.degrees(self._res_max)
+        return {s: (float(m[k]), float(x[k])) for k, s in enumerate(self.tracker.fitted)}
 
     @property
     def iterations_mean(self) -> float:
@@ -170,6 +179,16 @@ class HumanStateAssembler:
     def pending(self) -> int:
         """Segment frames still waiting for their ImuFrame."""
         return len(self._waiting)
+
+    def flush(self) -> list[tuple[dict, HumanStateData]]:
+        """The end of the input: the waiting segment frames, in order, with the gyros they have."""
+        out: list = []
+        while self._waiting:
+            _, seg = self._waiting.popitem(last=False)
+            st = self._process(seg)
+            if st is not None:
+                out.append((seg, st))
+        return out
 
     # ---------------------------------------------------------------- pairing
     def _drain(self, out: list) -> None:
@@ -218,10 +237,15 @@ class HumanStateAssembler:
             self.last_error = str(exc)
             return None
         if st.ik_segment_residual_rad is not None:
-            self._residuals.append(st.ik_segment_residual_rad)
+            r = st.ik_segment_residual_rad
+            self._residuals.append(r)
+            self._res_sum = r.copy() if self._res_sum is None else self._res_sum + r
+            self._res_max = r.copy() if self._res_max is None else np.maximum(self._res_max, r)
+            self._res_n += 1
         self._iterations.append(st.ik_iterations)
         if st.ik_flagged:
             self.ik_flagged += 1
+            self.flag_reasons[st.ik_flag_kind] += 1
             self.last_flagged = f"t={seg['t']:.3f} s, sample {seg['sample_counter']}: {st.ik_flag_reason}"
             return None
         self.acc_frames[st.acceleration_source] += 1

@@ -58,6 +58,7 @@ class HumanStateData:
     ik_converged: bool = True
     ik_flagged: bool = False
     ik_flag_reason: str = ""
+    ik_flag_kind: str = ""          # the reason without its numbers (for counting)
     ik_segment_residual_rad: np.ndarray | None = None  # weighted residual per `HumanStateTracker.fitted` segment
     ik_direction_error_rad: np.ndarray | None = None   # per `HumanStateTracker.directed` segment
 
@@ -127,19 +128,20 @@ class HumanStateTracker:
         r = self.ik.solve(positions[self.ik.base_index], orientations_xyzw, q_init,
                           positions=positions if positions.shape == (len(self.segments), 3) else None)
         q = r.q
-        reason = ""
+        reason = kind = ""
         if not r.converged:
-            reason = f"IK did not converge in {self.ik.max_iter} iterations"
+            reason = kind = f"IK did not converge in {self.ik.max_iter} iterations"
         else:
             k = int(np.argmax(r.weighted_segment_residual_rad))
             if r.weighted_segment_residual_rad[k] > self.residual_threshold:
-                reason = (f"segment {self.fitted[k]}: IK residual {np.degrees(r.weighted_segment_residual_rad[k]):.1f} deg "
-                          f"> {np.degrees(self.residual_threshold):.1f} deg")
+                kind = f"segment {self.fitted[k]}: IK residual above {np.degrees(self.residual_threshold):.0f} deg"
+                reason = f"{kind} ({np.degrees(r.weighted_segment_residual_rad[k]):.1f} deg)"
             elif r.direction_error_rad is not None and len(r.direction_error_rad):
                 k = int(np.argmax(r.direction_error_rad))
                 if r.direction_error_rad[k] > self.direction_threshold:
-                    reason = (f"segment {self.directed[k]}: points {np.degrees(r.direction_error_rad[k]):.1f} deg away from "
-                              f"its measured child segment (> {np.degrees(self.direction_threshold):.1f} deg: calibration?)")
+                    kind = (f"segment {self.directed[k]}: points more than {np.degrees(self.direction_threshold):.0f} deg "
+                            "away from its measured child segment (calibration?)")
+                    reason = f"{kind} ({np.degrees(r.direction_error_rad[k]):.1f} deg)"
         if omegas_w and base_velocity_w is not None:
             full = all(seg in omegas_w for seg in self.segments)
             nu = self.vel.solve(q, base_velocity_w, omegas_w, damping=1e-12 if full else None)
@@ -159,5 +161,5 @@ class HumanStateTracker:
             acc = self.acc.solve(q, nu, base_acceleration_w, alphas_w)
             source, delay = "segments", 0.0
         return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
-                              delay, r.iterations, r.residual_rad, source, r.converged, bool(reason), reason,
+                              delay, r.iterations, r.residual_rad, source, r.converged, bool(reason), reason, kind,
                               r.weighted_segment_residual_rad, r.direction_error_rad)

@@ -22,13 +22,24 @@ HumanState.filter_delay = 0) when the message has them (and angular velocities),
 causal filter for that frame; "filter": always the causal filter. The diagnostics count the
 frames of each source (`frames_acc_segments`, `frames_acc_filter`).
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
-(sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time).
+(sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time, IK
+iterations, frames flagged by the IK (not published: kinematics/state_assembler.py) and the
+last reason, the per-segment IK residual `ik_residual_deg/<segment>` = "mean max" deg over
+the last 240 frames, the calibration in use).
+Calibration: the service `~/calibrate` (std_srvs/Trigger) averages the next
+`calibration_frames` (120) segment frames while the subject holds a T-pose (palms down) or an
+N-pose (palms on the thighs) and uses the resulting segment-to-link rotations
+(kinematics/calibration.py); the calibration is published on `calibration_topic`
+(`human_state/calibration`, std_msgs/String, JSON with the 69 rpy values that
+`segment_calibration_rpy` takes; transient local, so a bag recorder started later records it).
 
 Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
 use_gyros (true), velocity_source (gyros | segments), acceleration_source (segments | filter),
 max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
-ik_tolerance (1e-7 rad), ik_max_iterations (30), segment_calibration_rpy ([0.0] = identity; else
-23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order),
+ik_tolerance (1e-7 rad), ik_max_iterations (30), ik_residual_threshold_deg (45),
+ik_direction_threshold_deg (30), segment_calibration_rpy ([0.0] = identity; else
+23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order), calibration_frames (120),
+calibration_topic,
 executor (single | events: rclpy experimental EventsExecutor), diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
 """
 from __future__ import annotations
@@ -40,8 +51,10 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.kinematics.state_assembler import HumanStateAssembler
@@ -66,6 +79,12 @@ class HumanStateNode(Node):
         self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
         self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos,
                                  raw=True)
+        self.calibration_frames = int(P("calibration_frames", 120))
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.pub_calib = self.create_publisher(String, str(P("calibration_topic", "human_state/calibration")), latched)
+        self.create_service(Trigger, "~/calibrate", self.on_calibrate)
+        if self.asm.calibration is not None:
+            self.pub_calib.publish(String(data=self.asm.calibration.to_json()))
         period = float(P("diagnostic_period_s", 1.0))
         if period > 0:
             self.create_timer(period, self.publish_diagnostics)
@@ -91,7 +110,24 @@ class HumanStateNode(Node):
             return
         self._publish(self.asm.add_segments(seg))
 
+    def on_calibrate(self, request, response):
+        """Start a held-pose calibration on the next `calibration_frames` frames."""
+        try:
+            self.asm.request_calibration(self.calibration_frames)
+        except ExoEstimationError as exc:
+            response.success, response.message = False, str(exc)
+            return response
+        response.success = True
+        response.message = (f"calibrating on the next {self.calibration_frames} frames: hold a T-pose (palms down) "
+                            "or an N-pose (palms on the thighs); the result is published on the calibration topic")
+        self.get_logger().info(f"human_state: {response.message}")
+        return response
+
     def _publish(self, states) -> None:
+        if self.asm.calibration_changed:
+            self.asm.calibration_changed = False
+            self.pub_calib.publish(String(data=self.asm.calibration.to_json()))
+            self.get_logger().info(f"human_state: calibration from a {self.asm.calibration.source} in use")
         names, base = self.model.joint_names, self.model.base_link
         for seg, st in states:
             self.pub_state.publish(convert.human_state_to_cdr(st, names, base, seg["t"]))
@@ -105,14 +141,20 @@ class HumanStateNode(Node):
         mean, mx = self.timing()
         st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
         a = self.asm
-        st.level = DiagnosticStatus.OK if a.errors == 0 else DiagnosticStatus.WARN
+        st.level = DiagnosticStatus.OK if a.errors == 0 and a.ik_flagged == 0 else DiagnosticStatus.WARN
         st.message = "tracking" if a.frames else "waiting for xsens/segments"
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
             ("frames", a.frames), ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
             ("velocity_source", a.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
             ("frames_acc_segments", a.acc_frames["segments"]), ("frames_acc_filter", a.acc_frames["filter"]),
-            ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", a.last_error))]
+            ("filter_delay_s", f"{self.tracker.diff.delay:.6f}"), ("last_error", a.last_error),
+            ("ik_iterations_mean", f"{a.iterations_mean:.2f}"), ("ik_flagged", a.ik_flagged),
+            ("last_flagged", a.last_flagged),
+            ("calibration", a.calibration.source if a.calibration else "none (identity)"),
+            ("calibrating", a.calibrating))]
+        st.values += [KeyValue(key=f"ik_residual_deg/{seg}", value=f"{m:.2f} {x:.2f}")
+                      for seg, (m, x) in a.residual_summary().items()]
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = self.get_clock().now().to_msg()
         self.pub_diag.publish(arr)
@@ -153,7 +195,7 @@ def main(args=None) -> int:
     finally:
         mean, mx = node.timing()
         a = node.asm
-        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, "
+        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.ik_flagged} flagged by the IK, {a.with_gyros} with gyros, "
               f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
               f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
         node.destroy_node()
