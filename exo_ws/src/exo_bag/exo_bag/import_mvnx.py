@@ -32,9 +32,9 @@ and labels, or "none"), and at the end `ik_frames`, `ik_flagged`, `ik_residual_d
 
 Printed: progress (frames, %) on stderr; at the end the per-segment IK residual summary, the
 flagged frames with their reasons, and, when the file has `jointAngle`, the flexion of knees,
-hips and elbows of the fitted model against Xsens' own (`kinematics.mvn_joint_angles`). The bag
-is written as `BAG.partial` and renamed at the end; Ctrl-C / SIGTERM closes it readable and
-leaves it as `BAG.partial` (exit code 130). Errors (bad file, bad model, existing BAG): one line,
+hips and elbows of the fitted model against Xsens' own (`kinematics.mvn_joint_angles`). Ctrl-C /
+SIGTERM, or an error in the middle of the file, closes the bag readable and renames it
+`BAG.partial` (exit code 130 / 2). Errors (bad file, bad model, existing BAG): one line,
 exit code 2.
 """
 from __future__ import annotations
@@ -130,9 +130,10 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     cal = C.calibration_from_mvnx(hm, info, source)
     summary.calibration = cal.source
     out_path = Path(out)
-    if out_path.exists():
-        raise BagError(f"bag {out_path} exists already, not overwriting", out_path)
-    tmp = out_path.with_name(out_path.name + ".partial")
+    partial = out_path.with_name(out_path.name + ".partial")
+    if out_path.exists() or partial.exists():
+        raise BagError(f"bag {out_path if out_path.exists() else partial} exists already, not overwriting", out_path)
+    tmp = out_path
     params = node_parameters(params_file, "human_state")
     has_contacts = bool(info.foot_contact_labels)
     custom = {"source_mvnx": str(Path(path).resolve()), "mvnx_version": info.version,
@@ -228,10 +229,10 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
             "flexion_vs_jointangle_deg": json.dumps({k: [round(v[0], 3), round(v[1], 3)] for k, v in summary.flexion.items()}),
         })
     except BaseException:
-        writer.close()
+        writer.close()  # readable, under the name that says it is not complete
+        out_path.rename(partial)
         raise
     writer.close()
-    tmp.rename(out_path)
     summary.wall_s = time.monotonic() - t_wall
     return summary
 

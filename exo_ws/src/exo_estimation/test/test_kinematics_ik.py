@@ -137,3 +137,108 @@ def test_offline_states_have_zero_phase_accelerations(model):
     scale = np.max(np.abs([m[3][6:] for m in motion]))
     assert states[0].filter_delay == 0.0
     assert np.max(np.abs(err)) < 0.01 * scale  # no delay: compared at the same instant
+
+
+# ------------------------------------------------------------------ the per-articulation fit
+def _frame_of(model, q):
+    from exo_estimation.ingest import fake_mvn
+    return fake_mvn.frame_from_model(model, q, np.zeros(model.nv), np.zeros(model.nv))
+
+
+def test_a_segment_beyond_a_limit_keeps_its_residual_and_does_not_drag_its_parents(model, motion):
+    """The right wrist bent 40 deg beyond its limit: the hand carries the residual, the elbow and
+    the shoulder are the measured ones (the whole-body least squares moved them)."""
+    _, q, _, _ = motion[3]
+    q = q.copy()
+    k = model.joint_indices(["jRightWrist_rotx"])[0]
+    q[7 + k] = model.joint_lower_limits()[k] - np.radians(40)
+    f = _frame_of(model, q)
+    r = SegmentIK(model).solve(f.position[0], f.orientation_xyzw)
+    arm = model.joint_indices(["jRightC7Shoulder_rotx", "jRightShoulder_rotx", "jRightShoulder_roty",
+                               "jRightShoulder_rotz", "jRightElbow_roty", "jRightElbow_rotz"])
+    assert np.max(np.abs(r.q[7 + arm] - q[7 + arm])) < 1e-7
+    assert r.q[7 + k] == pytest.approx(model.joint_lower_limits()[k])
+    hand = SegmentIK(model).fitted.index("RightHand")
+    assert np.degrees(r.segment_residual_rad[hand]) == pytest.approx(40.0, abs=0.5)
+    assert r.converged and r.at_limit >= 1
+
+
+def test_each_articulation_reaches_the_bounded_optimum_of_scipy(model, motion):
+    """Noisy, partly unreachable targets: every articulation's angles equal scipy's bounded
+    least squares (trust region reflective) of the same objective, given the fitted parent."""
+    from scipy.optimize import least_squares
+
+    rng = np.random.default_rng(7)
+    _, q, _, _ = motion[7]
+    f = _frame_of(model, q)
+    quats = np.array([pin.Quaternion(pin.Quaternion(x[3], *x[:3]).toRotationMatrix()
+                                     @ pin.exp3(rng.normal(scale=0.15, size=3))).coeffs() for x in f.orientation_xyzw])
+    ik = SegmentIK(model)
+    r = ik.solve(f.position[0], quats)
+    d = model.create_data()
+    pin.framesForwardKinematics(model.model, d, r.q)
+    targets = ik.link_rotations(quats)
+    for a, seg in enumerate(ik.fitted):
+        j0, k = int(ik._j0[a]), int(ik._k[a])
+        parent = SEGMENT_NAMES[ik.base_index] if ik._parent[a] < 0 else ik.fitted[ik._parent[a]]
+        row = ik.segments.index(seg)
+
+        def residual(x, j0=j0, k=k, row=row):
+            qq = r.q.copy()
+            qq[7 + j0:7 + j0 + k] = x
+            dd = model.create_data()
+            pin.framesForwardKinematics(model.model, dd, qq)
+            e = pin.log3(dd.oMf[model.link_frame_id(seg)].rotation.T @ targets[row])
+            return np.sqrt(ik.w[a]) * e
+
+        x0 = r.q[7 + j0:7 + j0 + k]
+        lo, hi = model.joint_lower_limits()[j0:j0 + k], model.joint_upper_limits()[j0:j0 + k]
+        ref = least_squares(residual, np.clip(x0 + 0.05, lo, hi), bounds=(lo, hi), xtol=1e-14, ftol=1e-14, gtol=1e-14)
+        assert 0.5 * np.sum(residual(x0) ** 2) <= ref.cost + 1e-10, (seg, parent)
+        assert np.max(np.abs(x0 - ref.x)) < 1e-5, seg
+
+
+def test_compiled_kernel_equals_its_python_source(model, motion):
+    from exo_estimation.kinematics import ik_kernels
+    if not ik_kernels.available():
+        pytest.skip("numba disabled: only the Python path runs")
+    _, q, _, _ = motion[11]
+    f = _frame_of(model, q)
+    ik = SegmentIK(model)
+    args = lambda s, out: (np.ascontiguousarray(f.orientation_xyzw), np.ascontiguousarray(f.position), True,  # noqa: E731
+                           ik.seg_R_link, ik.base_index, ik.fitted_rows, ik._base_R_link, ik._base_t_link, ik._parent,
+                           ik._j0, ik._k, ik._pre, ik._mid, ik._post, ik._axes, ik._euler, ik.w, ik.lower, ik.upper, s,
+                           30, 1e-9, True, 1e-2, ik._dir_from, ik._dir_to, ik._dir_offset, *out)
+    outs = []
+    for fn in (ik_kernels.solve_frame, ik_kernels.solve_frame.py_func):
+        m = len(ik.fitted)
+        s = np.zeros(model.n_joints)
+        out = (np.zeros(7), np.zeros((m, 3, 3)), np.zeros(m), np.zeros(m), np.zeros((m, 2), dtype=np.int64),
+               np.zeros(m, dtype=np.bool_), np.zeros(len(ik.directed)))
+        assert fn(*args(s, out)) == 0
+        outs.append((s, out))
+    assert np.allclose(outs[0][0], outs[1][0], atol=1e-12) and np.allclose(outs[0][0], q[7:], atol=1e-7)
+    assert np.allclose(outs[0][1][0], outs[1][1][0], atol=1e-12)
+
+
+def test_frames_are_flagged_for_a_wrong_calibration_and_an_unreachable_segment(model, motion):
+    """The tracker flags (never silently uses) a frame whose segments point away from their
+    measured children (arms in another frame convention) or whose residual is too large."""
+    _, q, _, _ = motion[2]
+    f = _frame_of(model, q)
+    tr = HumanStateTracker(model, SEGMENT_NAMES, 120.0)
+    ok = tr.update(0.0, f.position, f.orientation_xyzw)
+    assert not ok.ik_flagged and ok.ik_converged and ok.ik_segment_residual_rad.max() < 1e-6
+    R = np.array([pin.Quaternion(x[3], *x[:3]).toRotationMatrix() for x in f.orientation_xyzw])
+    wrong = R.copy()
+    for s in ("RightUpperArm", "RightForeArm", "RightHand"):  # an ISB-like arm frame: hanging = identity
+        wrong[SEGMENT_NAMES.index(s)] = R[SEGMENT_NAMES.index(s)] @ pin.rpy.rpyToMatrix(-np.pi / 2, 0, 0)
+    bad = tr.update(1 / 120, f.position, np.array([pin.Quaternion(m).coeffs() for m in wrong]))
+    assert bad.ik_flagged and "RightUpperArm" in bad.ik_flag_reason and "calibration" in bad.ik_flag_reason
+    q2 = q.copy()
+    k = model.joint_indices(["jLeftKnee_roty"])[0]
+    q2[7 + k] = model.joint_lower_limits()[k] - np.radians(60)   # knee hyper-extended by 60 deg
+    f2 = _frame_of(model, q2)
+    tr2 = HumanStateTracker(model, SEGMENT_NAMES, 120.0, residual_threshold_deg=45.0, direction_threshold_deg=90.0)
+    st = tr2.update(0.0, f2.position, f2.orientation_xyzw)
+    assert st.ik_flagged and "LeftLowerLeg: IK residual above 45 deg" in st.ik_flag_reason

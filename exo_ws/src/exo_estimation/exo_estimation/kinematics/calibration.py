@@ -16,10 +16,11 @@ convention):
        W_R_link = argmin_R  sum_k | R d_k / |d_k| - (p_child_k - p_seg) / |p_child_k - p_seg| |^2
 
    (Kabsch/Wahba, SVD; the Pelvis has 3 children, T8 3). A segment with one child (limbs, spine)
-   gets the smallest rotation turning `d` onto the measured direction: its twist about its own
-   axis is taken as the model's zero twist (palms down in a T-pose, facing the thighs in an
-   N-pose). A segment without child joint (Head, Hands, Toes) takes its parent's rotation: the
-   calibration assumes the neck-head, wrist and toe joints at zero in that pose;
+   starts from its parent's fitted orientation with the joint between them at zero, and turns
+   by the smallest rotation that brings its child onto the measured direction: its twist
+   relative to the parent is taken as zero (palms down in a T-pose, facing the thighs in an
+   N-pose). A segment without child joint (Head, Hands, Toes) takes its parent's orientation:
+   the calibration assumes the neck-head, wrist and toe joints at zero in that pose;
 2. `seg_R_link = W_R_seg^T W_R_link` with `W_R_seg` the segment orientation in that pose.
 
 The pose may be any calibration frame of a recording stored in the convention of its normal
@@ -157,33 +158,35 @@ class PoseCalibrator:
             raise MeasurementError("positions", f"expected {len(SEGMENT_NAMES)} finite positions, got shape {p.shape}")
         idx = {s: k for k, s in enumerate(SEGMENT_NAMES)}
         R, res = {}, {}
-        for s in SEGMENT_NAMES:  # segments with child joints first, then the leaves (from their parent)
+        for s in SEGMENT_NAMES:  # parents before children
             cs = self.children[s]
-            if not cs:
+            par = SEGMENT_PARENT.get(s)
+            # the orientation with the joint to the parent at zero (no parent: the world axes)
+            pred = R[par] @ self._R0[par].T @ self._R0[s] if par else self._R0[s]
+            if not cs:  # leaves: the parent's orientation (joint at zero)
+                R[s], res[s] = pred, 0.0
                 continue
             d_world = np.array([p[idx[c]] - p[idx[s]] for c in cs])
             if np.any(np.linalg.norm(d_world, axis=1) < 1e-6):
                 raise MeasurementError("positions", f"segment '{s}' and a child segment share their origin")
             if len(cs) == 1:
-                R[s] = _smallest_rotation(self.offsets[s][0], d_world[0]) @ self._R0[s]
+                R[s] = _smallest_rotation(pred @ self.offsets[s][0], d_world[0]) @ pred
                 res[s] = 0.0
             else:
                 Rk, r = _kabsch(self.offsets[s], d_world)
                 R[s], res[s] = Rk @ self._R0[s], r
-        for s in SEGMENT_NAMES:
-            if s not in R:  # leaves: the parent's orientation (joint at zero)
-                par = SEGMENT_PARENT[s]
-                R[s] = R[par] @ self._R0[par].T @ self._R0[s]
-                res[s] = 0.0
         return R, res
 
     def calibrate(self, positions: np.ndarray, orientations_xyzw: np.ndarray, source: str) -> SegmentCalibration:
         """`seg_R_link = W_R_seg^T W_R_link` in the given pose (module docstring)."""
+        R_link, res = self.link_rotations(positions)
         q = np.asarray(orientations_xyzw, dtype=float)
         if q.shape != (len(SEGMENT_NAMES), 4) or not np.all(np.isfinite(q)):
             raise MeasurementError("orientations", f"expected {len(SEGMENT_NAMES)} finite quaternions, got shape {q.shape}")
+        n = np.linalg.norm(q, axis=1)
+        if np.any(n < 0.5):
+            raise MeasurementError("orientations", f"segment '{SEGMENT_NAMES[int(np.argmin(n))]}' quaternion norm {n.min():.3g}")
         R_seg = rotation_matrices(q, normalize=True)
-        R_link, res = self.link_rotations(positions)
         seg_R_link = {s: R_seg[k].T @ R_link[s] for k, s in enumerate(SEGMENT_NAMES)}
         return SegmentCalibration(source, seg_R_link, res)
 

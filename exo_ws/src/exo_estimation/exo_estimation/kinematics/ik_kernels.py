@@ -16,7 +16,11 @@ Notation per articulation a (child link c, parent link p, joints 1..k, k <= 3):
 
 Bounded Levenberg-Marquardt with an active set (a joint on a bound whose gradient pushes
 outwards is held), Marquardt scaling, a step accepted only if it lowers F (else lambda x 10);
-converged when the largest step is below `tol`. Start: the warm start (clipped); then, on a cold start or
+the curvature is F's exact Hessian (central differences of the exact gradient, 2k extra
+residuals) when it is positive definite, Gauss-Newton's `A^T W A` otherwise: with the
+residuals of real recordings (tens of degrees where the model cannot follow) Gauss-Newton alone
+converges only linearly (36 iterations on a forearm 90 deg off); converged when the largest
+step is below `tol`. Start: the warm start (clipped); then, on a cold start or
 when the warm start's optimum is on a bound, not converged or costs more than `restart_cost`
 (a possibly wrong basin), also the two Euler-angle decompositions of T in the chain's axis order
 (the missing axes appended; clipped): the lowest optimum is kept (the warm start on ties).
@@ -194,6 +198,45 @@ def _solve_small(M, r, k, out):  # pragma: no cover - compiled
 
 
 @njit(cache=True, nogil=True)
+def _gradient(a, k, e, B, w, A, g):  # pragma: no cover - compiled
+    """A <- Jr^-1(-e) b_j (columns), g <- A^T W e (= -grad F / 2)."""
+    t2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2]
+    t = math.sqrt(t2)
+    if t < 1e-4:
+        cc = 1.0 / 12.0 + t2 / 720.0
+    else:
+        cc = 1.0 / t2 - (1.0 + math.cos(t)) / (2.0 * t * math.sin(t))
+    for jj in range(k):
+        bx, by, bz = B[jj, 0], B[jj, 1], B[jj, 2]
+        c1x, c1y, c1z = e[1] * bz - e[2] * by, e[2] * bx - e[0] * bz, e[0] * by - e[1] * bx
+        c2x, c2y, c2z = e[1] * c1z - e[2] * c1y, e[2] * c1x - e[0] * c1z, e[0] * c1y - e[1] * c1x
+        A[0, jj] = bx - 0.5 * c1x + cc * c2x
+        A[1, jj] = by - 0.5 * c1y + cc * c2y
+        A[2, jj] = bz - 0.5 * c1z + cc * c2z
+    for p in range(k):
+        g[p] = w[a, 0] * A[0, p] * e[0] + w[a, 1] * A[1, p] * e[1] + w[a, 2] * A[2, p] * e[2]
+
+
+@njit(cache=True, nogil=True)
+def _positive_definite(M, k):  # pragma: no cover - compiled
+    """True when the symmetric M[:k, :k] is positive definite (Cholesky pivots > 0)."""
+    L = np.zeros((3, 3))
+    for j in range(k):
+        d = M[j, j]
+        for q in range(j):
+            d -= L[j, q] * L[j, q]
+        if d <= 1e-14:
+            return False
+        L[j, j] = math.sqrt(d)
+        for i in range(j + 1, k):
+            v = M[i, j]
+            for q in range(j):
+                v -= L[i, q] * L[j, q]
+            L[i, j] = v / L[j, j]
+    return True
+
+
+@njit(cache=True, nogil=True)
 def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):  # pragma: no cover - compiled
     """Bounded LM on the k angles s[j0:j0+k] (in place). Returns (F, iterations, converged).
     `ws` (10, 3, 3) and `vs` (8, 3): work buffers."""
@@ -208,29 +251,55 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
     converged = F < 1e-30
     while it < max_iter and not converged:
         it += 1
-        # A = Jr^-1(-e) b_j, columns; H = A^T W A, g = A^T W e
-        t2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2]
-        t = math.sqrt(t2)
-        if t < 1e-4:
-            cc = 1.0 / 12.0 + t2 / 720.0
-        else:
-            cc = 1.0 / t2 - (1.0 + math.cos(t)) / (2.0 * t * math.sin(t))
-        for jj in range(k):
-            bx, by, bz = B[jj, 0], B[jj, 1], B[jj, 2]
-            # [e]x b and [e]x [e]x b
-            c1x, c1y, c1z = e[1] * bz - e[2] * by, e[2] * bx - e[0] * bz, e[0] * by - e[1] * bx
-            c2x, c2y, c2z = e[1] * c1z - e[2] * c1y, e[2] * c1x - e[0] * c1z, e[0] * c1y - e[1] * c1x
-            A[0, jj] = bx - 0.5 * c1x + cc * c2x
-            A[1, jj] = by - 0.5 * c1y + cc * c2y
-            A[2, jj] = bz - 0.5 * c1z + cc * c2z
-        for p in range(k):
-            g[p] = w[a, 0] * A[0, p] * e[0] + w[a, 1] * A[1, p] * e[1] + w[a, 2] * A[2, p] * e[2]
-            for q in range(k):
-                H[p, q] = w[a, 0] * A[0, p] * A[0, q] + w[a, 1] * A[1, p] * A[1, q] + w[a, 2] * A[2, p] * A[2, q]
-        # active set: a joint on a bound whose gradient pushes outwards is held (its row: step 0)
+        # gradient g = A^T W e (A = Jr^-1(-e) b_j); active set: a joint on a bound whose gradient
+        # pushes outwards is held (step 0)
+        _gradient(a, k, e, B, w, A, g)
+        nfree = 0
         for p in range(k):
             sp = s[j0 + p]
             held[p] = 1.0 if ((sp <= lo[j0 + p] and g[p] < 0.0) or (sp >= hi[j0 + p] and g[p] > 0.0)) else 0.0
+            if held[p] == 0.0:
+                nfree += 1
+        for p in range(k):
+            for q in range(k):
+                H[p, q] = w[a, 0] * A[0, p] * A[0, q] + w[a, 1] * A[1, p] * A[1, q] + w[a, 2] * A[2, p] * A[2, q]
+        # curvature of F/2 on the free joints: exact (central differences of g) when positive
+        # definite there, else Gauss-Newton's A^T W A
+        h = 1e-6
+        for q in range(k):
+            old[q] = s[j0 + q]
+        for q in range(k):
+            if held[q] > 0.0:
+                continue
+            s[j0 + q] = old[q] + h
+            _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, vs[7], tmp, tmp2, tmp3)
+            _gradient(a, k, vs[7], B, w, ws[9], r)
+            s[j0 + q] = old[q] - h
+            _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, vs[7], tmp, tmp2, tmp3)
+            _gradient(a, k, vs[7], B, w, ws[9], snew)
+            s[j0 + q] = old[q]
+            for p in range(k):
+                M[p, q] = -(r[p] - snew[p]) / (2.0 * h)
+        if nfree > 0:
+            # the free block, packed, symmetrized, checked
+            F2 = ws[9]
+            ip = 0
+            for p in range(k):
+                if held[p] > 0.0:
+                    continue
+                iq = 0
+                for q in range(k):
+                    if held[q] > 0.0:
+                        continue
+                    F2[ip, iq] = 0.5 * (M[p, q] + M[q, p])
+                    iq += 1
+                ip += 1
+            if _positive_definite(F2, nfree):
+                for p in range(k):
+                    for q in range(k):
+                        if held[p] == 0.0 and held[q] == 0.0:
+                            H[p, q] = 0.5 * (M[p, q] + M[q, p])
+        _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, e, tmp, tmp2, tmp3)  # restore B, e at s
         for p in range(k):
             if held[p] > 0.0:
                 for q in range(k):
@@ -240,7 +309,7 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
             else:
                 for q in range(k):
                     M[p, q] = 0.0 if held[q] > 0.0 else H[p, q]
-                M[p, p] += lam * H[p, p] + 1e-12
+                M[p, p] += lam * abs(H[p, p]) + 1e-12
                 r[p] = g[p]
         _solve_small(M, r, k, ds)
         step = 0.0
