@@ -88,3 +88,43 @@ def test_mvnx_bad_vector_length_names_the_element(tmp_path, frames):
     open(path, "w", encoding="utf-8").write("<mvnx><subject>")
     with pytest.raises(ParseError):
         read_mvnx(path)
+
+
+def test_imu_frame_from_sensor_frame_accelerations_when_there_is_no_free_acceleration(frames):
+    """MVNX v3 exports carry the sensor-frame specific force only: it is the proper acceleration."""
+    f = frames[4]
+    v3 = fake_mvn.MvnFrame(**{**f.__dict__, "tracker_free_acceleration": None})
+    imu = imu_frame_from_mvn(v3)
+    assert np.allclose(imu.proper_acceleration, imu_frame_from_mvn(f).proper_acceleration, atol=1e-12)
+    none = fake_mvn.MvnFrame(**{**v3.__dict__, "tracker_acceleration": None})
+    with pytest.raises(MeasurementError, match="sensorFreeAcceleration / sensorAcceleration"):
+        imu_frame_from_mvn(none)
+
+
+@pytest.mark.parametrize("version", ["3", "4"])
+def test_mvnx_header_points_joints_calibration_contacts_and_joint_angles_round_trip(tmp_path, frames, version):
+    from exo_estimation.ingest.mvnx import CalibrationPose, MvnxJoint
+    from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+    rng = np.random.default_rng(5)
+    points = {s: {"j" + s: rng.normal(size=3), "pTip": rng.normal(size=3)} for s in SEGMENT_NAMES}
+    joints = [MvnxJoint("jA", "Pelvis", "jL5", "L5", "jL5"), MvnxJoint("jB", "L5", "jL3", "L3", "jL3")]
+    q = rng.normal(size=(23, 4))
+    cal = [CalibrationPose("npose", q / np.linalg.norm(q, axis=1)[:, None], rng.normal(size=(23, 3))),
+           CalibrationPose("tpose", np.tile([0, 0, 0, 1.0], (23, 1)), rng.normal(size=(23, 3)))]
+    contacts = ("LeftFoot_Heel", "LeftFoot_Toe", "RightFoot_Heel", "RightFoot_Toe")
+    fr = [fake_mvn.MvnFrame(**{**f.__dict__, "joint_angle_deg": rng.normal(size=(2, 3)),
+                               "foot_contacts": np.array([1.0, 0, 1, 1])}) for f in frames[:3]]
+    path = os.fspath(tmp_path / "take.mvnx")
+    write_mvnx(path, fr, 240.0, segment_points=points, joints=joints, calibration=cal,
+               foot_contact_labels=contacts, version=version)
+    text = open(path, encoding="utf-8").read()
+    assert ("<pos_s>" in text) == (version == "3") and ('index="-3"' in text) == (version == "3")
+    info, back = read_mvnx(path)
+    assert info.version == version and info.joints == tuple(joints) and info.foot_contact_labels == contacts
+    assert list(info.calibration) == ["npose", "tpose"]
+    assert np.allclose(info.calibration["npose"].orientation_xyzw, cal[0].orientation_xyzw, atol=1e-8)
+    assert np.allclose(info.calibration["tpose"].position, cal[1].position, atol=1e-8)
+    assert all(np.allclose(info.segment_points[s][k], points[s][k], atol=1e-8) for s in SEGMENT_NAMES for k in points[s])
+    assert info.start_time_ms == frames[0].time_code_ms and info.start_epoch_ms == 0
+    for a, b in zip(fr, back):
+        assert np.allclose(a.joint_angle_deg, b.joint_angle_deg, atol=1e-7) and list(b.foot_contacts) == [1, 0, 1, 1]

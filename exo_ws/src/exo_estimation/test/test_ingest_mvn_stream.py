@@ -218,3 +218,86 @@ def test_props_and_fingers_are_left_out_of_the_body_segments():
     (f,) = sum((fa.push(d) for d in mx.encode_pose_quaternion(0, 0, ids, pp, qq, prop_count=2,
                                                                 finger_segment_count=40, max_items=32)), [])
     assert np.array_equal(f.segment_ids, IDS) and np.allclose(f.position, p, atol=1e-6)
+
+
+# ------------------------------------------------------------------ streams that restart or lie
+def _stream(counters, rate=240.0, forged=None, t0=0.0):
+    """Push one type-02 datagram per counter at `rate` receive times; `forged` {index: counter}
+    datagrams are pushed before the real one at that index, at the same receive time."""
+    p, q = _pose(5)
+    fa = FrameAssembler(expected_types=("02",), rate_hz=rate)
+    out = []
+    for i, n in enumerate(counters):
+        t = t0 + i / rate
+        for fake in (forged or {}).get(i, ()):
+            out += fa.push(mx.encode_pose_quaternion(fake, 0, IDS, p, q)[0], now=t)
+        out += fa.push(mx.encode_pose_quaternion(n, n, IDS, p, q)[0], now=t)
+    return fa, out + fa.flush()
+
+
+def test_a_forged_counter_far_ahead_does_not_block_the_real_frames():
+    """A datagram 2000 samples (8 s at 240 Hz) ahead of the stream: before, every real frame was
+    out_of_order until the real counter caught up; now none is lost and it is reported."""
+    real = list(range(1000, 1400))
+    fa, out = _stream(real, forged={100: (1100 + 2000,)})
+    assert [f.sample_counter for f in out] == real
+    s = fa.stats
+    assert s.out_of_order == 0 and s.rejected_counters == 1 and s.rejected_frames == 1 and s.stream_restarts == 0
+    assert "3100" in s.last_stream_event and s.gaps == 0
+
+
+def test_an_mvn_restart_starts_a_new_stream_at_once():
+    before, after = list(range(52_000, 52_300)), list(range(0, 300))
+    fa, out = _stream(before + after)
+    assert [f.sample_counter for f in out] == before + after   # no frame lost, none waits
+    assert fa.stats.stream_restarts == 1 and fa.stats.out_of_order == 0
+    assert fa.stats.last_stream_event == "stream restarted: sample counter 52299 -> 0"
+    # a late datagram of the old stream after the restart is not a new restart: it is ignored
+    fa2, out2 = _stream(before + after, forged={350: (52_299,)})
+    assert len(out2) == len(out) and fa2.stats.stream_restarts == 1 and fa2.stats.rejected_counters == 1
+
+
+def test_a_forged_counter_behind_costs_at_most_the_confirmation_frames():
+    real = list(range(5000, 5200))
+    fa, out = _stream(real, forged={50: (10,)})
+    got = [f.sample_counter for f in out]
+    assert fa.stats.stream_restarts == 1 and fa.stats.counter_jumps == 1   # restarted, then followed the real one back
+    assert set(real) - set(got) <= set(range(5050, 5050 + 3)) and got[-1] == real[-1]
+
+
+def test_a_real_jump_is_followed_with_its_frames():
+    """The stream jumps 10 000 samples ahead at once (not explained by the elapsed time): after 3
+    frames confirm it, the stream follows and the held frames come out; an outage of 2 s (the
+    counter advances with the time) is an ordinary gap."""
+    fa, out = _stream(list(range(100, 200)) + list(range(10_200, 10_300)))
+    assert [f.sample_counter for f in out] == list(range(100, 200)) + list(range(10_200, 10_300))
+    assert fa.stats.counter_jumps == 1 and fa.stats.rejected_counters == 0
+    p, q = _pose(5)
+    fb = FrameAssembler(expected_types=("02",), rate_hz=240.0)
+    got = []
+    for i, n in enumerate(list(range(0, 50)) + list(range(530, 580))):
+        t = i / 240.0 + (2.0 if n >= 530 else 0.0)
+        got += fb.push(mx.encode_pose_quaternion(n, n, IDS, p, q)[0], now=t)
+    assert len(got) == 100 and fb.stats.gaps == 1 and fb.stats.gap_samples == 480 and fb.stats.counter_jumps == 0
+
+
+def test_positions_in_centimetres_are_refused():
+    p, q = _pose(0)
+    body = np.cumsum(np.abs(p), axis=0) * 0.05  # a plausible body in metres...
+    fa = FrameAssembler(expected_types=("02",))
+    assert len(fa.push(mx.encode_pose_quaternion(1, 0, IDS, body, q)[0])) == 1
+    assert fa.push(mx.encode_pose_quaternion(2, 0, IDS, 100.0 * body, q)[0]) == []   # ...sent in cm
+    assert fa.stats.parse_errors == 1 and "not in metres" in fa.stats.last_error and fa.stats.incomplete == 1
+
+
+def test_scaling_messages_are_decoded_and_merged():
+    origins = {"Pelvis": [0, 0, 0.9], "L5": [0, 0, 1.0]}
+    points = [(1, 0, "jL5S1", 1, [0, 0, 0.1]), (1, 1, "jRightHip", 1, [0, -0.08, 0]), (2, 0, "jL4L3", 1, [0, 0, 0.1])]
+    fa = FrameAssembler()
+    for dg in mx.encode_scale(0, 0, origins, points, points_per_datagram=2):
+        assert fa.push(dg) == []
+    assert fa.stats.scale_messages == 3 and fa.stats.unknown_types == 0
+    assert set(fa.scale.segment_origins) == {"Pelvis", "L5"} and fa.scale.points[(1, 1)][0] == "jRightHip"
+    assert np.allclose(fa.scale.points[(2, 0)][2], [0, 0, 0.1], atol=1e-7)
+    bad = mx.encode_datagrams("13", 0, 0, [b"\x00\x00\x00\x05abc"])[0]   # 5 segments announced, 3 bytes
+    assert fa.push(bad) == [] and fa.stats.parse_errors == 1
