@@ -259,3 +259,122 @@ def test_xsens_ingest_counts_bad_datagrams_in_diagnostics(graph):  # noqa: F811
     assert values["truncated"] == "1" and values["other_character"] == "1" and values["bad_quaternion"] == "1"
     assert values["gaps"] == "1" and values["gap_samples"] == "2"
     assert p.stop() == 0
+
+
+def test_xsens_ingest_survives_a_forged_counter_and_an_mvn_restart(graph):  # noqa: F811
+    """UDP at 240 Hz: a datagram 2000 samples (8 s) ahead of the stream, then MVN restarting its
+    counter mid-session. Every real frame is published; one restart and one ignored counter are
+    reported in /diagnostics (before, the forged datagram blocked 8 s of real frames)."""
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    from exo_estimation.ingest import mvn_stream as mx
+
+    port = _free_udp_port()
+    p = graph.start([executable("exo_estimation", "xsens_ingest"), "--ros-args", "-p", f"port:={port}",
+                     "-p", "expected_types:=02", "-p", "diagnostic_period_s:=0.3"], name="xsens_ingest")
+    p.wait_for_line("listening on UDP", timeout=20)
+    ids = np.arange(1, 24)
+    pos = np.cumsum(np.full((23, 3), 0.02), axis=0)
+    quat = np.tile([0.0, 0.0, 0.0, 1.0], (23, 1))
+    real = list(range(70_000, 70_240)) + list(range(0, 240))
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        t0 = time.monotonic()
+        for i, n in enumerate(real):
+            if i == 60:
+                s.sendto(mx.encode_pose_quaternion(70_060 + 2000, 0, ids, pos, quat)[0], ("127.0.0.1", port))
+            s.sendto(mx.encode_pose_quaternion(n, n, ids, pos, quat)[0], ("127.0.0.1", port))
+            delay = t0 + (i + 1) / 240.0 - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+    rclpy.init()
+    node = rclpy.create_node("test_xsens_restart")
+    values = {}
+
+    def on_diag(msg):
+        for st in msg.status:
+            if st.name == "xsens_ingest":
+                values.update({kv.key: kv.value for kv in st.values})
+
+    node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 10)
+    try:
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and values.get("frames") != str(len(real)):
+            rclpy.spin_once(node, timeout_sec=0.1)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    assert values.get("frames") == str(len(real)) and values["published"] == str(len(real)), values
+    assert values["stream_restarts"] == "1" and values["rejected_counters"] == "1" and values["out_of_order"] == "0"
+    assert p.stop() == 0
+    assert "stream restarted: sample counter 70239 -> 0" in p.output
+
+
+def test_human_state_calibrates_on_a_held_pose_and_publishes_it(graph):  # noqa: F811
+    """`~/calibrate` on human_state, a suit whose arm frames are turned 90 deg (an MVN Studio 4
+    convention) holding the T-pose: the calibration topic carries the turn, and the IK
+    diagnostics report the per-segment residuals."""
+    import json
+
+    import pinocchio as pin
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from exo_msgs.msg import SegmentKinematics
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import String
+    from std_srvs.srv import Trigger
+
+    from exo_estimation.ingest import fake_mvn
+    from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+    from exo_estimation.kinematics.calibration import SegmentCalibration
+    from exo_estimation.model.human_model import HumanModel
+    from exo_estimation.nodes.convert import segment_kinematics_to_msg
+
+    state = graph.start([executable("exo_estimation", "human_state"), "--ros-args", "-p", f"urdf_path:={URDF}",
+                         "-p", "use_gyros:=false", "-p", "calibration_frames:=5", "-p", "diagnostic_period_s:=0.3"],
+                        name="human_state")
+    state.wait_for_line(r"filter delay", timeout=20)
+    model = HumanModel.from_urdf(URDF)
+    turn = pin.rpy.rpyToMatrix(-np.pi / 2, 0, 0)
+    arms = {"RightUpperArm", "RightForeArm", "RightHand", "LeftUpperArm", "LeftForeArm", "LeftHand"}
+    rclpy.init()
+    node = rclpy.create_node("test_human_state_calibrate")
+    got, diag = [], {}
+    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    node.create_subscription(String, "human_state/calibration", got.append, latched)
+    node.create_subscription(DiagnosticArray, "/diagnostics",
+                             lambda m: [diag.update({kv.key: kv.value for kv in s.values}) for s in m.status
+                                        if s.name == "human_state"], 10)
+    pub = node.create_publisher(SegmentKinematics, "xsens/segments", QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
+    client = node.create_client(Trigger, "/human_state/calibrate")
+    try:
+        assert client.wait_for_service(timeout_sec=20)
+        fut = client.call_async(Trigger.Request())
+        rclpy.spin_until_future_complete(node, fut, timeout_sec=10)
+        assert fut.result().success and "T-pose" in fut.result().message
+        deadline = time.monotonic() + 10
+        while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        f = fake_mvn.frame_from_model(model, pin.neutral(model.model), np.zeros(model.nv), np.zeros(model.nv))
+        R = [pin.Quaternion(q[3], *q[:3]).toRotationMatrix() for q in f.orientation_xyzw]
+        f.orientation_xyzw = np.array([pin.Quaternion(r @ turn.T if n in arms else r).coeffs()
+                                       for r, n in zip(R, SEGMENT_NAMES)])
+        for k in range(8):
+            f.sample_counter = k
+            pub.publish(segment_kinematics_to_msg(f, 1.0 + k / 60))
+            rclpy.spin_once(node, timeout_sec=0.05)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and not (got and "ik_residual_deg/RightHand" in diag):
+            rclpy.spin_once(node, timeout_sec=0.1)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    assert got, state.tail()
+    cal = SegmentCalibration.from_json(got[-1].data)
+    assert cal.source.startswith("held pose")
+    for s in SEGMENT_NAMES:
+        expected = turn if s in arms else np.eye(3)
+        assert np.allclose(cal.segment_R_link[s], expected, atol=1e-6), s
+    assert json.loads(got[-1].data)["segments"] == list(SEGMENT_NAMES)
+    assert diag["calibration"].startswith("held pose") and "ik_flagged" in diag
+    assert state.stop() == 0

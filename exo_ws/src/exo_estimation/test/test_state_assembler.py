@@ -66,3 +66,38 @@ def test_bad_parameters_and_inputs_are_named(stream):
     assert asm.add_segments(bad) == [] and asm.errors == 1 and "segment_names" in asm.last_error
     asm.decode_error("xsens/segments", ValueError("short"))
     assert asm.errors == 2 and asm.last_error == "xsens/segments: undecodable message: short"
+
+
+def test_a_held_pose_calibration_maps_a_rotated_suit_back_to_the_model(stream):
+    """The suit's segment frames turned by C_s: uncalibrated, its frames are flagged (segments
+    pointing away from their children); after `request_calibration` on a held T-pose, the states
+    are the model's joint angles again."""
+    import pinocchio as pin
+
+    motion, segs, _ = stream
+    asm = HumanStateAssembler.from_parameters(_getter({"urdf_path": URDF, "rate_hz": 120.0, "use_gyros": False}))
+    rng = np.random.default_rng(8)
+    C = {s: pin.exp3(rng.normal(size=3)) for s in fake_mvn.SEGMENT_NAMES}
+
+    def turned(seg):
+        out = dict(seg)
+        R = [pin.Quaternion(q[3], *q[:3]).toRotationMatrix() for q in seg["orientation_xyzw"]]
+        out["orientation_xyzw"] = np.array([pin.Quaternion(r @ C[n].T).coeffs() for r, n in zip(R, seg["names"])])
+        return out
+
+    model = asm.model
+    tpose = fake_mvn.frame_from_model(model, pin.neutral(model.model), np.zeros(model.nv), np.zeros(model.nv))
+    held = convert.segment_kinematics_from_cdr(convert.segment_kinematics_to_cdr(tpose, 0.0))
+    assert asm.add_segments(turned(segs[0])) == [] and asm.ik_flagged == 1 and asm.last_flagged
+    asm.request_calibration(3)
+    for k in range(3):
+        h = dict(turned(held), sample_counter=100 + k, t=10.0 + k / 120)
+        asm.add_segments(h)
+    assert asm.calibration is not None and asm.calibration_changed and not asm.calibrating
+    assert max(asm.calibration.difference_deg(type(asm.calibration)("x", C)).values()) < 1e-6
+    asm.tracker.reset()
+    for seg, (t, q, _v, _a) in zip(segs[1:4], motion[1:4]):
+        out = asm.add_segments(dict(turned(seg), t=t + 20.0))
+        np.testing.assert_allclose(out[0][1].position, q[7:], atol=1e-6)
+        assert out[0][1].ik_segment_residual_rad.max() < 1e-6 and not out[0][1].ik_flagged
+    assert asm.residual_summary()["RightHand"][1] > 1.0   # the window still holds the uncalibrated frame
