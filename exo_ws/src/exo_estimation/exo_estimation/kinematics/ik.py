@@ -69,7 +69,8 @@ class IkResult:
     residual_rad: float           # RMS of the weighted segment residuals (rad)
     converged: bool               # every articulation converged
     segment_residual_rad: np.ndarray | None = None           # |e_c| per fitted segment (`SegmentIK.fitted`), rad
-    weighted_segment_residual_rad: np.ndarray | None = None  # sqrt(F_c / mean w_c) per fitted segment, rad
+    weighted_segment_residual_rad: np.ndarray | None = None  # sqrt(F_c / max w_c) per fitted segment, rad:
+    #   the residual in the components the IK fits (the unrepresented twist counts `twist_weight`)
     at_limit: int = 0             # joints on a bound at the solution
     total_iterations: int = 0     # LM iterations of all articulations (all starts)
     articulation_iterations: np.ndarray | None = None  # LM iterations of the kept start, per fitted segment

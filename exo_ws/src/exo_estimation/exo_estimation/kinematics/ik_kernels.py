@@ -347,7 +347,7 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
     euler[a, 0:3]: coordinate axis index of each joint (-1: not a coordinate axis, no Euler start);
     w (m, 3) weights; lo/hi bounds; the Euler starts are tried when `cold` (no previous solution),
     or when the warm start's optimum is on a bound, not converged or costs more than `restart_cost`. Outputs: R_fit (m, 3, 3) fitted child rotations (world),
-    res (m,) |e| rad, wres (m,) sqrt(F / mean w), iters (m, 2): LM iterations of the kept start and of
+    res (m,) |e| rad, wres (m,) sqrt(F / max w) rad (the fitted components), iters (m, 2): LM iterations of the kept start and of
     all starts, conv (m,)."""
     m = targets.shape[0]
     ws = np.zeros((10, 3, 3))
@@ -400,7 +400,7 @@ def solve_tree(targets, R_base, parent, j0s, ks, pre, mid, post, axes, euler, w,
         e = vs[7]
         _log3(tmp, e)
         res[a] = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-        wres[a] = math.sqrt(F / ((w[a, 0] + w[a, 1] + w[a, 2]) / 3.0))
+        wres[a] = math.sqrt(F / max(w[a, 0], max(w[a, 1], w[a, 2])))
         iters[a, 0] = kept_it
         iters[a, 1] = total_it
         conv[a] = ok
