@@ -100,14 +100,15 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     from exo_estimation.ingest.mvnx import iter_mvnx
     from exo_estimation.kinematics import calibration as C
     from exo_estimation.kinematics.mvn_joint_angles import FlexionAgreement, MvnJointAngles
-    from exo_estimation.kinematics.state_assembler import HumanStateAssembler
+    from exo_estimation import convert
+    from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
     from exo_estimation.model import mvn_subject
     from exo_estimation.model.human_model import HumanModel
     from exo_estimation.model.resolve import resolve_urdf
-    from exo_estimation.nodes import convert
+    from exo_runtime.parameters import ParameterError, from_ros_yaml
     import pinocchio as pin
 
-    from .estimation_pipeline import node_parameters
+    from .typestore import bag_kit, serialize
     from .writer import BagWriter
 
     t_wall = time.monotonic()
@@ -134,7 +135,10 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     if out_path.exists() or partial.exists():
         raise BagError(f"bag {out_path if out_path.exists() else partial} exists already, not overwriting", out_path)
     tmp = out_path
-    params = node_parameters(params_file, "human_state")
+    try:
+        params = from_ros_yaml(params_file, "human_state", HumanStateParams)
+    except ParameterError as exc:
+        raise BagError(f"--params: {exc}", params_file) from None
     has_contacts = bool(info.foot_contact_labels)
     custom = {"source_mvnx": str(Path(path).resolve()), "mvnx_version": info.version,
               "mvnx_configuration": info.configuration, "frame_rate_hz": f"{info.frame_rate:g}",
@@ -145,9 +149,11 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     writer = BagWriter(tmp, custom_data=custom)
     try:
         (tmp / "model.urdf").write_text(urdf_text, encoding="utf-8")
-        params = {**params, "urdf_path": str(tmp / "model.urdf"), "segment_calibration_rpy": cal.rpy(),
-                  "rate_hz": float(params.get("rate_hz", info.frame_rate or 240.0))}
-        asm = HumanStateAssembler.from_parameters(lambda n, d: params.get(n, d))
+        rate = params.rate_hz if params_file and "rate_hz" in _section(params_file) else (info.frame_rate or 240.0)
+        params = params.replace(urdf_path=str(tmp / "model.urdf"), segment_calibration_rpy=tuple(cal.rpy()),
+                                rate_hz=float(rate))
+        asm = HumanStateAssembler.from_params(params, model=hm)
+        kit = bag_kit()
         for key, topic in TOPICS.items():
             if key != "foot_contacts" or has_contacts:
                 writer.add_topic(topic, TYPES[key])
@@ -158,15 +164,16 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
         flex = FlexionAgreement(MvnJointAngles.from_mvnx(info), FLEXION_JOINTS) if info.joints else None
         t0 = info.start_epoch_ms / 1000.0
         kept_for_sensors = []
-        String = writer.typestore.types["std_msgs/msg/String"]
+        String = kit.T("std_msgs/msg/String")
         first = True
         last_print = time.monotonic()
 
         def write_states(states, joint_angles: dict) -> None:
             for seg, st in states:
                 ns = _stamp_ns(seg["t"])
-                writer.write(TOPICS["state"], ns, convert.human_state_to_cdr(st, names, base, seg["t"]))
-                writer.write(TOPICS["joint_states"], ns, convert.joint_state_to_cdr(names, st.position, st.velocity, seg["t"]))
+                writer.write(TOPICS["state"], ns, serialize(convert.human_state_to_msg(st, names, base, seg["t"], kit)))
+                writer.write(TOPICS["joint_states"], ns, serialize(
+                    convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"], kit=kit)))
                 summary.states += 1
                 ja = joint_angles.pop(seg["sample_counter"], None)
                 if flex is not None and ja is not None:
@@ -179,7 +186,7 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
             t = t0 + (f.time_code_ms - info.start_time_ms) / 1000.0
             ns = _stamp_ns(t)
             if first:
-                writer.write_message(TOPICS["calibration"], ns, String(data=cal.to_json()))
+                writer.write(TOPICS["calibration"], ns, serialize(String(data=cal.to_json())))
                 first = False
             summary.frames += 1
             imu = None
@@ -190,20 +197,20 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
                     summary.imu_errors += 1
                     summary.last_error = str(exc)
             if imu is not None:
-                writer.write(TOPICS["imu"], ns, convert.imu_frame_to_cdr(imu, t))
+                writer.write(TOPICS["imu"], ns, serialize(convert.imu_frame_to_msg(imu, t, kit)))
                 summary.imu_frames += 1
-            raw = convert.segment_kinematics_to_cdr(f, t)
-            writer.write(TOPICS["segments"], ns, raw)
+            seg_msg = convert.segment_kinematics_to_msg(f, t, kit)
+            writer.write(TOPICS["segments"], ns, serialize(seg_msg))
             if has_contacts and f.foot_contacts is not None:
-                writer.write(TOPICS["foot_contacts"], ns, convert.joint_state_to_cdr(
-                    info.foot_contact_labels, np.asarray(f.foot_contacts, dtype=float), [], t))
+                writer.write(TOPICS["foot_contacts"], ns, serialize(convert.joint_state_to_msg(
+                    info.foot_contact_labels, np.asarray(f.foot_contacts, dtype=float), [], t, kit=kit)))
                 summary.foot_contacts += 1
             if f.joint_angle_deg is not None:
                 joint_angles[f.sample_counter] = f.joint_angle_deg
             if geom is not None and len(kept_for_sensors) < 600:
                 kept_for_sensors.append(f)
             states = asm.add_imu(imu) if imu is not None else []
-            states += asm.add_segments(convert.segment_kinematics_from_cdr(raw))
+            states += asm.add_segments(convert.segment_kinematics_from_msg(seg_msg))
             write_states(states, joint_angles)
             if progress is not None and time.monotonic() - last_print > 1.0:
                 last_print = time.monotonic()
@@ -235,6 +242,12 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     writer.close()
     summary.wall_s = time.monotonic() - t_wall
     return summary
+
+
+def _section(params_file: str) -> dict:
+    from exo_runtime.parameters import read_ros_yaml
+
+    return read_ros_yaml(params_file, "human_state")
 
 
 def _subject_name(info, path) -> str:

@@ -8,8 +8,8 @@ delay `(accel_window - 1) / 2 / rate_hz`, reported in HumanState.filter_delay).
 Per SegmentKinematics message, angular velocities (`velocity_source`):
 - "segments": the segments' twists (MVN type 22 angular velocity, all 23 segments) when the
   message has them; a message without twists falls back on the gyros (the simulated sessions,
-  profiles/params/overhead_common.yaml: MuJoCo's exact segment kinematics);
-- "gyros" (default, the issue-4 behaviour whose gyro pairing tests/test_ingest_graph.py checks):
+  exo_bringup's overhead_common.yaml: MuJoCo's exact segment kinematics);
+- "gyros" (default; tests/test_ingest_graph.py checks its gyro pairing):
   the ImuFrame with the same sample counter (`use_gyros`, sensor gyro rotated to world
   with the sensor orientation) for the instrumented links, the segments' twists for the others.
 Whenever the gyros are to be used and IMU frames flow, segments messages wait in arrival order
@@ -33,14 +33,9 @@ N-pose (palms on the thighs) and uses the resulting segment-to-link rotations
 (`human_state/calibration`, std_msgs/String, JSON with the 69 rpy values that
 `segment_calibration_rpy` takes; transient local, so a bag recorder started later records it).
 
-Parameters: urdf_path, segments_topic, imu_topic, state_topic, joint_states_topic,
-use_gyros (true), velocity_source (gyros | segments), acceleration_source (segments | filter),
-max_wait_frames (10), rate_hz (240: MVN rate, sets the filter delay), accel_window (5),
-ik_tolerance (1e-7 rad), ik_max_iterations (30), ik_residual_threshold_deg (45),
-ik_direction_threshold_deg (30), segment_calibration_rpy ([0.0] = identity; else
-23 x 3 roll-pitch-yaw values, rad, `seg_R_link` per MVN segment in ID order), calibration_frames (120),
-calibration_topic,
-executor (single | events: rclpy experimental EventsExecutor), diagnostic_period_s (1.0), queue_depth (1000: reliable QoS history, ~4 s at 240 Hz).
+Parameters: the fields of `kinematics.state_assembler.HumanStateParams` (model, sources, rates,
+IK, calibration, topics), each declared with its unit, range and description. The IK and the
+tracker are warmed up on the model's zero posture before the subscriptions open.
 """
 from __future__ import annotations
 
@@ -50,15 +45,16 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
+from exo_runtime.parameters import ParameterError, declare
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
+from exo_estimation import convert
 from exo_estimation.errors import ExoEstimationError
-from exo_estimation.kinematics.state_assembler import HumanStateAssembler
-from exo_estimation.nodes import convert
+from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
 
 NODE_NAME = "human_state"
 
@@ -66,46 +62,42 @@ NODE_NAME = "human_state"
 class HumanStateNode(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
-        P = lambda n, v: self.declare_parameter(n, v).value  # noqa: E731
-        P("executor", "single")
+        self.params = p = declare(self, HumanStateParams)
         # the pairing rule and the tracker (kinematics/state_assembler.py, shared with exo reestimate)
-        self.asm = HumanStateAssembler.from_parameters(P)  # ExoEstimationError names a bad parameter
+        self.asm = HumanStateAssembler.from_params(p)  # ExoEstimationError names a bad parameter
         self.model, self.tracker, urdf = self.asm.model, self.asm.tracker, self.asm.urdf
-        qos = QoSProfile(depth=int(P("queue_depth", 1000)), reliability=ReliabilityPolicy.RELIABLE)
-        self.pub_state = self.create_publisher(HumanState, str(P("state_topic", "human_state")), qos)
-        self.pub_js = self.create_publisher(JointState, str(P("joint_states_topic", "joint_states")), qos)
+        warm = self.asm.warm_up()
+        qos = QoSProfile(depth=p.queue_depth, reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_state = self.create_publisher(HumanState, p.state_topic, qos)
+        self.pub_js = self.create_publisher(JointState, p.joint_states_topic, qos)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        # raw subscriptions decoded by convert.*_from_cdr (rclpy's message conversion costs ~2 ms a frame)
-        self.create_subscription(ImuFrame, str(P("imu_topic", "xsens/imu_frame")), self.on_imu, qos, raw=True)
-        self.create_subscription(SegmentKinematics, str(P("segments_topic", "xsens/segments")), self.on_segments, qos,
-                                 raw=True)
-        self.calibration_frames = int(P("calibration_frames", 120))
+        self.create_subscription(ImuFrame, p.imu_topic, self.on_imu, qos)
+        self.create_subscription(SegmentKinematics, p.segments_topic, self.on_segments, qos)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.pub_calib = self.create_publisher(String, str(P("calibration_topic", "human_state/calibration")), latched)
+        self.pub_calib = self.create_publisher(String, p.calibration_topic, latched)
         self.create_service(Trigger, "~/calibrate", self.on_calibrate)
         if self.asm.calibration is not None:
             self.pub_calib.publish(String(data=self.asm.calibration.to_json()))
-        period = float(P("diagnostic_period_s", 1.0))
-        if period > 0:
-            self.create_timer(period, self.publish_diagnostics)
+        if p.diagnostic_period_s > 0:
+            self.create_timer(p.diagnostic_period_s, self.publish_diagnostics)
         self.get_logger().info(f"human_state: model {urdf} ({self.model.n_joints} joints), velocities from "
                                f"{self.asm.velocity_source}, accelerations from {self.tracker.acceleration_source} (filter delay "
-                               f"{self.tracker.diff.delay * 1e3:.2f} ms when used)")
+                               f"{self.tracker.diff.delay * 1e3:.2f} ms when used), warmed up in {warm * 1e3:.0f} ms")
 
-    def on_imu(self, raw: bytes) -> None:
+    def on_imu(self, msg: ImuFrame) -> None:
         if not self.asm.use_gyros:
             return
         try:
-            _, data = convert.imu_frame_from_cdr(raw)
-        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            _, data = convert.imu_frame_from_msg(msg)
+        except ExoEstimationError as exc:
             self.asm.decode_error("xsens/imu_frame", exc)
             return
         self._publish(self.asm.add_imu(data))
 
-    def on_segments(self, raw: bytes) -> None:
+    def on_segments(self, msg: SegmentKinematics) -> None:
         try:
-            seg = convert.segment_kinematics_from_cdr(raw)
-        except (ValueError, IndexError, UnicodeDecodeError) as exc:
+            seg = convert.segment_kinematics_from_msg(msg)
+        except ExoEstimationError as exc:
             self.asm.decode_error("xsens/segments", exc)
             return
         self._publish(self.asm.add_segments(seg))
@@ -113,12 +105,12 @@ class HumanStateNode(Node):
     def on_calibrate(self, request, response):
         """Start a held-pose calibration on the next `calibration_frames` frames."""
         try:
-            self.asm.request_calibration(self.calibration_frames)
+            self.asm.request_calibration(self.params.calibration_frames)
         except ExoEstimationError as exc:
             response.success, response.message = False, str(exc)
             return response
         response.success = True
-        response.message = (f"calibrating on the next {self.calibration_frames} frames: hold a T-pose (palms down) "
+        response.message = (f"calibrating on the next {self.params.calibration_frames} frames: hold a T-pose (palms down) "
                             "or an N-pose (palms on the thighs); the result is published on the calibration topic")
         self.get_logger().info(f"human_state: {response.message}")
         return response
@@ -130,8 +122,8 @@ class HumanStateNode(Node):
             self.get_logger().info(f"human_state: calibration from a {self.asm.calibration.source} in use")
         names, base = self.model.joint_names, self.model.base_link
         for seg, st in states:
-            self.pub_state.publish(convert.human_state_to_cdr(st, names, base, seg["t"]))
-            self.pub_js.publish(convert.joint_state_to_cdr(names, st.position, st.velocity, seg["t"]))
+            self.pub_state.publish(convert.human_state_to_msg(st, names, base, seg["t"]))
+            self.pub_js.publish(convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"]))
 
     def timing(self) -> tuple[float, float]:
         t = np.asarray(self.asm.ik_time) * 1e3
@@ -177,11 +169,11 @@ def main(args=None) -> int:
     rclpy.init(args=args)
     try:
         node = HumanStateNode()
-    except ExoEstimationError as exc:
+    except (ExoEstimationError, ParameterError) as exc:
         print(f"human_state: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    executor = _make_executor(str(node.get_parameter("executor").value))
+    executor = _make_executor(node.params.executor)
     executor.add_node(node)
     try:
         while rclpy.ok():  # (EventsExecutor.spin() does not return on SIGINT)
@@ -195,7 +187,7 @@ def main(args=None) -> int:
     finally:
         mean, mx = node.timing()
         a = node.asm
-        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.ik_flagged} flagged by the IK, {a.with_gyros} with gyros, "
+        print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, {a.ik_flagged} flagged by the IK, "
               f"state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
               f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
         node.destroy_node()
