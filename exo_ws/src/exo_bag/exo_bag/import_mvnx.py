@@ -94,13 +94,13 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
                 models_dir: str | None = None) -> ImportSummary:
     """Write BAG `out` from the MVNX `path` (module docstring). Raises BagError (the bag),
     ExoEstimationError (the file, the model, the calibration, a parameter)."""
+    from exo_estimation import convert
     from exo_estimation.errors import MeasurementError, ModelError
     from exo_estimation.ingest.imu_from_mvn import imu_frame_from_mvn
     from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
     from exo_estimation.ingest.mvnx import iter_mvnx
     from exo_estimation.kinematics import calibration as C
     from exo_estimation.kinematics.mvn_joint_angles import FlexionAgreement, MvnJointAngles
-    from exo_estimation import convert
     from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
     from exo_estimation.model import mvn_subject
     from exo_estimation.model.human_model import HumanModel
@@ -134,7 +134,6 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
     partial = out_path.with_name(out_path.name + ".partial")
     if out_path.exists() or partial.exists():
         raise BagError(f"bag {out_path if out_path.exists() else partial} exists already, not overwriting", out_path)
-    tmp = out_path
     try:
         params = from_ros_yaml(params_file, "human_state", HumanStateParams)
     except ParameterError as exc:
@@ -146,11 +145,11 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
               "calibration": cal.to_json(), "imported_by": "exo import-mvnx",
               "foot_contacts": (f"{TOPICS['foot_contacts']} (sensor_msgs/JointState: {','.join(info.foot_contact_labels)};"
                                 " 1 = contact)") if has_contacts else "none"}
-    writer = BagWriter(tmp, custom_data=custom)
+    writer = BagWriter(out_path, custom_data=custom)
     try:
-        (tmp / "model.urdf").write_text(urdf_text, encoding="utf-8")
+        (out_path / "model.urdf").write_text(urdf_text, encoding="utf-8")
         rate = params.rate_hz if params_file and "rate_hz" in _section(params_file) else (info.frame_rate or 240.0)
-        params = params.replace(urdf_path=str(tmp / "model.urdf"), segment_calibration_rpy=tuple(cal.rpy()),
+        params = params.replace(urdf_path=str(out_path / "model.urdf"), segment_calibration_rpy=tuple(cal.rpy()),
                                 rate_hz=float(rate))
         asm = HumanStateAssembler.from_params(params, model=hm)
         kit = bag_kit()
@@ -222,7 +221,7 @@ def import_mvnx(path: str, out: str, model: str | None = None, mass: float | Non
             sensors = C.sensor_rotations(kept_for_sensors, cal)
             urdf_text = mvn_subject.subject_urdf(geom, summary.mass_kg, name=_subject_name(info, path),
                                                  link_R_sensor={k: v for k, v in sensors.items()})
-            (tmp / "model.urdf").write_text(urdf_text, encoding="utf-8")
+            (out_path / "model.urdf").write_text(urdf_text, encoding="utf-8")
         summary.flagged, summary.errors, summary.last_error = asm.ik_flagged, asm.errors, asm.last_error or summary.last_error
         summary.flag_reasons = asm.flag_reasons
         summary.residual_deg = asm.residual_summary(window=False)

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
-from typing import Iterable, Mapping, Sequence
+from typing import Iterable, Sequence
 
 import numpy as np
 import pinocchio as pin
@@ -249,8 +249,3 @@ def sensor_rotations(frames, calibration: SegmentCalibration) -> dict[str, np.nd
         M = U @ np.diag([1.0, 1.0, float(np.sign(np.linalg.det(U @ Vt)))]) @ Vt
         out[s] = np.asarray(calibration.segment_R_link[s]).T @ M
     return out
-
-
-def calibration_map(values: Mapping[str, np.ndarray] | None) -> dict[str, np.ndarray] | None:
-    """A `segment_R_link` mapping with every entry a (3, 3) array (None stays None)."""
-    return None if values is None else {s: np.asarray(values[s], dtype=float) for s in values}
