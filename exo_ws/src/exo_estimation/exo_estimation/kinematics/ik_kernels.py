@@ -16,11 +16,11 @@ Notation per articulation a (child link c, parent link p, joints 1..k, k <= 3):
 
 Bounded Levenberg-Marquardt with an active set (a joint on a bound whose gradient pushes
 outwards is held), Marquardt scaling, a step accepted only if it lowers F (else lambda x 10);
-the curvature is F's exact Hessian (central differences of the exact gradient, 2k extra
-residuals) when it is positive definite, Gauss-Newton's `A^T W A` otherwise: with the
-residuals of real recordings (tens of degrees where the model cannot follow) Gauss-Newton alone
-converges only linearly (36 iterations on a forearm 90 deg off); converged when the largest
-step is below `tol`. Start: the warm start (clipped); then, on a cold start or
+the curvature is Gauss-Newton's `A^T W A` until a step is not below half the previous one, then
+F's exact Hessian (central differences of the exact gradient, 2k extra residuals) when it is
+positive definite on the free joints: with the residuals of real recordings (tens of degrees
+where the model cannot follow) Gauss-Newton alone converges only linearly (36 iterations on a
+forearm 90 deg off, 5 with the exact Hessian); converged when the largest step is below `tol`. Start: the warm start (clipped); then, on a cold start or
 when the warm start's optimum is on a bound, not converged or costs more than `restart_cost`
 (a possibly wrong basin), also the two Euler-angle decompositions of T in the chain's axis order
 (the missing axes appended; clipped): the lowest optimum is kept (the warm start on ties).
@@ -249,6 +249,8 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
     lam = 1e-6
     it = 0
     converged = F < 1e-30
+    newton = False     # Gauss-Newton until it converges slowly (a step not below half the last one)
+    last_step = 1e300
     while it < max_iter and not converged:
         it += 1
         # gradient g = A^T W e (A = Jr^-1(-e) b_j); active set: a joint on a bound whose gradient
@@ -263,13 +265,13 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
         for p in range(k):
             for q in range(k):
                 H[p, q] = w[a, 0] * A[0, p] * A[0, q] + w[a, 1] * A[1, p] * A[1, q] + w[a, 2] * A[2, p] * A[2, q]
-        # curvature of F/2 on the free joints: exact (central differences of g) when positive
-        # definite there, else Gauss-Newton's A^T W A
+        # curvature of F/2 on the free joints: Gauss-Newton's A^T W A, or, once Gauss-Newton
+        # converges slowly, the exact one (central differences of g) when positive definite there
         h = 1e-6
         for q in range(k):
             old[q] = s[j0 + q]
         for q in range(k):
-            if held[q] > 0.0:
+            if held[q] > 0.0 or not newton:
                 continue
             s[j0 + q] = old[q] + h
             _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, vs[7], tmp, tmp2, tmp3)
@@ -280,7 +282,7 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
             s[j0 + q] = old[q]
             for p in range(k):
                 M[p, q] = -(r[p] - snew[p]) / (2.0 * h)
-        if nfree > 0:
+        if nfree > 0 and newton:
             # the free block, packed, symmetrized, checked
             F2 = ws[9]
             ip = 0
@@ -299,7 +301,8 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
                     for q in range(k):
                         if held[p] == 0.0 and held[q] == 0.0:
                             H[p, q] = 0.5 * (M[p, q] + M[q, p])
-        _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, e, tmp, tmp2, tmp3)  # restore B, e at s
+        if newton:
+            _residual(a, s, j0, k, pre, mid, post, axes, T, w, Rr, B, e, tmp, tmp2, tmp3)  # restore B, e at s
         for p in range(k):
             if held[p] > 0.0:
                 for q in range(k):
@@ -326,6 +329,9 @@ def _lm(a, s, j0, k, lo, hi, pre, mid, post, axes, T, w, max_iter, tol, ws, vs):
             lam = max(lam * 0.1, 1e-12)
             if step < tol or F < 1e-30:
                 converged = True
+            if step > 0.5 * last_step:
+                newton = True
+            last_step = step
         else:
             for p in range(k):
                 s[j0 + p] = old[p]
