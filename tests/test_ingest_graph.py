@@ -364,7 +364,8 @@ def test_human_state_calibrates_on_a_held_pose_and_publishes_it(graph):  # noqa:
             pub.publish(segment_kinematics_to_msg(f, 1.0 + k / 60))
             rclpy.spin_once(node, timeout_sec=0.05)
         deadline = time.monotonic() + 10
-        while time.monotonic() < deadline and not (got and "ik_residual_deg/RightHand" in diag):
+        while time.monotonic() < deadline and not (got and diag.get("calibration", "").startswith("held pose")
+                                                    and "ik_residual_deg/RightHand" in diag):
             rclpy.spin_once(node, timeout_sec=0.1)
     finally:
         node.destroy_node()
