@@ -12,11 +12,21 @@ instrumented links when `velocity_source` is "gyros" (or the frame has no segmen
 order for their ImuFrame, at most `max_wait` of them; beyond, the oldest goes without gyros.
 The base velocity and accelerations come from the Pelvis twist and the segment accelerations
 (`HumanStateTracker`).
+
+IK quality: a state the tracker flags (IK not converged, a segment residual or direction error
+above its threshold: state_tracker.py) is counted (`ik_flagged`, `last_flagged`) and **not**
+returned, so neither the node nor the re-estimation uses it; the per-segment residuals of the
+last `RESIDUAL_WINDOW` frames are summarized by `residual_summary()` for the diagnostics.
+
+Calibration (kinematics/calibration.py): `request_calibration(n)` averages the next `n` segment
+frames (the subject holds a T-pose or an N-pose), computes `seg_R_link` from them and gives it to
+the tracker; `calibration` then holds it (source "held pose") and `calibration_changed` is set
+once for the caller to publish it.
 """
 from __future__ import annotations
 
 import time
-from collections import OrderedDict, deque
+from collections import Counter, OrderedDict, deque
 
 import numpy as np
 
@@ -27,10 +37,12 @@ from exo_runtime.parameters import ParamsBase, param
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
+from exo_estimation.kinematics.calibration import PoseCalibrator, SegmentCalibration, average_frames
 from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
 
 VELOCITY_SOURCES = ("segments", "gyros")
 KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
+RESIDUAL_WINDOW = 240  # frames summarized by residual_summary()
 
 
 @dataclass(frozen=True)
@@ -50,9 +62,18 @@ class HumanStateParams(ParamsBase):
     accel_window: int = param(5, "samples of the causal acceleration filter (delay (N-1)/2 periods)",
                               low=3, high=101)
     ik_tolerance: float = param(1e-7, "IK convergence tolerance", unit="rad", low=1e-15, high=1.0)
-    ik_max_iterations: int = param(30, "IK iterations at most per frame", low=1, high=10000)
+    ik_max_iterations: int = param(30, "IK iterations at most per articulation and frame", low=1, high=10000)
+    ik_residual_threshold_deg: float = param(45.0, "a frame with a segment's weighted IK residual above this is "
+                                             "flagged and not published", unit="deg", low=1e-3, high=180.0)
+    ik_direction_threshold_deg: float = param(30.0, "a frame with a fitted segment pointing further than this from its "
+                                              "measured child segment is flagged (a wrong calibration)", unit="deg",
+                                              low=1e-3, high=180.0)
     segment_calibration_rpy: tuple[float, ...] = param((), "seg_R_link per MVN segment in ID order, 23 x 3 "
                                                        "roll-pitch-yaw values; empty: identity", unit="rad")
+    calibration_frames: int = param(120, "frames averaged by the ~/calibrate service (held T- or N-pose)",
+                                    low=1, high=100000)
+    calibration_topic: str = param("human_state/calibration", "output: std_msgs/String, the calibration in use "
+                                   "(JSON, transient local)")
     segments_topic: str = param("xsens/segments", "input: exo_msgs/SegmentKinematics")
     imu_topic: str = param("xsens/imu_frame", "input: exo_msgs/ImuFrame (gyros)")
     state_topic: str = param("human_state", "output: exo_msgs/HumanState")
@@ -79,29 +100,36 @@ class HumanStateAssembler:
         self.acc_frames = {"segments": 0, "filter": 0}
         self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
         self.last_error = ""
+        self.ik_flagged = 0
+        self.last_flagged = ""
+        self.flag_reasons: Counter = Counter()
+        self._res_sum = self._res_max = None
+        self._res_n = 0
+        self._residuals: deque = deque(maxlen=RESIDUAL_WINDOW)
+        self._iterations: deque = deque(maxlen=RESIDUAL_WINDOW)
+        self.calibration: SegmentCalibration | None = None
+        self.calibration_changed = False
+        self._calib_frames: list | None = None
+        self._calib_needed = 0
 
     @classmethod
     def from_params(cls, p: "HumanStateParams", model=None) -> "HumanStateAssembler":
         """Built from the human_state node's parameters (`HumanStateParams`: the node declares
-        them, `exo reestimate` reads them from a ROS 2 parameter file). Raises
-        ExoEstimationError naming a bad parameter."""
-        import pinocchio as pin
-
+        them, `exo reestimate` and `exo import-mvnx` read them from a ROS 2 parameter file).
+        Raises ExoEstimationError naming a bad parameter."""
         from exo_estimation.model.human_model import HumanModel
 
         calib = list(p.segment_calibration_rpy)
         if len(calib) not in (0, 1, 3 * len(SEGMENT_NAMES)):
             raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
-        seg_R_link = None
-        if len(calib) > 1:
-            rpy = np.asarray(calib, dtype=float).reshape(-1, 3)
-            seg_R_link = {s: pin.rpy.rpyToMatrix(*rpy[k]) for k, s in enumerate(SEGMENT_NAMES)}
+        cal = SegmentCalibration.from_rpy(calib) if len(calib) > 1 else None
         model = model if model is not None else HumanModel.from_urdf(p.urdf_path, p.models_dir or None)
-        args = (SEGMENT_NAMES, p.rate_hz, p.accel_window, seg_R_link, p.ik_tolerance, p.ik_max_iterations,
-                p.acceleration_source)
+        args = (SEGMENT_NAMES, p.rate_hz, p.accel_window, cal.segment_R_link if cal else None, p.ik_tolerance,
+                p.ik_max_iterations, p.acceleration_source, p.ik_residual_threshold_deg, p.ik_direction_threshold_deg)
         tracker = HumanStateTracker(model, *args)  # MeasurementError (an ExoEstimationError) names it
         asm = cls(model, tracker, p.use_gyros, p.velocity_source, p.max_wait_frames)
         asm.urdf = p.urdf_path
+        asm.calibration = cal
         asm._tracker_args = args
         return asm
 
@@ -125,6 +153,50 @@ class HumanStateAssembler:
                         {s: f.angular_velocity[r] for s, r in zip(tr.segments, rows)},
                         f.acceleration[base], f.angular_acceleration[rows])
         return time.perf_counter() - t0
+
+    # ---------------------------------------------------------------- calibration
+    def request_calibration(self, n_frames: int) -> None:
+        """Calibrate on the next `n_frames` segment frames (module docstring)."""
+        if int(n_frames) < 1:
+            raise ExoEstimationError(f"calibration_frames: must be >= 1, got {n_frames}")
+        self._calib_frames, self._calib_needed = [], int(n_frames)
+
+    @property
+    def calibrating(self) -> bool:
+        return self._calib_frames is not None
+
+    def _collect_calibration(self, position: np.ndarray, orientation: np.ndarray) -> None:
+        self._calib_frames.append((position, orientation))
+        if len(self._calib_frames) < self._calib_needed:
+            return
+        frames, self._calib_frames = self._calib_frames, None
+        try:
+            p, q = average_frames([f[0] for f in frames], [f[1] for f in frames])
+            cal = PoseCalibrator(self.model).calibrate(p, q, f"held pose ({len(frames)} frames)")
+        except ExoEstimationError as exc:
+            self.errors += 1
+            self.last_error = f"calibration failed: {exc}"
+            return
+        self.tracker.set_calibration(cal.segment_R_link)
+        self.calibration, self.calibration_changed = cal, True
+
+    # ---------------------------------------------------------------- IK quality
+    def residual_summary(self, window: bool = True) -> dict[str, tuple[float, float]]:
+        """{segment: (mean, max) weighted IK residual in deg} over the last `RESIDUAL_WINDOW`
+        frames (`window`) or every frame so far; flagged frames included."""
+        if window:
+            if not self._residuals:
+                return {}
+            R = np.degrees(np.array(self._residuals))
+            return {s: (float(R[:, k].mean()), float(R[:, k].max())) for k, s in enumerate(self.tracker.fitted)}
+        if not self._res_n:
+            return {}
+        m, x = np.degrees(self._res_sum / self._res_n), np.degrees(self._res_max)
+        return {s: (float(m[k]), float(x[k])) for k, s in enumerate(self.tracker.fitted)}
+
+    @property
+    def iterations_mean(self) -> float:
+        return float(np.mean(self._iterations)) if self._iterations else 0.0
 
     # ---------------------------------------------------------------- input
     def decode_error(self, topic: str, exc: Exception) -> None:
@@ -156,6 +228,16 @@ class HumanStateAssembler:
     def pending(self) -> int:
         """Segment frames still waiting for their ImuFrame."""
         return len(self._waiting)
+
+    def flush(self) -> list[tuple[dict, HumanStateData]]:
+        """The end of the input: the waiting segment frames, in order, with the gyros they have."""
+        out: list = []
+        while self._waiting:
+            _, seg = self._waiting.popitem(last=False)
+            st = self._process(seg)
+            if st is not None:
+                out.append((seg, st))
+        return out
 
     # ---------------------------------------------------------------- pairing
     def _drain(self, out: list) -> None:
@@ -193,14 +275,28 @@ class HumanStateAssembler:
             abase = alphas = None
             if seg["acceleration"] is not None and seg["angular_acceleration"] is not None:
                 abase, alphas = seg["acceleration"][base], seg["angular_acceleration"][rows]
+            if self._calib_frames is not None:
+                self._collect_calibration(seg["position"][rows], seg["orientation_xyzw"][rows])
             t0 = time.perf_counter()
             st = self.tracker.update(seg["t"], seg["position"][rows], seg["orientation_xyzw"][rows], vbase,
                                      omegas if omegas and self.model.base_link in omegas else None, abase, alphas)
             self.ik_time.append(time.perf_counter() - t0)
-            self.acc_frames[st.acceleration_source] += 1
         except ExoEstimationError as exc:
             self.errors += 1
             self.last_error = str(exc)
             return None
+        if st.ik_segment_residual_rad is not None:
+            r = st.ik_segment_residual_rad
+            self._residuals.append(r)
+            self._res_sum = r.copy() if self._res_sum is None else self._res_sum + r
+            self._res_max = r.copy() if self._res_max is None else np.maximum(self._res_max, r)
+            self._res_n += 1
+        self._iterations.append(st.ik_iterations)
+        if st.ik_flagged:
+            self.ik_flagged += 1
+            self.flag_reasons[st.ik_flag_kind] += 1
+            self.last_flagged = f"t={seg['t']:.3f} s, sample {seg['sample_counter']}: {st.ik_flag_reason}"
+            return None
+        self.acc_frames[st.acceleration_source] += 1
         self.frames += 1
         return st
