@@ -189,6 +189,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     imu_t = _n(te_params.imu_topic)
     shoes_t = _n(te_params.shoes_topic)
     paexo_t = _n(te_params.paexo_topic)
+    contacts_t = _n(te_params.foot_contacts_topic) if te_params.foot_contacts_topic else "/"
     have, copyable = usable_topics(reader)
     if not state_from_bag and seg_t not in have:
         if state_t in have:
@@ -198,6 +199,10 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                               f"(exo_msgs/HumanState): the joint state cannot be computed; topics: {sorted(have)}", bag)
     if state_from_bag and state_t not in have:
         raise ReestimateError(f"bag {bag} has no {state_t} (exo_msgs/HumanState) for --state-from-bag", bag)
+    if contacts_t != "/" and contacts_t not in have:
+        print(f"reestimate: note: no {contacts_t} in the bag: the feet in contact are detected from their motion",
+              file=sys.stderr)
+        te_params, contacts_t = te_params.replace(foot_contacts_topic=""), "/"
     shoe_pairs = None
     if est_params.ground_contacts == "estimated":
         shoes_t = "/"  # suit only: no shoe topic is read
@@ -229,7 +234,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     copied = [t for t in (_n(c) for c in COPIED_TOPICS) if t in copyable]
     inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
               if copy_inputs and t in copyable and (t != state_t)]
-    wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
+    wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, contacts_t, "/shoes/left", "/shoes/right",
+              *copied} & have
     from .typestore import serialize
 
     total = reader.counts.get(state_t if state_from_bag else seg_t, 0)
@@ -304,6 +310,8 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                     emit(est.on_group("shoes", lw), ts)
             elif topic == paexo_t:
                 emit(est.on_group("exo", msg), ts)
+            elif topic == contacts_t:
+                emit(est.on_group("contacts", msg), ts)
             elif hs is not None and topic == seg_t:
                 states(hs.on_segments(msg), ts)
             elif hs is None and topic == state_t:

@@ -365,6 +365,16 @@ def estimator_frame_from_msgs(state, imu=None, shoes=None, exo_wrenches=None):
                           ds=s["velocity"], dds=s["acceleration"], joint_names=s["joint_names"], t=s["t"], **kw)
 
 
+def feet_in_contact(msg) -> tuple[str, ...]:
+    """The feet touching the ground in a contact-flag JointState (`<Foot>_<Heel|Toe|...>`, position
+    > 0.5 = contact; exo import-mvnx writes MVN's footContacts so): a foot with any point in contact."""
+    on = set()
+    for name, v in zip(msg.name, arr(msg.position)):
+        if v > 0.5:
+            on.add(str(name).split("_", 1)[0])
+    return tuple(sorted(on))
+
+
 def exo_wrench_names(wrenches) -> tuple[str, ...]:
     return link_wrench_arrays_from_msg(wrenches)[0]
 

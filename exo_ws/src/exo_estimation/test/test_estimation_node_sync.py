@@ -139,3 +139,30 @@ def test_node_declares_the_schema_with_ranges():
             TorqueEstimatorNode()
     finally:
         rclpy.try_shutdown()
+
+
+def test_recorded_foot_contacts_choose_the_feet_in_contact():
+    """ground_contacts estimated + foot_contacts_topic: the core waits for a contact-flag JointState
+    (names <Foot>_Heel/_Toe as exo import-mvnx writes them) and the estimate uses the recorded feet,
+    not a detection: only the left foot flagged -> only the left foot in contact."""
+    from types import SimpleNamespace
+
+    from exo_estimation import convert
+
+    hm = model("02")
+    p = TorqueEstimatorParams(urdf_path=URDF, mode="task2", session="NE", stale_timeout_s=0.0,
+                              sync_tolerance_s=0.002, startup_timeout_s=0.3, foot_contacts_topic="xsens/foot_contacts")
+    core = TorqueEstimatorCore(p, EstimatorParams(ground_contacts="estimated", unknown_wrench_links=()), model=hm)
+    assert set(core.groups) == {"imu", "contacts"}
+    case = generate_case(hm, 1, payload_point=(0.0, 0.0, -0.05), left_hand_support=False)
+    st, imu, _, _ = _messages(hm, case, 0, 10.0)
+    flags = SimpleNamespace(header=st.header, name=["LeftFoot_Heel", "LeftFoot_Toe", "RightFoot_Heel", "RightFoot_Toe"],
+                            position=[1.0, 0.0, 0.0, 0.0])
+    assert convert.feet_in_contact(flags) == ("LeftFoot",)
+    core.add_group("imu", imu)
+    core.add_state(st)
+    assert _run(core) == []  # the contacts have not arrived: waited for
+    core.add_group("contacts", flags)
+    (r, est), = _run(core)
+    assert est is not None, (core.last_error, core.last_field)
+    assert tuple(est.feet_in_contact) == ("LeftFoot",) and est.contact_source == "estimated"

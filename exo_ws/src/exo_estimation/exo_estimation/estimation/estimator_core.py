@@ -60,6 +60,9 @@ class TorqueEstimatorParams(ParamsBase):
     imu_topic: str = param("xsens/imu_frame", "input: exo_msgs/ImuFrame")
     shoes_topic: str = param("shoes/wrenches", "input: exo_msgs/LinkWrenches of the feet")
     paexo_topic: str = param("paexo/forces", "input (session WE): exo_msgs/PaexoForces")
+    foot_contacts_topic: str = param("", "input with ground_contacts estimated: sensor_msgs/JointState of "
+                                     "foot contact flags (position 1 = contact; names <Foot>_Heel/_Toe, as "
+                                     "exo import-mvnx writes MVN's footContacts); empty: detect from the feet")
     torques_topic: str = param("joint_torques", "output: exo_msgs/JointTorques")
     torque_states_topic: str = param("joint_torques/joint_states", "output: sensor_msgs/JointState (effort)")
     wrenches_topic: str = param("estimator/wrenches", "output: exo_msgs/LinkWrenches (estimated external wrenches)")
@@ -100,6 +103,8 @@ class TorqueEstimatorCore:
         self.groups = {"imu": StampBuffer()}
         if self.est_params.ground_contacts == "measured":  # suit only: the feet are estimated
             self.groups["shoes"] = StampBuffer()
+        elif params.foot_contacts_topic:
+            self.groups["contacts"] = StampBuffer()
         if self.session == "WE":
             self.groups["exo"] = StampBuffer()
         self.pending: deque = deque()  # (t, state message, arrival)
@@ -150,7 +155,10 @@ class TorqueEstimatorCore:
     def frame(self, r: ReadyFrame):
         """The EstimatorFrame of a ready frame (MeasurementError naming a bad field)."""
         exo = r.chosen["exo"].wrenches if "exo" in r.chosen else None
-        return convert.estimator_frame_from_msgs(r.state, r.chosen.get("imu"), r.chosen.get("shoes"), exo)
+        frame = convert.estimator_frame_from_msgs(r.state, r.chosen.get("imu"), r.chosen.get("shoes"), exo)
+        if "contacts" in r.chosen:
+            frame.foot_contacts = convert.feet_in_contact(r.chosen["contacts"])
+        return frame
 
     def estimate(self, r: ReadyFrame) -> TorqueEstimate | None:
         """The estimate of a ready frame, or None (dropped: `last_error`, `last_field` say why)."""

@@ -57,6 +57,8 @@ class TorqueEstimatorNode(ExoNode):
         self.create_subscription(ImuFrame, p.imu_topic, lambda m: self.on_group("imu", m), qos)
         if "shoes" in self.core.groups:
             self.create_subscription(LinkWrenches, p.shoes_topic, lambda m: self.on_group("shoes", m), qos)
+        if "contacts" in self.core.groups:
+            self.create_subscription(JointState, p.foot_contacts_topic, lambda m: self.on_group("contacts", m), qos)
         if "exo" in self.core.groups:
             self.create_subscription(PaexoForces, p.paexo_topic, lambda m: self.on_group("exo", m), qos)
         self.create_timer(0.02, self.process)
