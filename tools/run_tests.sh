@@ -8,6 +8,8 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$top"
 # shellcheck disable=SC1091
 source tools/env.sh
+# Debian's headless Chromium for the browser tests of `exo view` (skipped when present)
+tools/ensure_chromium.sh || exit 1
 python -m pytest "$@"
 rc=$?
 if [ "$rc" -eq 5 ]; then echo "run_tests: pytest collected no test" >&2; exit 1; fi

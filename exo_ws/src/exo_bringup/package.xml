@@ -15,6 +15,7 @@
   <exec_depend>exo_control</exec_depend>
   <exec_depend>exo_sim_bridge</exec_depend>
   <exec_depend>exo_bag</exec_depend>
+  <exec_depend>exo_viz</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>

@@ -22,6 +22,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "analyze": ("exo_bag.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
     "demo": ("exo_bringup.demo", "the simulated overhead session end to end"),
+    "view": ("exo_viz.view.app", "the subject live in a web page (or a bag replayed)"),
 }
 
 

@@ -47,7 +47,7 @@ from exo_bag.nodes.bag_convert import matched_qos, message_class, qos_to_dict
 STANDARD_TYPES = {
     "sensor_msgs/msg/Imu", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped",
     "diagnostic_msgs/msg/DiagnosticArray", "visualization_msgs/msg/MarkerArray",
-    "rosgraph_msgs/msg/Clock", "geometry_msgs/msg/PoseStamped", "std_msgs/msg/String",
+    "rosgraph_msgs/msg/Clock", "geometry_msgs/msg/PoseStamped", "std_msgs/msg/String", "tf2_msgs/msg/TFMessage",
 }
 ALWAYS_EXCLUDED = {"/rosout", "/parameter_events"}
 

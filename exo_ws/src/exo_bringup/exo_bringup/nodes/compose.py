@@ -45,6 +45,7 @@ COMPONENTS = {
     ("exo_control", "paexo_injection"): Component("exo_control.nodes.paexo_injection", "PaexoInjection", "",
                                                   "paexo_injection"),
     ("exo_control", "game_targets"): Component("exo_control.nodes.game_targets", "GameTargets", "", "game_targets"),
+    ("exo_viz", "human_viz"): Component("exo_viz.nodes.human_viz", "HumanViz", "", "human_viz"),
 }
 
 
@@ -62,7 +63,8 @@ def _startup_errors():
 
     errs = [ParameterError, OSError]
     for mod, name in (("exo_estimation.errors", "ExoEstimationError"), ("exo_control.errors", "ExoControlError"),
-                      ("exo_sim_bridge.errors", "ExoSimBridgeError"), ("exo_estimation.nodes.xsens_ingest", "StartupError"),
+                      ("exo_sim_bridge.errors", "ExoSimBridgeError"), ("exo_viz.errors", "VizError"),
+                      ("exo_estimation.nodes.xsens_ingest", "StartupError"),
                       ("exo_estimation.nodes.insole_ingest", "StartupError")):
         try:
             errs.append(getattr(importlib.import_module(mod), name))

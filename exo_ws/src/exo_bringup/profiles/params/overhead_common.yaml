@@ -42,11 +42,18 @@ bag_recorder:
     # everything exo reestimate needs (/xsens/segments for human_state's IK) and the analysis reads
     topics: [/joint_torques, /sim/truth/joint_torques, /human_state, /xsens/imu_frame, /xsens/segments,
              /shoes/wrenches, /effort, /paexo/forces, /sim/truth/wrenches, /diagnostics,
-             /game/status, /game/target]
+             /game/status, /game/target,
+             # the subject for Foxglove / RViz / exo view --bag (human_viz) and the forces it draws
+             /robot_description, /tf, /viz/markers, /estimator/wrenches, /exo/wrenches]
     discovery_period: 0.2
     subject: exoSubject01
     session: NE
     profile: overhead
+human_viz:
+  ros__parameters:
+    urdf_path: exoSubject01        # the estimator's model: /tf is its forward kinematics
+    tf_rate_hz: 60.0               # every human_state of the 60 Hz simulated suit
+    markers_rate_hz: 30.0
 game_targets:
   ros__parameters:
     urdf_path: exoSubject01

@@ -1,0 +1,163 @@
+"""human_viz: the subject for any ROS tool (RViz, Foxglove, rosbag2): /robot_description, /tf, markers.
+
+Subscribes ``human_state`` (exo_msgs/HumanState), ``joint_torques`` (JointTorques),
+``paexo/forces`` (PaexoForces) and ``exo/wrenches`` (LinkWrenches: other exoskeletons' support),
+``estimator/wrenches`` (LinkWrenches), ``game/target`` (GameTarget), ``game/status`` (GameStatus).
+Publishes
+
+- ``/robot_description`` (std_msgs/String, reliable, transient local, once): the URDF in use;
+- ``/tf`` (tf2_msgs/TFMessage): every link of the model for each human state (at most
+  ``tf_rate_hz``), computed with Pinocchio forward kinematics of the estimator's model
+  (`scene.link_frames`): ``world -> Pelvis`` (the base pose) and one ``parent -> child``
+  transform per URDF joint, stamped with the state's stamp;
+- ``viz/markers`` (visualization_msgs/MarkerArray, ``markers_rate_hz``): one sphere per
+  anatomical joint whose size and colour follow its effort, green to red (seed 003 Fig. 11;
+  ``sphere_mode: change`` with ``reference_bag``: the change against the NE session, for WE
+  sessions), the support force arrows (PAEXO and other exoskeletons), the estimated external
+  force arrows, the game target (`convert.marker_array_to_msg`);
+- ``/diagnostics``.
+
+The inputs are subscribed best effort with a small queue (``queue_depth``, 5): the node keeps the
+latest sample of each and never holds back a publisher of the graph. Composable
+(exo_bringup ``compose``): in one process it takes the messages from the local bus; its
+callbacks only store the latest message or compute one frame's transforms (~1 ms).
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from exo_msgs.msg import GameStatus, GameTarget, HumanState, JointTorques, LinkWrenches, PaexoForces
+from exo_runtime.composition import ExoNode
+from exo_runtime.node_runner import run_node
+from exo_runtime.parameters import ParameterError, declare
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import String
+from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
+
+from exo_viz import convert as V
+from exo_viz.errors import VizError
+from exo_viz.params import HumanVizParams
+from exo_viz.scene.subject import SubjectScene
+
+NODE_NAME = "human_viz"
+
+
+def build_scene(p: HumanVizParams) -> SubjectScene:
+    """The scene of the node's parameters (model, sphere style, NE reference)."""
+    from exo_estimation.model.human_model import HumanModel
+
+    from exo_viz.scene.reference import reference_from_bag
+
+    hm = HumanModel.from_urdf(p.urdf_path, p.models_dir or None)
+    scene = SubjectScene(hm, p.style(), force_scale=p.force_scale_m_per_n, min_force=p.min_force_n)
+    if p.reference_bag:
+        scene.reference = reference_from_bag(scene.effort_map, p.reference_bag)
+    return scene
+
+
+class HumanViz(ExoNode):
+    """Thin adapter: messages -> SubjectScene -> TFMessage / MarkerArray."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self.p = p = declare(self, HumanVizParams)
+        self.scene = build_scene(p)
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.pub_desc = self.create_publisher(String, p.description_topic, latched)
+        self.pub_tf = self.create_publisher(TFMessage, p.tf_topic, 10)
+        self.pub_markers = self.create_publisher(MarkerArray, p.markers_topic, 10)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.pub_desc.publish(V.robot_description_to_msg(self.scene.human_model.urdf_text))
+        small = QoSProfile(depth=p.queue_depth, reliability=ReliabilityPolicy.BEST_EFFORT)
+        s = self.scene
+        self.states = self.tf_sent = self.markers_sent = self.errors = 0
+        self.last_error = ""
+        self._last_tf = -1e9
+        self._tf_period = 1.0 / p.tf_rate_hz if p.tf_rate_hz > 0 else 0.0
+        self._dirty = False
+        self._stamp = None
+        self.create_subscription(HumanState, p.state_topic, self._on_state, small)
+        for msg_type, topic, fn in (
+                (JointTorques, p.torques_topic, s.on_torques),
+                (PaexoForces, p.paexo_topic, lambda m: s.on_support("paexo", m)),
+                (LinkWrenches, p.exo_wrenches_topic, lambda m: s.on_support("exo", m)),
+                (LinkWrenches, p.external_topic, s.on_external),
+                (GameStatus, p.status_topic, s.on_status)):
+            self.create_subscription(msg_type, topic, self._guard(fn), small)
+        target_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                                durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.create_subscription(GameTarget, p.target_topic, self._guard(s.on_target), target_qos)
+        self.create_timer(1.0 / p.markers_rate_hz, self._publish_markers)
+        if p.diagnostic_period_s > 0:
+            self.create_timer(p.diagnostic_period_s, self._diagnostics)
+        self.get_logger().info(
+            f"human_viz: {len(s.tree.links)} links, {len(s.groups)} joint spheres ({p.sphere_mode}"
+            f"{', NE reference ' + p.reference_bag if s.reference is not None else ''}) on {p.urdf_path}; "
+            f"publishing {p.description_topic}, {p.tf_topic}, {p.markers_topic}")
+
+    def _guard(self, fn):
+        def run(msg):
+            try:
+                fn(msg)
+                self._dirty = True
+            except (VizError, ValueError) as exc:  # a bad message: count it, keep running
+                self.errors += 1
+                self.last_error = str(exc)
+        return run
+
+    def _on_state(self, msg: HumanState) -> None:
+        try:
+            self.scene.on_state(msg)
+            self.states += 1
+            self._stamp = msg.header.stamp
+            self._dirty = True
+            now = time.monotonic()
+            if self._tf_period and now - self._last_tf < self._tf_period:
+                return
+            poses = self.scene.poses()
+        except (VizError, ValueError) as exc:
+            self.errors += 1
+            self.last_error = str(exc)
+            return
+        self._last_tf = now
+        self.pub_tf.publish(V.tf_message_to_msg(poses, msg.header.stamp))
+        self.tf_sent += 1
+
+    def _publish_markers(self) -> None:
+        if not self._dirty or self._stamp is None:
+            return
+        self._dirty = False
+        s = self.scene
+        try:
+            arr = V.marker_array_to_msg(self._stamp, s.spheres(), s.support_arrows(), s.external_arrows(), s.target)
+        except (VizError, ValueError) as exc:
+            self.errors += 1
+            self.last_error = str(exc)
+            return
+        self.pub_markers.publish(arr)
+        self.markers_sent += 1
+
+    def _diagnostics(self) -> None:
+        st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
+        st.level = DiagnosticStatus.OK if self.errors == 0 else DiagnosticStatus.WARN
+        st.message = "publishing" if self.states else "waiting for human_state"
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
+            ("frames", self.states), ("tf_published", self.tf_sent), ("markers_published", self.markers_sent),
+            ("errors", self.errors), ("last_error", self.last_error))]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(arr)
+
+
+def main(args: list[str] | None = None) -> int:
+    from exo_estimation.errors import ExoEstimationError
+
+    return run_node(HumanViz, NODE_NAME, args, startup_errors=(VizError, ParameterError, ExoEstimationError))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
