@@ -17,6 +17,13 @@ state or an estimate); CPU per process (psutil, user + system over the run). The
 separate deployment at the same rate: the one-process p99 is printed as a ratio against it.
 Targets: end-to-end p99 <= 5 ms at 60 Hz, 240 Hz sustained with 0 drops, first 3 s no worse
 than the rest.
+
+`--with-view`: each configuration runs twice in the same run (`--repeats` times each, alternated):
+without and with the subject's view, i.e. human_viz in the graph (subscribing /human_state,
+/joint_torques, ..., publishing /tf and the markers, recorded too) plus `exo view` on a free
+port with a headless Chromium (Debian's /usr/bin/chromium driven by playwright) showing the page
+for the whole stream. The "with view" p99 is printed as a ratio against "without view", and the
+spread between repeats of the same variant tells the noise.
 """
 from __future__ import annotations
 
@@ -26,6 +33,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -42,7 +50,8 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: int, bag: Path) -> Path:
+def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: int, bag: Path,
+            with_view: bool = False) -> Path:
     urdf = "exoSubject01"
     params = {
         "xsens_ingest": {"port": mvn_port, "mvn_rate_hz": rate},
@@ -55,11 +64,16 @@ def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: i
     pf = tmp / "params.yaml"
     pf.write_text(yaml.safe_dump({k: {"ros__parameters": v} for k, v in params.items()}))
     nodes = [{"package": "exo_estimation", "executable": n, "name": n, "parameters": [str(pf)]} for n in CHAIN]
+    if with_view:
+        params["human_viz"] = {"urdf_path": urdf}
+        params["bag_recorder"]["topics"] += ["/tf", "/viz/markers", "/robot_description"]
+        pf.write_text(yaml.safe_dump({k: {"ros__parameters": v} for k, v in params.items()}))
+        nodes.append({"package": "exo_viz", "executable": "human_viz", "name": "human_viz", "parameters": [str(pf)]})
     nodes.append({"package": "exo_bag", "executable": "bag_recorder", "name": "bag_recorder", "parameters": [str(pf)]})
     data = {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}, "nodes": nodes}
     if deployment == "one_process":
         data["one_process"] = list(CHAIN)
-    path = tmp / f"latency_{deployment}_{rate:g}.yaml"
+    path = tmp / f"latency_{deployment}_{rate:g}{'_view' if with_view else ''}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
 
@@ -75,13 +89,53 @@ def _cpu(procs) -> dict:
     return out
 
 
-def run_one(rate: float, deployment: str, seconds: float, env: dict) -> dict:
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run", "--disable-quic", "--enable-unsafe-swiftshader",
+                 "--use-angle=swiftshader"]
+
+
+class View:
+    """`exo view` on a free port and a headless Chromium showing its page (the view "open")."""
+
+    def __init__(self, env: dict):
+        from playwright.sync_api import sync_playwright
+
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            self.port = s.getsockname()[1]
+        self.proc = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "view", "--port", str(self.port)],
+                                     env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                     start_new_session=True)
+        for line in self.proc.stdout:
+            if "open http://" in line:
+                break
+        else:
+            raise RuntimeError("exo view did not start")
+        threading.Thread(target=lambda: [None for _ in self.proc.stdout], daemon=True).start()
+        self.pw = sync_playwright().start()
+        self.browser = self.pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
+        self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
+        self.page.goto(f"http://127.0.0.1:{self.port}/")
+        self.page.wait_for_selector("#exo-stale", timeout=60000)
+
+    def seen(self) -> str:
+        return self.page.inner_text("#exo-effort-whole_body")
+
+    def close(self) -> None:
+        import signal
+        self.browser.close()
+        self.pw.stop()
+        os.killpg(self.proc.pid, signal.SIGINT)
+        self.proc.wait(timeout=30)
+
+
+def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False) -> dict:
     import psutil
 
     tmp = Path(tempfile.mkdtemp(prefix=f"bench-latency-{deployment}-"))
     mvn_port, shoe_port = _free_port(), _free_port()
     bag = tmp / "bag"
-    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag)
+    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag, with_view)
     launch = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "launch", str(prof), "--timeout", "10"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
                               start_new_session=True)
@@ -103,6 +157,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict) -> dict:
         if launch.poll() is not None:
             raise RuntimeError("graph failed:\n" + "\n".join(log[-30:]))
         time.sleep(0.2)
+    view = View(env) if with_view else None
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
@@ -117,6 +172,11 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict) -> dict:
         s.wait(timeout=seconds + 60)
     time.sleep(1.5)
     cpu1 = _cpu(kids)
+    view_seen = ""
+    if view is not None:
+        view_seen = view.seen()
+        view_cpu = _cpu([psutil.Process(view.proc.pid)])
+        view.close()
     import signal
     os.killpg(launch.pid, signal.SIGINT)
     launch.wait(timeout=60)
@@ -129,7 +189,10 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict) -> dict:
     except RuntimeError:
         print("\n".join(line for line in log[-60:] if "recording /" not in line), file=sys.stderr)
         raise
-    return res | {"cpu": cpu, "deployment": deployment, "rate": rate, "log": log}
+    if view is not None:
+        cpu["exo view (total over the run, s)"] = next(iter(view_cpu.values()), ("", 0.0))[1]
+    return res | {"cpu": cpu, "deployment": deployment, "rate": rate, "log": log, "view": with_view,
+                  "view_seen": view_seen}
 
 
 def analyse(bag: Path, rate: float, sent: int) -> dict:
@@ -171,6 +234,9 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--rates", default="60,240")
     ap.add_argument("--deployments", default="separate,one_process")
+    ap.add_argument("--with-view", action="store_true",
+                    help="run every configuration without and with the view (human_viz + exo view + a browser)")
+    ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     args = ap.parse_args(argv)
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
@@ -179,11 +245,15 @@ def main(argv=None) -> int:
     deps = [d.strip() for d in args.deployments.split(",")]
     results = []
     print(f"load average at start: {os.getloadavg()}", flush=True)
-    for rate in rates:
-        for dep in deps:
-            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s ...", flush=True)
-            r = run_one(rate, dep, args.seconds, env)
+    variants = (False, True) if args.with_view else (False,)
+    runs = [(rate, dep, v) for rate in rates for dep in deps for _ in range(args.repeats) for v in variants]
+    for rate, dep, v in runs:
+        if True:
+            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s{' WITH the view' if v else ''} ...", flush=True)
+            r = run_one(rate, dep, args.seconds, env, with_view=v)
             results.append(r)
+            if v:
+                print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
             s = r["stats"]
             print(f"   frames sent {r['sent']}, imu_frame {r['imu']}, human_state {r['states']}, joint_torques "
                   f"{r['torques']}, matched {r['matched']}: drops {r['drops']}")
@@ -194,14 +264,28 @@ def main(argv=None) -> int:
             for name, pct in sorted(r["cpu"].items(), key=lambda kv: -kv[1]):
                 print(f"   CPU {pct:5.1f} %  {name}")
     print(f"\nload average at end: {os.getloadavg()}")
-    print(f"{'rate':>5} {'deployment':<12} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} {'drops':>6} "
-          f"{'ratio p99 vs separate':>22}")
+    print(f"{'rate':>5} {'deployment':<12} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} "
+          f"{'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21}")
     for r in results:
-        base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"), None)
+        base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"
+                     and not b["view"]), None)
+        nov = [b for b in results if b["rate"] == r["rate"] and b["deployment"] == r["deployment"] and not b["view"]]
         ratio = r["stats"]["end to end"][1] / base["stats"]["end to end"][1] if base else float("nan")
+        ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
+                   if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} "
-              f"{r['drops']:>6d} {ratio:>22.3f}")
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {'yes' if r['view'] else 'no':<5} {med:>10.2f} {p99:>7.2f} "
+              f"{mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} {ratio_v:>21.3f}")
+    if args.with_view:
+        for rate in rates:
+            for dep in deps:
+                for v in variants:
+                    rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v]
+                    med = [r["stats"]["end to end"][0] for r in rs]
+                    p99 = [r["stats"]["end to end"][1] for r in rs]
+                    print(f"{rate:g} Hz {dep} {'with' if v else 'without'} view: e2e median "
+                          f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
+                          f"ms (runs {', '.join(f'{x:.2f}' for x in p99)})")
     return 0
 
 

@@ -222,6 +222,8 @@ def main(argv: list[str]) -> int:
     t_start = time.monotonic()
     say(f"exo demo: simulated overhead session(s) {', '.join(sessions)}, {duration:g} s each, "
         f"subject {URDF}, ROS_DOMAIN_ID {domain}, output {out}")
+    say(f"exo demo: watch it live: in another shell, source tools/env.sh && exo view --domain-id {domain}, "
+        f"then open http://127.0.0.1:8080/")
     bags = {}
     for name in sessions:
         say(f"== {name}: exo launch {SESSION_PROFILES[name]}")
@@ -265,6 +267,9 @@ def main(argv: list[str]) -> int:
     say(f"exo demo: done in {summary['wall_time_s']:.0f} s; outputs in {out}")
     if report.exists():
         say(f"exo demo: report {report}")
+    for name, bag in bags.items():
+        say(f"exo demo: replay {name} in the browser: exo view --bag {bag}"
+            + (f" --reference {bags['NE']}" if name == "WE" and "NE" in bags else ""))
     (out / "summary.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n", encoding="utf-8")
     return 0 if rc == 0 else 1

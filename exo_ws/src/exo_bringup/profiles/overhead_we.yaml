@@ -11,5 +11,5 @@ nodes:
   - {package: exo_control, executable: paexo_injection, name: paexo_injection, parameters: [params/overhead_we.yaml]}
   - {package: exo_estimation, executable: torque_estimator, name: torque_estimator, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}
   - {package: exo_control, executable: game_targets, name: game_targets, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}
-  - {package: exo_viz, executable: human_viz, name: human_viz, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}
+  - {package: exo_viz, executable: human_viz, name: human_viz, parameters: [params/overhead_common.yaml]}
   - {package: exo_bag, executable: bag_recorder, name: bag_recorder, parameters: [params/overhead_common.yaml, params/overhead_we.yaml]}

@@ -81,16 +81,18 @@ def _arrows(kit, stamp, ns: str, arrows, rgba, shaft: float = 0.02):
             for k in range(len(arrows))]
 
 
-def marker_array_to_msg(stamp, spheres=None, support=None, external=None, target=None, kit: MessageKit = RCLPY):
+def marker_array_to_msg(stamp, spheres=None, support=None, external=None, target=None, spheres_stamp=None,
+                        kit: MessageKit = RCLPY):
     """visualization_msgs/MarkerArray (module docstring). `stamp`: a Time message; `spheres`:
     `scene.effort.Spheres`; `support`, `external`: `scene.forces.Arrows`; `target`: a dict with
-    `position` (3,), `radius` (m), `start_point` (3,) or None."""
+    `position` (3,), `radius` (m), `start_point` (3,) or None. `spheres_stamp`: the stamp of the
+    joint torques the spheres show (default `stamp`, the human state's)."""
     ms = [_marker(kit, stamp, "", "", 0, SPHERE, action=DELETEALL)]
     if spheres is not None:
         for k, (name, link) in enumerate(zip(spheres.names, spheres.links)):
             d = 2.0 * float(spheres.radius[k])
             r, g, b = (float(x) for x in spheres.rgb[k])
-            ms.append(_marker(kit, stamp, link, "effort", k, SPHERE, scale=(d, d, d), rgba=(r, g, b, 0.9),
+            ms.append(_marker(kit, stamp if spheres_stamp is None else spheres_stamp, link, "effort", k, SPHERE, scale=(d, d, d), rgba=(r, g, b, 0.9),
                               frame_locked=True, text=f"{name} {spheres.value[k]:.2f} N m"))
     if support is not None:
         ms += _arrows(kit, stamp, "support", support, SUPPORT_RGBA)

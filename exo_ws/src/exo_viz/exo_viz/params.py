@@ -16,12 +16,14 @@ class HumanVizParams(ParamsBase):
     sphere_mode: str = param("effort", "sphere colour and size: the joint effort, or its change against NE",
                              choices=MODES)
     reference_bag: str = param("", "NE bag of the change mode (per-block NE joint efforts)")
-    effort_full_scale_nm: float = param(40.0, "joint effort shown fully red", unit="N m", low=1e-3)
+    effort_full_scale_nm: float = param(30.0, "joint effort shown fully red", unit="N m", low=1e-3)
     change_full_scale_nm: float = param(10.0, "effort change shown fully red (increase) / green (reduction)",
                                         unit="N m", low=1e-3)
-    sphere_radius_min: float = param(0.025, "sphere radius at zero effort (no change)", unit="m", low=1e-4, high=1.0)
-    sphere_radius_max: float = param(0.07, "sphere radius at full scale", unit="m", low=1e-4, high=1.0)
-    force_scale_m_per_n: float = param(0.005, "arrow length per newton", unit="m/N", low=0.0)
+    sphere_radius_min: float = param(0.03, "sphere radius at zero effort (no change)", unit="m", low=1e-4, high=1.0)
+    sphere_radius_max: float = param(0.08, "sphere radius at full scale", unit="m", low=1e-4, high=1.0)
+    force_scale_m_per_n: float = param(0.008, "support arrow length per newton", unit="m/N", low=0.0)
+    external_scale_m_per_n: float = param(0.001, "external-force arrow length per newton (feet carry ~300 N)",
+                                          unit="m/N", low=0.0)
     min_force_n: float = param(0.5, "forces below this are not drawn", unit="N", low=0.0)
     tf_rate_hz: float = param(60.0, "highest /tf rate (0 = every human_state)", unit="Hz", low=0.0, high=2000.0)
     markers_rate_hz: float = param(30.0, "marker array rate", unit="Hz", low=0.1, high=120.0)

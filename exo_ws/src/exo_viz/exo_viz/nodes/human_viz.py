@@ -52,7 +52,8 @@ def build_scene(p: HumanVizParams) -> SubjectScene:
     from exo_viz.scene.reference import reference_from_bag
 
     hm = HumanModel.from_urdf(p.urdf_path, p.models_dir or None)
-    scene = SubjectScene(hm, p.style(), force_scale=p.force_scale_m_per_n, min_force=p.min_force_n)
+    scene = SubjectScene(hm, p.style(), force_scale=p.force_scale_m_per_n, external_scale=p.external_scale_m_per_n,
+                         min_force=p.min_force_n)
     if p.reference_bag:
         scene.reference = reference_from_bag(scene.effort_map, p.reference_bag)
     return scene
@@ -81,8 +82,13 @@ class HumanViz(ExoNode):
         self._dirty = False
         self._stamp = None
         self.create_subscription(HumanState, p.state_topic, self._on_state, small)
+        self._torques_stamp = None
+
+        def on_torques(msg):
+            s.on_torques(msg)
+            self._torques_stamp = msg.header.stamp
         for msg_type, topic, fn in (
-                (JointTorques, p.torques_topic, s.on_torques),
+                (JointTorques, p.torques_topic, on_torques),
                 (PaexoForces, p.paexo_topic, lambda m: s.on_support("paexo", m)),
                 (LinkWrenches, p.exo_wrenches_topic, lambda m: s.on_support("exo", m)),
                 (LinkWrenches, p.external_topic, s.on_external),
@@ -133,7 +139,8 @@ class HumanViz(ExoNode):
         self._dirty = False
         s = self.scene
         try:
-            arr = V.marker_array_to_msg(self._stamp, s.spheres(), s.support_arrows(), s.external_arrows(), s.target)
+            arr = V.marker_array_to_msg(self._stamp, s.spheres(), s.support_arrows(), s.external_arrows(), s.target,
+                                        spheres_stamp=self._torques_stamp)
         except (VizError, ValueError) as exc:
             self.errors += 1
             self.last_error = str(exc)

@@ -87,10 +87,10 @@ class SphereStyle:
     """How efforts become spheres (module docstring). Full scales in N m, radii in m."""
 
     mode: str = "effort"
-    effort_full_scale: float = 40.0
+    effort_full_scale: float = 30.0
     change_full_scale: float = 10.0
-    radius_min: float = 0.025
-    radius_max: float = 0.07
+    radius_min: float = 0.03
+    radius_max: float = 0.08
     alpha: float = 0.9
 
     def __post_init__(self):

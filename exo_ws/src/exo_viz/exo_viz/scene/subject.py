@@ -42,7 +42,8 @@ class SubjectScene:
     human_model: object
     style: SphereStyle = field(default_factory=SphereStyle)
     reference: object = None                 # scene.reference.NeReference (change mode)
-    force_scale: float = 0.005
+    force_scale: float = 0.008            # m/N of the support arrows (PAEXO: ~40 N -> 0.32 m)
+    external_scale: float = 0.001         # m/N of the external ones (a foot: ~300 N -> 0.3 m)
     min_force: float = 0.5
 
     def __post_init__(self):
@@ -119,11 +120,11 @@ class SubjectScene:
                                 style.radius_max, style.alpha)
         return spheres(self.groups, self.efforts, style, self.reference_efforts() if mode == "change" else None)
 
-    def _arrows(self, ws: list[Wrenches]) -> Arrows:
+    def _arrows(self, ws: list[Wrenches], scale: float) -> Arrows:
         poses = self.poses()
         if poses is None or not ws:
             return Arrows.empty()
-        parts = [wrench_arrows(poses, w.names, w.W, w.frames, w.points, self.force_scale, self.min_force) for w in ws]
+        parts = [wrench_arrows(poses, w.names, w.W, w.frames, w.points, scale, self.min_force) for w in ws]
         parts = [p for p in parts if len(p)]
         if not parts:
             return Arrows.empty()
@@ -131,7 +132,7 @@ class SubjectScene:
                       np.vstack([p.end for p in parts]), np.vstack([p.force for p in parts]))
 
     def support_arrows(self) -> Arrows:
-        return self._arrows(list(self.support.values()))
+        return self._arrows(list(self.support.values()), self.force_scale)
 
     def external_arrows(self) -> Arrows:
-        return self._arrows([self.external] if self.external is not None else [])
+        return self._arrows([self.external] if self.external is not None else [], self.external_scale)

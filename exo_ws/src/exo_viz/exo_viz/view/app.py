@@ -50,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="NE bag: enables the sphere mode 'change vs NE' (WE sessions)")
     p.add_argument("--sphere-mode", choices=("effort", "change"), default=None,
                    help="initial sphere mode (default: change when --reference is given, else effort)")
-    p.add_argument("--effort-full-scale", type=float, default=40.0, help="N m shown fully red (default 40)")
+    p.add_argument("--effort-full-scale", type=float, default=30.0, help="N m shown fully red (default 30)")
     p.add_argument("--change-full-scale", type=float, default=10.0, help="N m of change shown fully red/green")
     p.add_argument("--rate", type=float, default=MAX_RATE_HZ, help="drawing rate, Hz (at most 30)")
     p.add_argument("--stale-after", type=float, default=1.0, help="s without data before a stream is stale")

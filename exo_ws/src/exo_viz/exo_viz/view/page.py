@@ -31,6 +31,7 @@ BODY_RGB = (170, 185, 205)
 SUPPORT_RGB = (40, 115, 255)
 EXTERNAL_RGB = (255, 0, 255)
 TARGET_RGB = (255, 140, 0)
+BAR_COLORS = ("green", "lime", "yellow", "orange", "red")  # green to red, as the spheres
 GUI_PERIOD_S = 0.2      # panel text and bars
 PLOT_PERIOD_S = 0.5     # line plot
 
@@ -62,6 +63,15 @@ class VisualShapes:
                 kind, size = "Box", (0.05, 0.05, 0.05)
             self.shapes.append((frame.name, link_H_shape, kind, size, g.name))
 
+    def scale(self, k: int) -> tuple:
+        """Per-axis scale of the unit mesh of shape k (box: its sides; cylinder: r, r, length; sphere: r)."""
+        _, _, kind, size, _ = self.shapes[k]
+        if kind == "Box":
+            return tuple(size)
+        if kind == "Cylinder":
+            return (size[0], size[0], size[1])
+        return (size[0],) * 3
+
 
 class Page:
     """Builds the viser scene and panel once, then `draw(snapshot)` at the drawing rate."""
@@ -75,37 +85,45 @@ class Page:
         sc, gui = server.scene, server.gui
         sc.set_up_direction("+z")
         sc.configure_environment_map(hdri=None)   # no HDR download: the lab has no network
-        sc.configure_default_lights()
-        sc.add_grid("/grid", width=6.0, height=6.0, plane="xy", cell_size=0.25, section_size=1.0)
-        server.initial_camera.position = (2.6, -2.2, 1.7)
-        server.initial_camera.look_at = (0.0, 0.0, 0.95)
+        sc.configure_default_lights(cast_shadow=False)   # software rendering in a headless browser: no shadows
+        sc.add_grid("/grid", width=6.0, height=6.0, plane="xy", cell_size=0.25, section_size=1.0,
+                    shadow_opacity=0.0)
+        server.initial_camera.position = (1.9, -1.5, 1.55)
+        server.initial_camera.look_at = (0.1, -0.1, 1.05)
         self.shapes = VisualShapes(scene.human_model)
-        self.shape_handles = []
-        for link, _, kind, size, name in self.shapes.shapes:
-            path = f"/subject/{name}"
-            if kind == "Box":
-                h = sc.add_box(path, color=BODY_RGB, dimensions=size, opacity=0.55, visible=False)
-            elif kind == "Cylinder":
-                h = sc.add_cylinder(path, radius=size[0], height=size[1], color=BODY_RGB, opacity=0.55, visible=False)
-            else:
-                h = sc.add_icosphere(path, radius=size[0], color=BODY_RGB, opacity=0.55, visible=False)
-            self.shape_handles.append(h)
+        # one batched mesh per kind of shape (a unit box, cylinder or sphere scaled per shape):
+        # one message per drawing for the whole body, whatever its number of links
+        units = {"Box": trimesh.creation.box(extents=(1.0, 1.0, 1.0)),
+                 "Cylinder": trimesh.creation.cylinder(radius=1.0, height=1.0, sections=24),
+                 "Sphere": trimesh.creation.icosphere(subdivisions=2, radius=1.0)}
+        self.body = {}
+        for kind, mesh in units.items():
+            idx = [k for k, sh in enumerate(self.shapes.shapes) if sh[2] == kind]
+            if not idx:
+                continue
+            sizes = np.array([self.shapes.scale(k) for k in idx], dtype=np.float32)
+            h = sc.add_batched_meshes_simple(
+                f"/subject/{kind.lower()}", np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.uint32),
+                batched_wxyzs=np.tile([1.0, 0.0, 0.0, 0.0], (len(idx), 1)), batched_positions=np.zeros((len(idx), 3)),
+                batched_scales=sizes, batched_colors=BODY_RGB, opacity=0.35, lod="off", cast_shadow=False,
+                receive_shadow=False, visible=False)
+            self.body[kind] = (idx, h)
         ico = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
         G = len(scene.groups)
-        self.spheres = sc.add_batched_meshes_simple(
+        self.spheres = sc.add_batched_meshes_simple(  # flat-shaded and opaque: the colour reads at a glance
             "/effort_spheres", np.asarray(ico.vertices, dtype=np.float32), np.asarray(ico.faces, dtype=np.uint32),
             batched_wxyzs=np.tile([1.0, 0.0, 0.0, 0.0], (G, 1)), batched_positions=np.zeros((G, 3)),
             batched_scales=np.full(G, 0.03), batched_colors=np.tile(np.array([0, 200, 0], np.uint8), (G, 1)),
-            lod="off", visible=False)
+            lod="off", material="toon3", cast_shadow=False, receive_shadow=False, visible=False)
         self.arrows = {}
-        self.target = sc.add_cylinder("/game/target", radius=0.1, height=0.01, color=TARGET_RGB, opacity=0.8,
-                                      visible=False)
+        self.target = None   # a disc mesh (trimesh's cylinder: axis z), made for each target
         self.start_point = sc.add_icosphere("/game/start_point", radius=0.02, color=(150, 150, 150), visible=False)
 
         # ------------------------------------------------------------- panel
         gui.configure_theme(control_width="large", show_logo=False)
+        self.h_warning = None
         if exposed_host:
-            gui.add_html(f'<div id="exo-network-warning" style="background:#b45309;color:#fff;padding:8px;'
+            self.h_warning = gui.add_html(f'<div id="exo-network-warning" style="background:#b45309;color:#fff;padding:8px;'
                          f'border-radius:4px;font-weight:bold">Warning: this page is served on '
                          f'{html.escape(exposed_host)}: it is visible to the network (anyone who can reach this '
                          f'machine can watch the session).</div>')
@@ -120,7 +138,7 @@ class Page:
                 series=(self._series("t [s]"), self._series("whole body", "#111111"),
                         *[self._series(a.replace("_", " "), c) for a, c in
                           zip(AREAS, ("#9333ea", "#2563eb", "#dc2626", "#0891b2", "#ea580c"))]),
-                title="effort [N m]", aspect=1.6)
+                title="effort [N m] over the last s", aspect=1.6, scales={"x": {"time": False}})
         with gui.add_folder("Spheres"):
             options = ["effort"] + (["change vs NE"] if scene.reference is not None else [])
             self.h_mode = gui.add_dropdown("sphere colour", options,
@@ -145,6 +163,7 @@ class Page:
                 self.h_speed.on_update(lambda _: replay.set_speed(float(self.h_speed.value)))
         self._last_gui = self._last_plot = -1e9
         self._drawn_version = -1
+        self._target_id = None
 
     @staticmethod
     def _series(label, stroke=None):
@@ -183,27 +202,40 @@ class Page:
         if poses is None:
             return
         with self.server.atomic():
-            for (link, link_H_shape, *_), h in zip(self.shapes.shapes, self.shape_handles):
-                M = poses.world_H(link) * link_H_shape
-                h.position, h.wxyz, h.visible = M.translation, _wxyz(M.rotation), True
+            for idx, h in self.body.values():
+                pos, wxyz = np.empty((len(idx), 3), np.float32), np.empty((len(idx), 4), np.float32)
+                for r, k in enumerate(idx):
+                    link, link_H_shape = self.shapes.shapes[k][:2]
+                    M = poses.world_H(link) * link_H_shape
+                    pos[r], wxyz[r] = M.translation, _wxyz(M.rotation)
+                h.batched_positions, h.batched_wxyzs = pos, wxyz
+                if not h.visible:
+                    h.visible = True
             sp = s.spheres(self.mode)
             if sp is not None:
                 idx = [poses.index(link) for link in sp.links]
                 self.spheres.batched_positions = poses.position[idx].astype(np.float32)
                 self.spheres.batched_scales = sp.radius.astype(np.float32)
                 self.spheres.batched_colors = np.round(255 * sp.rgb).astype(np.uint8)
-                self.spheres.visible = True
+                if not self.spheres.visible:
+                    self.spheres.visible = True
             self._draw_arrows("support", s.support_arrows(), SUPPORT_RGB)
             self._draw_arrows("external", s.external_arrows(), EXTERNAL_RGB)
             t = s.target
-            if t is not None and t.get("game") in ("overhead", ""):
+            if t is not None and t.get("game") in ("overhead", "") and t["id"] != self._target_id:
+                self._target_id = t["id"]
                 from exo_viz.convert import _quat_z_to
                 axis = np.asarray(t["start_point"], float) - np.asarray(t["position"], float)
                 axis[2] = 0.0
                 x, y, z, w = _quat_z_to(axis) if np.linalg.norm(axis) > 1e-6 else (0.0, 0.0, 0.0, 1.0)
-                self.target.position, self.target.wxyz = t["position"], (w, x, y, z)
-                self.target.scale = (t["radius"] / 0.1, t["radius"] / 0.1, 1.0)
-                self.target.visible = True
+                import trimesh
+                disc = trimesh.creation.cylinder(radius=max(float(t["radius"]), 0.01), height=0.012, sections=48)
+                if self.target is not None:
+                    self.target.remove()
+                self.target = self.server.scene.add_mesh_simple(
+                    "/game/target", np.asarray(disc.vertices, np.float32), np.asarray(disc.faces, np.uint32),
+                    color=TARGET_RGB, opacity=0.85, side="double", cast_shadow=False, receive_shadow=False,
+                    wxyz=(w, x, y, z), position=tuple(float(v) for v in t["position"]))
                 self.start_point.position, self.start_point.visible = t["start_point"], True
 
     def _draw_arrows(self, name: str, arrows, rgb) -> None:
@@ -220,9 +252,11 @@ class Page:
                 f"/forces/{name}", points=pts, colors=rgb, shaft_radius=0.008, head_radius=0.02, head_length=0.04)
         else:
             h.points = pts
-        h.visible = True
+        if not h.visible:
+            h.visible = True
 
     def _stale_html(self, snap: Snapshot | None) -> str:
+        """The stale indicator: grey WAITING, green LIVE / REPLAY, red STALE DATA naming the streams."""
         if snap is None or all(snap.streams[k].waiting for k in ("human_state",)):
             return ('<div id="exo-stale" class="waiting" style="background:#6b7280;color:#fff;padding:6px;'
                     'border-radius:4px;font-weight:bold">WAITING for data (human_state)</div>')
@@ -230,8 +264,9 @@ class Page:
             parts = ", ".join(f"{k} {snap.streams[k].age_s:.1f} s" for k in snap.stale_streams)
             return ('<div id="exo-stale" class="stale" style="background:#dc2626;color:#fff;padding:6px;'
                     f'border-radius:4px;font-weight:bold">STALE DATA: no new {html.escape(parts)} ago</div>')
+        what = "REPLAY" if self.replay is not None else "LIVE"
         return ('<div id="exo-stale" class="live" style="background:#16a34a;color:#fff;padding:6px;'
-                'border-radius:4px;font-weight:bold">LIVE: data flowing</div>')
+                f'border-radius:4px;font-weight:bold">{what}: data flowing</div>')
 
     @staticmethod
     def _effort_html(effort: dict | None) -> str:
@@ -259,6 +294,7 @@ class Page:
                 scale = 3.0 * full if k == "whole_body" else 2.0 * full
                 v = float(values.get(k, 0.0))
                 bar.value = float(np.clip(100.0 * v / scale, 0.0, 100.0))
+                bar.color = BAR_COLORS[min(len(BAR_COLORS) - 1, int(bar.value / 100.0 * len(BAR_COLORS)))]
         rows = []
         for k, v in snap.streams.items():
             state = "waiting" if v.waiting else ("STALE" if v.stale else "ok")
