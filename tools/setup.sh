@@ -57,7 +57,7 @@ fi
 #    data files (URDFs, profiles) do)
 src_hash="$(cd "$WS/src" && find . -type f \( -name '*.msg' -o -name 'package.xml' -o -name 'setup.py' \
             -o -name 'setup.cfg' -o -name 'CMakeLists.txt' -o -path '*/resource/*' \
-            -o -path './exo_description/urdf/*' -o -path './exo_bringup/profiles/*' \) -print0 | sort -z \
+            -o -path './exo_description/urdf/*' -o -path './exo_bringup/profiles/*' -o -path './exo_viz/foxglove/*' \) -print0 | sort -z \
             | xargs -0 sha256sum | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
   step "colcon: building the workspace"

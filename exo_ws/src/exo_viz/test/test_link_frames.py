@@ -9,7 +9,7 @@ import pytest
 
 from exo_estimation.model.human_model import HumanModel
 from exo_viz.errors import StateError
-from exo_viz.scene.link_frames import LinkTree, compose_world, quaternion_xyzw
+from exo_viz.scene.link_frames import LinkTree, compose_world, quaternion_xyzw, quaternions_xyzw
 
 
 @pytest.fixture(scope="module")
@@ -110,3 +110,14 @@ def test_quaternion_has_non_negative_w():
     q = quaternion_xyzw(R)
     assert q[3] >= 0
     np.testing.assert_allclose(_quat_to_R(q), R, atol=1e-12)
+
+
+def test_vectorized_quaternions_near_every_branch():
+    rng = np.random.default_rng(11)
+    Rs = [_axis_angle(rng.normal(size=3), a) for a in (0.0, 1e-9, 0.7, np.pi - 1e-9, np.pi, 2.5)]
+    Rs += [_axis_angle(ax, np.pi) for ax in ([1, 0, 0], [0, 1, 0], [0, 0, 1])]
+    q = quaternions_xyzw(np.array(Rs))
+    for R, qk in zip(Rs, q):
+        np.testing.assert_allclose(_quat_to_R(qk), R, atol=1e-12)
+        assert qk[3] >= 0
+        np.testing.assert_allclose(np.abs(qk), np.abs(quaternion_xyzw(R)), atol=1e-12)

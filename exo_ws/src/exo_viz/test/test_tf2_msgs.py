@@ -47,3 +47,28 @@ def test_tf_message_decodes_with_the_jazzy_definition():
     assert t.header.stamp.sec == 12 and t.header.stamp.nanosec == 250_000_000
     np.testing.assert_array_equal([t.transform.translation.x, t.transform.translation.y, t.transform.translation.z],
                                   poses.edge_translation[5])
+
+
+def test_the_direct_encoder_gives_the_same_message():
+    from rclpy.serialization import deserialize_message
+    from tf2_msgs.msg import TFMessage
+
+    from exo_estimation.model.human_model import HumanModel
+    from exo_viz.convert import TfEncoder, tf_message_to_msg
+    from exo_viz.scene.link_frames import LinkTree
+
+    hm = HumanModel.from_urdf("exoSubject01")
+    rng = np.random.default_rng(5)
+    poses = LinkTree(hm).compute(rng.normal(size=3), [0.1, 0.2, 0.3, 0.927], rng.uniform(-1, 1, hm.n_joints),
+                                 hm.joint_names, t=3.5)
+    data = TfEncoder(poses.edges).encode(poses, 3, 500_000_000)
+    ref = tf_message_to_msg(poses)
+    for back in (deserialize_message(data, TFMessage), exo_typestore().deserialize_cdr(data, "tf2_msgs/msg/TFMessage")):
+        assert len(back.transforms) == len(ref.transforms)
+        for a, b in zip(back.transforms, ref.transforms):
+            assert (a.header.frame_id, a.child_frame_id) == (b.header.frame_id, b.child_frame_id)
+            assert (a.header.stamp.sec, a.header.stamp.nanosec) == (3, 500_000_000)
+            for f in ("x", "y", "z"):
+                assert getattr(a.transform.translation, f) == getattr(b.transform.translation, f)
+            for f in ("x", "y", "z", "w"):
+                assert getattr(a.transform.rotation, f) == getattr(b.transform.rotation, f)

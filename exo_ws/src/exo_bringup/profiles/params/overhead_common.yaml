@@ -53,7 +53,7 @@ human_viz:
   ros__parameters:
     urdf_path: exoSubject01        # the estimator's model: /tf is its forward kinematics
     tf_rate_hz: 0.0                # every human_state (60 Hz simulated suit): smooth in Foxglove
-    markers_rate_hz: 30.0
+    markers_rate_hz: 20.0
 game_targets:
   ros__parameters:
     urdf_path: exoSubject01

@@ -81,6 +81,7 @@ class HumanViz(ExoNode):
         self._tf_period = 1.0 / p.tf_rate_hz if p.tf_rate_hz > 0 else 0.0
         self._dirty = False
         self._stamp = None
+        self._tf_encoder = V.TfEncoder(s.tree.edges)   # /tf as CDR bytes: ~0.1 ms per state
         self.create_subscription(HumanState, p.state_topic, self._on_state, small)
         self._torques_stamp = None
 
@@ -130,7 +131,7 @@ class HumanViz(ExoNode):
             self.last_error = str(exc)
             return
         self._last_tf = now
-        self.pub_tf.publish(V.tf_message_to_msg(poses, msg.header.stamp))
+        self.pub_tf.publish(self._tf_encoder.encode(poses, msg.header.stamp.sec, msg.header.stamp.nanosec))
         self.tf_sent += 1
 
     def _publish_markers(self) -> None:
@@ -139,8 +140,8 @@ class HumanViz(ExoNode):
         self._dirty = False
         s = self.scene
         try:
-            arr = V.marker_array_to_msg(self._stamp, s.spheres(), s.support_arrows(), s.external_arrows(), s.target,
-                                        spheres_stamp=self._torques_stamp)
+            arr = V.marker_array_cdr(V.marker_specs(self._stamp, s.spheres(), s.support_arrows(), s.external_arrows(),
+                                                    s.target, spheres_stamp=self._torques_stamp))
         except (VizError, ValueError) as exc:
             self.errors += 1
             self.last_error = str(exc)

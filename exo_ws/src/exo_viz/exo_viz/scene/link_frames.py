@@ -68,6 +68,32 @@ def quaternion_xyzw(R: np.ndarray) -> np.ndarray:
     return -q if q[3] < 0 else q
 
 
+def quaternions_xyzw(R: np.ndarray) -> np.ndarray:
+    """(K, 4) unit quaternions x, y, z, w (w >= 0) of (K, 3, 3) rotation matrices (vectorized;
+    per matrix the largest of |w|, |x|, |y|, |z| is taken from the diagonal, the others from the
+    off-diagonal terms: no cancellation near 180 degrees)."""
+    R = np.asarray(R, dtype=float).reshape(-1, 3, 3)
+    m00, m11, m22 = R[:, 0, 0], R[:, 1, 1], R[:, 2, 2]
+    sq = np.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], axis=1) / 4
+    k = np.argmax(sq, axis=1)
+    big = np.sqrt(np.maximum(sq[np.arange(len(R)), k], 1e-300))
+    d = 4.0 * big
+    a, b, c = R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]
+    e, f, g = R[:, 0, 1] + R[:, 1, 0], R[:, 0, 2] + R[:, 2, 0], R[:, 1, 2] + R[:, 2, 1]
+    q = np.empty((len(R), 4))  # x, y, z, w
+    cases = (
+        np.stack([a / d, b / d, c / d, big], axis=1),      # w largest
+        np.stack([big, e / d, f / d, a / d], axis=1),      # x largest
+        np.stack([e / d, big, g / d, b / d], axis=1),      # y largest
+        np.stack([f / d, g / d, big, c / d], axis=1),      # z largest
+    )
+    for j in range(4):
+        q[k == j] = cases[j][k == j]
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[q[:, 3] < 0] *= -1.0
+    return q
+
+
 def urdf_edges(urdf_text: str, base_link: str) -> tuple[Edge, ...]:
     """The URDF's joints as edges (document order), after `world -> base_link`."""
     root = ET.fromstring(urdf_text)
@@ -93,6 +119,7 @@ class LinkTree:
         if missing:
             raise StateError("urdf", f"links {missing[:3]} of the URDF joints are not frames of the model")
         self._fid = np.array([human_model.link_frame_id(n) for n in self.links], dtype=int)
+        self._fid_list = [int(f) for f in self._fid]
         index = {n: k for k, n in enumerate(self.links)}
         self._edge_idx = np.array([(-1 if e.parent == WORLD_FRAME else index[e.parent], index[e.child])
                                    for e in self.edges], dtype=int)
@@ -120,22 +147,18 @@ class LinkTree:
         q = self.configuration(base_position, base_orientation_xyzw, position, joint_names)
         pin.framesForwardKinematics(self.model, self.data, q)
         oMf = self.data.oMf
-        L = len(self.links)
-        pos, rot = np.empty((L, 3)), np.empty((L, 3, 3))
-        for k, fid in enumerate(self._fid):
-            M = oMf[int(fid)]
-            pos[k], rot[k] = M.translation, M.rotation
-        E = len(self.edges)
-        et, eq = np.empty((E, 3)), np.empty((E, 4))
-        for k, (ip, ic) in enumerate(self._edge_idx):
-            if ip < 0:
-                R, tr = rot[ic], pos[ic]
-            else:
-                Rp = rot[ip]
-                R = Rp.T @ rot[ic]
-                tr = Rp.T @ (pos[ic] - pos[ip])
-            et[k], eq[k] = tr, quaternion_xyzw(R)
-        return LinkPoses(float(t), self.links, pos, rot, self.edges, et, eq)
+        Ms = [oMf[f] for f in self._fid_list]
+        pos = np.array([M.translation for M in Ms])
+        rot = np.array([M.rotation for M in Ms])
+        ip, ic = self._edge_idx[:, 0], self._edge_idx[:, 1]
+        root = ip < 0
+        Rp = rot[np.where(root, 0, ip)]
+        Rp[root] = np.eye(3)
+        tp = pos[np.where(root, 0, ip)]
+        tp[root] = 0.0
+        R = np.einsum("kji,kjl->kil", Rp, rot[ic])           # parent_R_child = Rp^T Rc
+        et = np.einsum("kji,kj->ki", Rp, pos[ic] - tp)      # Rp^T (pc - pp)
+        return LinkPoses(float(t), self.links, pos, rot, self.edges, et, quaternions_xyzw(R))
 
     def compute_state(self, state: dict) -> LinkPoses:
         """`compute` of an `exo_estimation.convert.human_state_from_msg` dict."""
