@@ -5,16 +5,20 @@ The simulated overhead session (the `overhead_ne` profile as `exo demo` runs it:
 run, alternating (`--repeats` times each):
 
 - **without** the view: the profile without human_viz, no `exo view`;
-- **with** the view: human_viz in the graph (/tf every state, markers at 30 Hz, recorded too) and
-  `exo view` on a free port with a headless Chromium (Debian's /usr/bin/chromium driven by
-  playwright) showing the page for the whole session.
+- **server**: human_viz in the graph (/tf every state, markers at 20 Hz, recorded too) and
+  `exo view` serving the page (its ROS subscriptions and drawing loop running) but no browser:
+  what the graph's machine pays when the page is watched from another computer;
+- **browser**: the same with a headless Chromium (Debian's /usr/bin/chromium driven by
+  playwright, software WebGL: this machine has no GPU) showing the page on the same 2 cores for
+  the whole session: the worst case, a lab PC without a graphics card.
 
 From each bag (the recorder's arrival times of messages with the same header stamp, as
 bench_latency.py): imu_frame -> human_state, human_state -> joint_torques and end to end
 (imu_frame -> joint_torques), median / p99 / max, and the frames without an estimate. Printed:
-each run, then per variant the mean over its repeats with the spread, and the with/without ratio
-of the end-to-end median and p99. The noise is the spread between repeats of the same variant:
-the difference with - without is "within the noise" when it is no larger than that spread.
+each run with the CPU used by the graph's nodes (human_viz included), by `exo view` and by the
+browser (% of one core over the session), then per variant the mean over its repeats and the
+ratio and difference against "without". The noise is the spread between repeats of the same
+variant: a difference no larger than that spread is within the noise.
 """
 from __future__ import annotations
 
@@ -52,10 +56,57 @@ def _profile(tmp: Path, with_view: bool) -> Path:
     return out
 
 
-class View:
-    """`exo view` on a free port and a headless Chromium showing the page."""
+class CpuSampler:
+    """CPU seconds of this worktree's node processes, of `exo view` and of the browser, sampled
+    every 0.5 s while the session runs (a process's last sample counts once it has ended)."""
 
-    def __init__(self, env: dict):
+    GROUPS = ("graph", "exo view", "browser")
+
+    def __init__(self):
+        import threading
+
+        self.install = str(Path(__file__).resolve().parents[1] / "exo_ws" / "install")
+        self.seen: dict[int, tuple[str, float]] = {}
+        self._stop = threading.Event()
+        self._th = threading.Thread(target=self._run, daemon=True)
+        self._th.start()
+
+    def _group(self, p) -> str | None:
+        cmd = " ".join(p.cmdline())
+        if "exo_bringup.cli view" in cmd:
+            return "exo view"
+        if self.install in cmd and "exo_bringup.cli" not in cmd:
+            return "graph"
+        if "chromium" in cmd.split(" ")[0] and os.getpid() in [a.pid for a in p.parents()]:
+            return "browser"
+        return None
+
+    def _run(self) -> None:
+        import psutil
+        while not self._stop.is_set():
+            for p in psutil.process_iter():
+                try:
+                    g = self._group(p)
+                    if g:
+                        t = p.cpu_times()
+                        self.seen[p.pid] = (g, t.user + t.system)
+                except (psutil.Error, OSError):
+                    pass
+            self._stop.wait(0.5)
+
+    def stop(self) -> dict:
+        self._stop.set()
+        self._th.join()
+        out = dict.fromkeys(self.GROUPS, 0.0)
+        for g, t in self.seen.values():
+            out[g] += t
+        return out
+
+
+class View:
+    """`exo view` on a free port and (optionally) a headless Chromium showing the page."""
+
+    def __init__(self, env: dict, browser: bool = True):
         import subprocess
         import threading
 
@@ -71,6 +122,9 @@ class View:
             if "open http://" in line:
                 break
         threading.Thread(target=lambda: [None for _ in self.proc.stdout], daemon=True).start()
+        self.pw = None
+        if not browser:
+            return
         self.pw = sync_playwright().start()
         self.browser = self.pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
         self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
@@ -79,22 +133,29 @@ class View:
 
     def close(self) -> str:
         import signal
-        seen = self.page.inner_text("#exo-effort-whole_body")
-        self.browser.close()
-        self.pw.stop()
+        seen = ""
+        if self.pw is not None:
+            seen = self.page.inner_text("#exo-effort-whole_body")
+            self.browser.close()
+            self.pw.stop()
         os.killpg(self.proc.pid, signal.SIGINT)
         self.proc.wait(timeout=30)
         return seen
 
 
-def run_one(tmp: Path, k: int, with_view: bool, duration: float, env: dict) -> dict:
+VARIANTS = ("without", "server", "browser")
+
+
+def run_one(tmp: Path, k: int, variant: str, duration: float, env: dict) -> dict:
     import psutil
 
     from exo_bringup import demo
 
-    d = tmp / f"run{k}_{'view' if with_view else 'noview'}"
+    d = tmp / f"run{k}_{variant}"
     d.mkdir(parents=True)
-    view = View(env) if with_view else None
+    with_view = variant != "without"
+    view = View(env, browser=variant == "browser") if with_view else None
+    sampler = CpuSampler()
     t0 = time.monotonic()
     load0 = os.getloadavg()[0]
     cpu0 = psutil.cpu_times()
@@ -102,18 +163,25 @@ def run_one(tmp: Path, k: int, with_view: bool, duration: float, env: dict) -> d
                            wall_limit=60.0 + 4 * duration)
     cpu1 = psutil.cpu_times()
     seen = view.close() if view is not None else ""
-    busy = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / max(1e-9, (time.monotonic() - t0) * psutil.cpu_count())
+    cpu = sampler.stop()
+    wall = time.monotonic() - t0
+    busy = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / max(1e-9, wall * psutil.cpu_count())
     res = analyse(bag, RATE, int(round(duration * RATE)))
     # frames of the session that got no estimate (sent = what sim_human streamed: the imu frames)
     res["drops"] = res["imu"] - res["matched"]
-    return res | {"view": with_view, "seen": seen, "load": load0, "machine_busy": busy}
+    return res | {"variant": variant, "seen": seen, "load": load0, "machine_busy": busy,
+                  "cpu_pct": {g: 100.0 * v / wall for g, v in cpu.items()}}
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=20.0, help="simulated s per session (default 20)")
     ap.add_argument("--repeats", type=int, default=2, help="runs of each variant, alternated (default 2)")
+    ap.add_argument("--variants", default=",".join(VARIANTS), help=f"among {', '.join(VARIANTS)}")
     args = ap.parse_args(argv)
+    variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+    if "without" not in variants or set(variants) - set(VARIANTS):
+        ap.error(f"--variants: a list of {', '.join(VARIANTS)} including 'without'")
     import tempfile
 
     from exo_runtime.domain import reserve_domain_id
@@ -125,34 +193,37 @@ def main(argv=None) -> int:
     print(f"load average at start: {os.getloadavg()}; ROS_DOMAIN_ID {env['ROS_DOMAIN_ID']}; {tmp}", flush=True)
     results = []
     for k in range(args.repeats):
-        for with_view in (False, True):
-            print(f"== run {k + 1}/{args.repeats} {'WITH' if with_view else 'without'} the view, "
-                  f"{args.duration:g} s simulated ...", flush=True)
-            r = run_one(tmp, k, with_view, args.duration, env)
+        for variant in variants:
+            print(f"== run {k + 1}/{args.repeats}, view: {variant}, {args.duration:g} s simulated ...", flush=True)
+            r = run_one(tmp, k, variant, args.duration, env)
             results.append(r)
             for name, (med, p99, mx) in r["stats"].items():
                 print(f"   {name:<15} median {med:6.2f} ms  p99 {p99:7.2f} ms  max {mx:7.2f} ms")
             print(f"   imu frames {r['imu']}, estimates matched {r['matched']}, without estimate {r['drops']}; "
-                  f"load {r['load']:.1f}, machine busy {100 * r['machine_busy']:.0f} %"
-                  + (f"; the page showed {r['seen']} N m" if with_view else ""), flush=True)
+                  f"load {r['load']:.1f}, machine busy {100 * r['machine_busy']:.0f} %; CPU (% of a core) "
+                  + ", ".join(f"{g} {v:.0f}" for g, v in r["cpu_pct"].items())
+                  + (f"; the page showed {r['seen']} N m" if r["seen"] else ""), flush=True)
     print(f"\nload average at end: {os.getloadavg()}")
-    print(f"{'view':<8} {'e2e median ms':>22} {'e2e p99 ms':>22} {'state->torques median':>22} {'no estimate':>12}")
+    print(f"{'view':<8} {'e2e median ms (runs)':>30} {'e2e p99 ms (runs)':>30} {'no estimate':>12} "
+          f"{'CPU graph / exo view / browser %':>34}")
     summary = {}
-    for v in (False, True):
-        rs = [r for r in results if r["view"] == v]
+    for v in variants:
+        rs = [r for r in results if r["variant"] == v]
         med = np.array([r["stats"]["end to end"][0] for r in rs])
         p99 = np.array([r["stats"]["end to end"][1] for r in rs])
-        st = np.array([r["stats"]["state->torques"][0] for r in rs])
         summary[v] = (med, p99)
-        print(f"{'with' if v else 'without':<8} {med.mean():>8.2f} (runs {' '.join(f'{x:.2f}' for x in med)})"
-              f" {p99.mean():>8.2f} (runs {' '.join(f'{x:.2f}' for x in p99)})"
-              f" {st.mean():>10.2f} {sum(r['drops'] for r in rs):>12d}")
-    (m0, p0), (m1, p1) = summary[False], summary[True]
-    noise_med = max(np.ptp(m0), np.ptp(m1)) if len(m0) > 1 else float("nan")
-    noise_p99 = max(np.ptp(p0), np.ptp(p1)) if len(p0) > 1 else float("nan")
-    print(f"ratio with/without: median {m1.mean() / m0.mean():.3f}, p99 {p1.mean() / p0.mean():.3f}")
-    print(f"difference with - without: median {m1.mean() - m0.mean():+.2f} ms (noise: spread between repeats "
-          f"{noise_med:.2f} ms), p99 {p1.mean() - p0.mean():+.2f} ms (noise {noise_p99:.2f} ms)")
+        cpu = {g: np.mean([r["cpu_pct"][g] for r in rs]) for g in CpuSampler.GROUPS}
+        print(f"{v:<8} {med.mean():>8.2f} ({' '.join(f'{x:.2f}' for x in med):>19}) "
+              f"{p99.mean():>8.2f} ({' '.join(f'{x:.1f}' for x in p99):>19}) {sum(r['drops'] for r in rs):>12d} "
+              f"{cpu['graph']:>14.0f} / {cpu['exo view']:.0f} / {cpu['browser']:.0f}")
+    m0, p0 = summary["without"]
+    noise_med = np.ptp(m0) if len(m0) > 1 else float("nan")
+    noise_p99 = np.ptp(p0) if len(p0) > 1 else float("nan")
+    for v in variants[1:]:
+        m1, p1 = summary[v]
+        print(f"{v} vs without: median {m1.mean() - m0.mean():+.2f} ms (x{m1.mean() / m0.mean():.3f}), "
+              f"p99 {p1.mean() - p0.mean():+.2f} ms (x{p1.mean() / p0.mean():.3f}); noise (spread of the "
+              f"'without' repeats): median {noise_med:.2f} ms, p99 {noise_p99:.2f} ms")
     return 0
 
 

@@ -281,6 +281,54 @@ def test_replay_of_the_recorded_session(session, tmp_path):
         assert "Session NE" in _text(page, "#exo-session")
         _wait(lambda: re.search(r"replay \d+\.\d / \d+\.\d s", page.inner_text("body")), 20, "the replay position")
         page.screenshot(path=str(ARTIFACTS / "exo_view_replay.png"))
+        page.get_by_role("button", name="Pause").click()
+        _wait(lambda: "paused" in page.inner_text("body"), 20, "the replay to pause")
+        page.get_by_role("button", name="Play").click()
+        _wait(lambda: "playing" in page.inner_text("body"), 20, "the replay to play again")
         page.close()
     finally:
         assert view.stop() == 0
+
+
+def test_ne_reference_from_the_recorded_bag(session):
+    """The change mode's reference: per block, the NE mean of each joint's effort, recomputed here
+    from the bag's torques and game status."""
+    from exo_bag.analysis.effort import assign_blocks
+    from exo_bag.analysis.report import load_bag
+    from exo_estimation.model.human_model import HumanModel
+    from exo_viz.scene.effort import EffortMap, joint_groups
+    from exo_viz.scene.reference import reference_from_bag
+
+    em = EffortMap(joint_groups(HumanModel.from_urdf("exoSubject01")))
+    ref = reference_from_bag(em, session["bag"])
+    _, series, status, _ = load_bag(session["bag"], "joint_torques", "game/status")
+    block, _ = assign_blocks(series.stamps, status)
+    assert ref.per_block and set(ref.per_block) == set(np.unique(block[block > 0]))
+    b = min(ref.per_block)
+    g = em.names.index("jRightShoulder")
+    cols = [series.joint_names.index(d) for d in em.groups[g].dofs]
+    expected = np.linalg.norm(series.torque[block == b][:, cols], axis=1).mean()
+    assert ref.for_block(b)[g] == pytest.approx(expected, rel=1e-12)
+
+
+def test_replay_seek_feeds_the_latest_sample(session):
+    from exo_estimation.model.human_model import HumanModel
+    from exo_viz.scene.subject import SubjectScene
+    from exo_viz.view.bag import BagSource
+    from exo_viz.view.model import STREAMS, ViewModel
+
+    src = BagSource(session["bag"], STREAMS)
+    assert src.duration > 5.0 and src.description  # the recorded /robot_description
+    model = ViewModel(SubjectScene(HumanModel.from_urdf_string(src.description)))
+    ts = src.times["human_state"]
+    mid = ts[len(ts) // 2] + 1e-6
+    for pos in (mid, mid + 0.5, ts[len(ts) // 4] + 1e-6, src.duration):   # a jump, playing on, back, the end
+        src.seek(pos)
+        src.drain(model)
+        k = max(i for i, t in enumerate(ts) if t <= pos)
+        expected = src.index["human_state"][k].decode().header.stamp
+        got = model.scene.state["t"]
+        assert got == pytest.approx(expected.sec + expected.nanosec * 1e-9, abs=1e-9)
+        assert model.scene.poses() is not None
+    snap = model.snapshot(src.duration + 5.0)   # past the recording's end: the streams have stopped
+    assert "human_state" in snap.stale_streams

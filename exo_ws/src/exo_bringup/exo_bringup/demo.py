@@ -77,9 +77,11 @@ def _dataflow(duration: float, profile: Path | str = PROFILE) -> int:
 ONE_PROCESS = ("sim_human", "human_state", "paexo_injection", "torque_estimator")
 
 
-def run_profile(profile: Path | str, session_dir: Path, duration: float, one_process: bool = False) -> Path:
+def run_profile(profile: Path | str, session_dir: Path, duration: float, one_process: bool = False,
+                extra: dict | None = None) -> Path:
     """Write the run profile of a session (absolute params, the demo's overrides); its path.
-    `one_process`: the estimation chain in one process (the profile's `one_process:` list)."""
+    `one_process`: the estimation chain in one process (the profile's `one_process:` list);
+    `extra`: more inline parameters per node name ({node: {param: value}})."""
     from .graph_tools.profile import find_profile
 
     profile = find_profile(profile)
@@ -90,6 +92,10 @@ def run_profile(profile: Path | str, session_dir: Path, duration: float, one_pro
     bag = session_dir / "bag"
     overrides = {"sim_human": {"duration": float(duration)},
                  "bag_recorder": {"bag_path": str(bag), "profile": profile.name}}
+    present = {n["name"] for n in data["nodes"]}
+    for node, values in (extra or {}).items():
+        if node in present:
+            overrides[node] = {**overrides.get(node, {}), **values}
     for node in data["nodes"]:
         params = [str((profile.parent / p).resolve()) if isinstance(p, str) else p
                   for p in node.get("parameters", [])]
@@ -108,10 +114,11 @@ class SessionError(RuntimeError):
 
 
 def run_session(name: str, profile: Path | str, session_dir: Path, duration: float, env: dict,
-                progress=print, wall_limit: float | None = None, one_process: bool = False) -> Path:
+                progress=print, wall_limit: float | None = None, one_process: bool = False,
+                extra: dict | None = None) -> Path:
     """Run one session through ``exo launch``; the bag path. Raises SessionError (naming the node)."""
     session_dir.mkdir(parents=True, exist_ok=True)
-    run = run_profile(profile, session_dir, duration, one_process)
+    run = run_profile(profile, session_dir, duration, one_process, extra)
     wall_limit = wall_limit if wall_limit is not None else STARTUP_S + 3.0 * duration
     log = open(session_dir / "launch.log", "w", encoding="utf-8")
     cmd = [sys.executable, "-m", "exo_bringup.cli", "launch", str(run), "--timeout", "8"]
@@ -227,9 +234,12 @@ def main(argv: list[str]) -> int:
     bags = {}
     for name in sessions:
         say(f"== {name}: exo launch {SESSION_PROFILES[name]}")
+        # WE after NE: human_viz's spheres show the change against the NE session (seed 003 Fig. 11)
+        extra = ({"human_viz": {"sphere_mode": "change", "reference_bag": str(bags["NE"])}}
+                 if name == "WE" and "NE" in bags else None)
         try:
             bags[name] = run_session(name, SESSION_PROFILES[name], out / name, duration, env, progress=say,
-                                     one_process=args.one_process)
+                                     one_process=args.one_process, extra=extra)
         except SessionError as exc:
             say(f"exo demo: error: {exc}")
             (out / "summary.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")

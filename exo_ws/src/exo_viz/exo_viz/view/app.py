@@ -5,7 +5,7 @@
 
 Live (no --bag): subscribes the graph's topics on the current ROS domain (``--domain-id`` or
 ROS_DOMAIN_ID) best effort with depth 1 (`live`), keeps the latest sample of each stream and
-draws at ``--rate`` Hz (at most 30). With ``--bag``: the recorded session, with play / pause,
+draws at ``--rate`` Hz (20, at most 30). With ``--bag``: the recorded session, with play / pause,
 seek and speed (`bag`). The page (`page`) is served with viser on http://HOST:PORT/.
 
 The server binds 127.0.0.1 unless ``--host`` names another address; the page then warns that
@@ -52,7 +52,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="initial sphere mode (default: change when --reference is given, else effort)")
     p.add_argument("--effort-full-scale", type=float, default=30.0, help="N m shown fully red (default 30)")
     p.add_argument("--change-full-scale", type=float, default=10.0, help="N m of change shown fully red/green")
-    p.add_argument("--rate", type=float, default=MAX_RATE_HZ, help="drawing rate, Hz (at most 30)")
+    p.add_argument("--rate", type=float, default=20.0, help="drawing rate, Hz (default 20, at most 30)")
     p.add_argument("--stale-after", type=float, default=1.0, help="s without data before a stream is stale")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the live graph")
     p.add_argument("--duration", type=float, default=0.0, help=argparse.SUPPRESS)  # tests: stop after S s
