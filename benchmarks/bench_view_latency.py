@@ -60,7 +60,7 @@ class CpuSampler:
     """CPU seconds of this worktree's node processes, of `exo view` and of the browser, sampled
     every 0.5 s while the session runs (a process's last sample counts once it has ended)."""
 
-    GROUPS = ("graph", "exo view", "browser")
+    GROUPS = ("graph", "human_viz", "exo view", "browser")
 
     def __init__(self):
         import threading
@@ -76,7 +76,7 @@ class CpuSampler:
         if "exo_bringup.cli view" in cmd:
             return "exo view"
         if self.install in cmd and "exo_bringup.cli" not in cmd:
-            return "graph"
+            return "human_viz" if "/human_viz" in cmd else "graph"
         if "chromium" in cmd.split(" ")[0] and os.getpid() in [a.pid for a in p.parents()]:
             return "browser"
         return None
@@ -159,17 +159,19 @@ def run_one(tmp: Path, k: int, variant: str, duration: float, env: dict) -> dict
     t0 = time.monotonic()
     load0 = os.getloadavg()[0]
     cpu0 = psutil.cpu_times()
-    bag = demo.run_session("NE", _profile(tmp, with_view), d, duration, env, progress=lambda *_: None,
-                           wall_limit=60.0 + 4 * duration)
-    cpu1 = psutil.cpu_times()
-    seen = view.close() if view is not None else ""
-    cpu = sampler.stop()
+    try:
+        bag = demo.run_session("NE", _profile(tmp, with_view), d, duration, env, progress=lambda *_: None,
+                               wall_limit=60.0 + 4 * duration)
+    finally:
+        cpu1 = psutil.cpu_times()
+        seen = view.close() if view is not None else ""
+        cpu = sampler.stop()
     wall = time.monotonic() - t0
     busy = (cpu1.user + cpu1.system - cpu0.user - cpu0.system) / max(1e-9, wall * psutil.cpu_count())
     res = analyse(bag, RATE, int(round(duration * RATE)))
     # frames of the session that got no estimate (sent = what sim_human streamed: the imu frames)
     res["drops"] = res["imu"] - res["matched"]
-    return res | {"variant": variant, "seen": seen, "load": load0, "machine_busy": busy,
+    return res | {"variant": variant, "seen": seen, "load": load0, "machine_busy": busy, "wall": wall,
                   "cpu_pct": {g: 100.0 * v / wall for g, v in cpu.items()}}
 
 
@@ -200,12 +202,13 @@ def main(argv=None) -> int:
             for name, (med, p99, mx) in r["stats"].items():
                 print(f"   {name:<15} median {med:6.2f} ms  p99 {p99:7.2f} ms  max {mx:7.2f} ms")
             print(f"   imu frames {r['imu']}, estimates matched {r['matched']}, without estimate {r['drops']}; "
-                  f"load {r['load']:.1f}, machine busy {100 * r['machine_busy']:.0f} %; CPU (% of a core) "
+                  f"load {r['load']:.1f}, machine busy {100 * r['machine_busy']:.0f} %; wall {r['wall']:.0f} s; "
+                  f"CPU (% of a core) "
                   + ", ".join(f"{g} {v:.0f}" for g, v in r["cpu_pct"].items())
                   + (f"; the page showed {r['seen']} N m" if r["seen"] else ""), flush=True)
     print(f"\nload average at end: {os.getloadavg()}")
     print(f"{'view':<8} {'e2e median ms (runs)':>30} {'e2e p99 ms (runs)':>30} {'no estimate':>12} "
-          f"{'CPU graph / exo view / browser %':>34}")
+          f"{'CPU % of a core: graph / human_viz / exo view / browser':>58}")
     summary = {}
     for v in variants:
         rs = [r for r in results if r["variant"] == v]
@@ -215,7 +218,7 @@ def main(argv=None) -> int:
         cpu = {g: np.mean([r["cpu_pct"][g] for r in rs]) for g in CpuSampler.GROUPS}
         print(f"{v:<8} {med.mean():>8.2f} ({' '.join(f'{x:.2f}' for x in med):>19}) "
               f"{p99.mean():>8.2f} ({' '.join(f'{x:.1f}' for x in p99):>19}) {sum(r['drops'] for r in rs):>12d} "
-              f"{cpu['graph']:>14.0f} / {cpu['exo view']:.0f} / {cpu['browser']:.0f}")
+              f"{cpu['graph']:>34.0f} / {cpu['human_viz']:.0f} / {cpu['exo view']:.0f} / {cpu['browser']:.0f}")
     m0, p0 = summary["without"]
     noise_med = np.ptp(m0) if len(m0) > 1 else float("nan")
     noise_p99 = np.ptp(p0) if len(p0) > 1 else float("nan")

@@ -109,3 +109,12 @@ def test_loopback_rule():
     assert is_loopback("127.0.0.1") and is_loopback("localhost") and is_loopback("::1") and is_loopback("127.0.0.2")
     assert not is_loopback("0.0.0.0") and not is_loopback("192.168.1.10") and not is_loopback("::")
     assert not is_loopback("lab-pc.example.org")
+
+
+def test_a_bad_message_is_counted_not_raised(hm):
+    vm = ViewModel(SubjectScene(hm))
+    from exo_msgs.msg import JointTorques
+    bad = JointTorques(joint_names=["jRightShoulder_rotx"], torque=C.f64([1.0, 2.0]))
+    vm.ingest("joint_torques", bad, 0.0)
+    assert vm.errors == 1 and "joint_torques" in vm.last_error
+    assert vm.snapshot(0.1).streams["joint_torques"].count == 1

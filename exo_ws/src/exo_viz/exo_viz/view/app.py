@@ -124,6 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     page = Page(server, scene, exposed_host=exposed, replay=source if args.bag else None,
                 reference_label=args.reference or "", title=f"exo view: {what}")
     model = ViewModel(scene, stale_after_s=args.stale_after)
+    page.model_errors = lambda: (model.errors, model.last_error) if model.errors else None
     url_host = args.host if ":" not in args.host else f"[{args.host}]"
     print(f"exo view: {what}; subject {hm.urdf_path or '/robot_description'}; open http://{url_host}:{args.port}/",
           flush=True)
@@ -136,12 +137,17 @@ def main(argv: list[str] | None = None) -> int:
     period = 1.0 / args.rate
     t_end = time.monotonic() + args.duration if args.duration > 0 else None
     frames = 0
+    from exo_viz.errors import VizError as _VizError
     try:
         while not stop.is_set():
             t0 = time.monotonic()
             now = source.clock()
             source.drain(model)
-            page.draw(model.snapshot(now), t0)
+            try:
+                page.draw(model.snapshot(now), t0)
+            except (_VizError, ExoEstimationError, ValueError) as exc:  # a state that cannot be drawn
+                model.errors += 1
+                model.last_error = f"drawing: {exc}"
             frames += 1
             if t_end is not None and t0 > t_end:
                 break

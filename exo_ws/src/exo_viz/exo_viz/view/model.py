@@ -99,6 +99,8 @@ class ViewModel:
         self.diagnostics: dict = {}
         self.version = 0
         self.started: float | None = None
+        self.errors = 0
+        self.last_error = ""
 
     def arrived(self, key: str, times) -> None:
         """Count arrivals at `times` without their messages (the live source keeps only the latest
@@ -110,7 +112,22 @@ class ViewModel:
             info.arrivals.append(t)
 
     def ingest(self, key: str, msg, t: float, count: bool = True) -> None:
-        """Take one message of stream `key` received at `t`; `count`: also count its arrival."""
+        """Take one message of stream `key` received at `t`; `count`: also count its arrival. A
+        message that cannot be read is counted in `errors` (its text in `last_error`), not raised."""
+        from exo_estimation.errors import ExoEstimationError
+
+        from exo_viz.errors import VizError
+
+        try:
+            self._ingest(key, msg, t)
+        except (VizError, ExoEstimationError, ValueError, IndexError) as exc:
+            self.errors += 1
+            self.last_error = f"{key}: {exc}"
+        if count:
+            self.arrived(key, (t,))
+        self.version += 1
+
+    def _ingest(self, key: str, msg, t: float) -> None:
         s = self.scene
         if key == "human_state":
             s.on_state(msg)
@@ -136,9 +153,6 @@ class ViewModel:
                 self.diagnostics[d["name"]] = d
         else:
             raise KeyError(f"unknown stream '{key}' (known: {', '.join(STREAMS)})")
-        if count:
-            self.arrived(key, (t,))
-        self.version += 1
 
     def snapshot(self, now: float) -> Snapshot:
         if self.started is None:

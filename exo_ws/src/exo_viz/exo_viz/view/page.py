@@ -138,7 +138,7 @@ class Page:
                 series=(self._series("t [s]"), self._series("whole body", "#111111"),
                         *[self._series(a.replace("_", " "), c) for a, c in
                           zip(AREAS, ("#9333ea", "#2563eb", "#dc2626", "#0891b2", "#ea580c"))]),
-                title="effort [N m] over the last s", aspect=1.6, scales={"x": {"time": False}})
+                title="effort [N m], t [s] before now", aspect=1.6, scales={"x": {"time": False}})
         with gui.add_folder("Spheres"):
             options = ["effort"] + (["change vs NE"] if scene.reference is not None else [])
             self.h_mode = gui.add_dropdown("sphere colour", options,
@@ -164,6 +164,7 @@ class Page:
         self._last_gui = self._last_plot = -1e9
         self._drawn_version = -1
         self._target_id = None
+        self.model_errors = None   # () -> (count, last error) of the view model, set by the app
 
     @staticmethod
     def _series(label, stroke=None):
@@ -319,7 +320,11 @@ class Page:
             if abs(self.h_pos.value - pb.position) > 0.05:
                 self.h_pos.value = round(pb.position, 2)
             self.h_play.label = "Pause" if pb.playing else "Play"
-        self.h_diag.content = (replay + '<table id="exo-streams" style="width:100%"><tr><th>stream</th><th>Hz</th>'
+        errors = ""
+        if self.model_errors is not None and self.model_errors():
+            n, last = self.model_errors()
+            errors = f'<p style="color:#dc2626">{n} message(s) could not be drawn; last: {html.escape(last)}</p>'
+        self.h_diag.content = (replay + errors + '<table id="exo-streams" style="width:100%"><tr><th>stream</th><th>Hz</th>'
                                '<th>n</th><th>age s</th><th></th></tr>' + "".join(rows) + "</table>"
                                '<table id="exo-diagnostics" style="width:100%"><tr><th>node</th><th>level</th>'
                                '<th>message</th></tr>' + "".join(diag) + "</table>")
