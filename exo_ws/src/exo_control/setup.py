@@ -14,10 +14,11 @@ setup(
     zip_safe=True,
     maintainer="exo graph team",
     maintainer_email="exo-graph@example.com",
-    description="PAEXO force injection, W-EXOS assistance, overhead pointing and Flight Simulator games.",
+    description="Exoskeleton models (PAEXO, PAM, SEES, cam) and their support-wrench injection, W-EXOS assistance, overhead pointing and Flight Simulator games.",
     license="BSD-3-Clause",
     entry_points={
         "console_scripts": [
+            "exo_injection = exo_control.nodes.exo_injection:main",
             "paexo_injection = exo_control.nodes.paexo_injection:main",
             "game_targets = exo_control.nodes.game_targets:main",
             "wexos_assistance = exo_control.nodes.wexos_assistance:main",

@@ -339,7 +339,7 @@ def exo_fields(wrenches) -> dict:
     from exo_estimation.errors import MeasurementError
     names, W, frames = link_wrench_arrays_from_msg(wrenches)
     if len(set(frames)) > 1:
-        raise MeasurementError("paexo.wrenches.frame", f"mixed frames {sorted(set(frames))}")
+        raise MeasurementError("exo.wrenches.frame", f"mixed frames {sorted(set(frames))}")
     return dict(exo_links=names, exo_wrenches=W, exo_force_frame=frames[0] if frames else "link")
 
 
@@ -363,6 +363,15 @@ def estimator_frame_from_msgs(state, imu=None, shoes=None, exo_wrenches=None):
     return EstimatorFrame(base_pos=s["base_position"], base_quat_xyzw=s["base_orientation_xyzw"],
                           base_twist=s["base_twist"], base_acc=s["base_acceleration"], s=s["position"],
                           ds=s["velocity"], dds=s["acceleration"], joint_names=s["joint_names"], t=s["t"], **kw)
+
+
+def exo_link_wrenches(msg):
+    """The LinkWrenches of an exoskeleton message: exo_msgs/PaexoForces (paexo_injection) carries
+    them in `wrenches`; exo_msgs/LinkWrenches (exo_injection, any model) is one. Any number of
+    links: PAEXO loads three, PAM and the cam four, SEES five."""
+    if hasattr(msg, "link_names"):
+        return msg
+    return msg.wrenches
 
 
 def exo_wrench_names(wrenches) -> tuple[str, ...]:

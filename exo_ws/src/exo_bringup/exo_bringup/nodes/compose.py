@@ -42,6 +42,8 @@ COMPONENTS = {
                                                  "human_state"),
     ("exo_estimation", "torque_estimator"): Component("exo_estimation.nodes.torque_estimator", "TorqueEstimatorNode",
                                                       "_report", "torque_estimator"),
+    ("exo_control", "exo_injection"): Component("exo_control.nodes.exo_injection", "ExoInjection", "",
+                                                "exo_injection"),
     ("exo_control", "paexo_injection"): Component("exo_control.nodes.paexo_injection", "PaexoInjection", "",
                                                   "paexo_injection"),
     ("exo_control", "game_targets"): Component("exo_control.nodes.game_targets", "GameTargets", "", "game_targets"),

@@ -1,11 +1,14 @@
 """paexo_injection: PAEXO support forces from the human state (seed 003 §II-E, §IV-A/B).
 
+The alias of ``exo_injection`` with ``exo_model: paexo`` (``nodes/exo_injection.py``) that keeps
+the former topic and message: ``paexo/forces`` (exo_msgs/PaexoForces).
+
 Subscribes ``human_state`` (exo_msgs/HumanState). For every frame publishes ``paexo/forces``
 (exo_msgs/PaexoForces: raw forces F_RSRF, F_RSLF, F_RHF in N, betas and ZXY angles in rad, and
 the wrenches on RightUpperArm, LeftUpperArm (pure forces), Pelvis (belt force and, with
 ``belt_couple``, the couple that keeps the weightless device in equilibrium) as LinkWrench, frame
 "link", about the link origin, with the application point and covariance). The core is
-``exo_control.paexo.forces.paexo_forces``.
+``exo_control.paexo.model.PaexoModel`` (``forces.paexo_forces`` unchanged).
 
 QoS: ``human_state`` is subscribed reliable with a deep queue (``queue_depth``, 1000 by default,
 matching the reliable publisher of ``exo_estimation/nodes/human_state.py``): under load a frame
@@ -30,17 +33,14 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-import rclpy
-from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, PaexoForces
-from exo_runtime.composition import ExoNode
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from exo_runtime.node_runner import run_node
 
 from exo_estimation import convert
 from exo_estimation.errors import ModelError
 from exo_estimation.model.resolve import resolve_urdf
-from exo_control.errors import ExoControlError, StateError
+from exo_control.errors import ExoControlError
+from exo_control.nodes.exo_injection import ExoInjection
 from exo_control.paexo import kinematics as K
 from exo_control.paexo.forces import (DEFAULT_BELT_POINT, DEFAULT_BRACELET, PaexoConfig,
                                       bracelet_lever, paexo_forces)
@@ -109,73 +109,22 @@ def to_message(result, cfg: PaexoConfig, header) -> PaexoForces:
     return out
 
 
-class PaexoInjection(ExoNode):
-    """Thin adapter: HumanState -> paexo_forces -> PaexoForces (+ diagnostics)."""
+class PaexoInjection(ExoInjection):
+    """The ``exo_injection`` node with ``exo_model`` fixed to ``paexo``, publishing
+    exo_msgs/PaexoForces on ``paexo/forces`` (raw forces, betas, ZXY angles and the three link
+    wrenches: ``to_message``), as before the exoskeleton model interface. Its parameters are
+    PAEXO's (``PaexoParams``, the same names and defaults) plus ``urdf_path``, ``models_dir``,
+    ``queue_depth``, ``diagnostic_period_s``."""
 
-    def __init__(self) -> None:
-        super().__init__(NODE_NAME)
-        P = self.declare_parameter
-        urdf = str(P("urdf_path", "").value)
-        self._model, self._cfg = build_config(
-            urdf, str(P("table_right_csv", "").value), str(P("table_left_csv", "").value),
-            float(P("support_level", 1.0).value), float(P("force_variance", 4.0).value),
-            float(P("device_mass", 0.0).value),
-            list(P("bracelet_right", list(DEFAULT_BRACELET["right"])).value),
-            list(P("bracelet_left", list(DEFAULT_BRACELET["left"])).value),
-            list(P("belt_point", list(DEFAULT_BELT_POINT)).value),
-            float(P("default_arm_mass", DEFAULT_ARM_MASS).value),
-            float(P("default_arm_com_distance", DEFAULT_ARM_COM_DISTANCE).value),
-            bool(P("belt_couple", True).value),
-            self._torque_variance(float(P("belt_torque_variance", -1.0).value)),
-            models_dir=str(P("models_dir", "").value))
-        depth = int(P("queue_depth", 1000).value)
-        period = float(P("diagnostic_period_s", 1.0).value)
-        self._data = self._model.createData()
-        self._required = K.required_joints(self._model, K.PAEXO_LINKS)
-        self._frames = self._errors = self._clamped = 0
-        self._last_error = ""
-        qos = QoSProfile(depth=max(1, depth), reliability=ReliabilityPolicy.RELIABLE)
+    NAME = NODE_NAME
+    FIXED_MODEL = "paexo"
+    CLAMPED = ("beta outside the force table: forces clamped", "beta")
+
+    def _setup_output(self, P, qos) -> None:
         self._pub = self.create_publisher(PaexoForces, "paexo/forces", qos)
-        self._diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self._sub = self.create_subscription(HumanState, "human_state", self._on_state, qos)
-        self._timer = self.create_timer(period, self._summary) if period > 0 else None
-        self.get_logger().info(f"PAEXO injection on {urdf} (level {self._cfg.support_level}, device mass "
-                               f"{self._cfg.device_mass} kg, belt couple {self._cfg.belt_couple})")
 
-    @staticmethod
-    def _torque_variance(v: float) -> float | None:
-        """Parameter ``belt_torque_variance``: < 0 = the default (None), else (N m)^2."""
-        return None if v < 0 else v
-
-    def _on_state(self, msg: HumanState) -> None:
-        try:
-            result = compute_frame(self._model, self._data, self._cfg, self._required, msg)
-        except ExoControlError as exc:
-            self._errors += 1
-            self._last_error = str(exc)
-            field = exc.field if isinstance(exc, StateError) else ""
-            self._publish_diag(DiagnosticStatus.ERROR, f"frame dropped: {exc}", field, msg.header.stamp)
-            return
-        self._frames += 1
-        self._pub.publish(to_message(result, self._cfg, msg.header))
-        if result.clamped:
-            self._clamped += 1
-            self._publish_diag(DiagnosticStatus.WARN, "beta outside the force table: forces clamped", "beta",
-                               msg.header.stamp)
-
-    def _publish_diag(self, level, message: str, field: str, stamp=None) -> None:
-        arr = DiagnosticArray()
-        arr.header.stamp = stamp if stamp is not None else self.get_clock().now().to_msg()
-        st = DiagnosticStatus(level=level, name=NODE_NAME, message=message, hardware_id="paexo")
-        st.values = [KeyValue(key="field", value=field), KeyValue(key="frames", value=str(self._frames)),
-                     KeyValue(key="errors", value=str(self._errors)), KeyValue(key="clamped", value=str(self._clamped))]
-        arr.status.append(st)
-        self._diag.publish(arr)
-
-    def _summary(self) -> None:
-        level = DiagnosticStatus.OK if self._errors == 0 else DiagnosticStatus.WARN
-        msg = "ok" if self._errors == 0 else f"last error: {self._last_error}"
-        self._publish_diag(level, msg, "")
+    def _publish(self, out, msg: HumanState) -> None:
+        self._pub.publish(to_message(out.detail, self.core.model.config, msg.header))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -7,7 +7,8 @@ One object, two drivers: the live node (`nodes/torque_estimator.py`: subscriptio
 messages live, rosbags messages from a bag): `exo_estimation.convert` reads both.
 
 Synchronization (seed 003 §II-D): a human state at stamp t is estimated with, per sensor group
-(IMUs, shoes, exoskeleton in session WE), the message whose stamp is nearest t within
+(IMUs, shoes, exoskeleton in session WE: whichever model runs, `exo_topic` carrying PAEXO's
+exo_msgs/PaexoForces or any model's exo_msgs/LinkWrenches, on as many links as it loads), the message whose stamp is nearest t within
 `sync_tolerance_s`; a group with no such message once its newer messages have passed t, or after
 `stale_timeout_s` of waiting, is missing from that frame (flagged degraded; a stale message is
 never reused). A group never received yet is waited for `startup_timeout_s`. The rule is
@@ -30,6 +31,7 @@ from exo_estimation.estimation.params import EstimatorParams, payloads_from_flat
 from exo_estimation.model.resolve import DEFAULT_SUBJECT
 
 NODE_NAME = "torque_estimator"
+EXO_TYPES = ("auto", "PaexoForces", "LinkWrenches")
 
 
 @dataclass(frozen=True)
@@ -59,7 +61,11 @@ class TorqueEstimatorParams(ParamsBase):
     state_topic: str = param("human_state", "input: exo_msgs/HumanState")
     imu_topic: str = param("xsens/imu_frame", "input: exo_msgs/ImuFrame")
     shoes_topic: str = param("shoes/wrenches", "input: exo_msgs/LinkWrenches of the feet")
-    paexo_topic: str = param("paexo/forces", "input (session WE): exo_msgs/PaexoForces")
+    exo_topic: str = param("paexo/forces", "input (session WE): the exoskeleton's support wrenches "
+                           "(paexo_injection: paexo/forces; exo_injection: exo/wrenches)")
+    exo_type: str = param("auto", "message type of exo_topic: PaexoForces (its wrenches), LinkWrenches, or "
+                          "auto: PaexoForces when exo_topic ends in paexo/forces, else LinkWrenches",
+                          choices=EXO_TYPES)
     torques_topic: str = param("joint_torques", "output: exo_msgs/JointTorques")
     torque_states_topic: str = param("joint_torques/joint_states", "output: sensor_msgs/JointState (effort)")
     wrenches_topic: str = param("estimator/wrenches", "output: exo_msgs/LinkWrenches (estimated external wrenches)")
@@ -69,6 +75,19 @@ class TorqueEstimatorParams(ParamsBase):
 
     def check(self) -> None:
         payloads_from_flat(self.payload_links, self.payload_masses, self.payload_points)  # lengths
+
+    @property
+    def exo_message_type(self) -> str:
+        """"PaexoForces" or "LinkWrenches": `exo_type`, or for "auto" the type `exo_topic`'s
+        publisher uses (paexo_injection: `paexo/forces`; exo_injection: `exo/wrenches`)."""
+        if self.exo_type != "auto":
+            return self.exo_type
+        return "PaexoForces" if self.exo_topic.strip("/").endswith("paexo/forces") else "LinkWrenches"
+
+    @property
+    def paexo_topic(self) -> str:
+        """The former name of `exo_topic` (read by the bag re-estimation)."""
+        return self.exo_topic
 
     def estimator_params(self, base: EstimatorParams) -> EstimatorParams:
         """`base` with this node's payloads."""
@@ -147,7 +166,7 @@ class TorqueEstimatorCore:
     # ---------------------------------------------------------------- estimation
     def frame(self, r: ReadyFrame):
         """The EstimatorFrame of a ready frame (MeasurementError naming a bad field)."""
-        exo = r.chosen["exo"].wrenches if "exo" in r.chosen else None
+        exo = convert.exo_link_wrenches(r.chosen["exo"]) if "exo" in r.chosen else None
         return convert.estimator_frame_from_msgs(r.state, r.chosen.get("imu"), r.chosen.get("shoes"), exo)
 
     def estimate(self, r: ReadyFrame) -> TorqueEstimate | None:

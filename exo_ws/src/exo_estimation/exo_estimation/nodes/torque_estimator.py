@@ -5,8 +5,11 @@ sensor groups with the human state, Task 1 + Task 2 MAP or Task 2 alone, counter
 object runs `exo reestimate`. This node only subscribes, calls the core and publishes.
 
 Subscribes `human_state` (exo_msgs/HumanState, drives the estimation), `xsens/imu_frame`
-(exo_msgs/ImuFrame), `shoes/wrenches` (exo_msgs/LinkWrenches) and, in session WE,
-`paexo/forces` (exo_msgs/PaexoForces, its `wrenches`). Publishes `joint_torques`
+(exo_msgs/ImuFrame), `shoes/wrenches` (exo_msgs/LinkWrenches) and, in session WE, the
+exoskeleton on `exo_topic`: `paexo/forces` (exo_msgs/PaexoForces of paexo_injection, its
+`wrenches`; the default) or `exo/wrenches` (exo_msgs/LinkWrenches of exo_injection, any model:
+PAEXO, PAM, SEES, cam, on the links it loads); `exo_type` gives the type ("auto": by the topic
+name). Publishes `joint_torques`
 (exo_msgs/JointTorques), `joint_torques/joint_states` (sensor_msgs/JointState, effort),
 `estimator/wrenches` (exo_msgs/LinkWrenches, source "estimate", link frames), `effort`
 (exo_msgs/EffortSummary), `/diagnostics` (rate, solve time, frames, dropped, degraded, last
@@ -57,7 +60,8 @@ class TorqueEstimatorNode(ExoNode):
         self.create_subscription(ImuFrame, p.imu_topic, lambda m: self.on_group("imu", m), qos)
         self.create_subscription(LinkWrenches, p.shoes_topic, lambda m: self.on_group("shoes", m), qos)
         if "exo" in self.core.groups:
-            self.create_subscription(PaexoForces, p.paexo_topic, lambda m: self.on_group("exo", m), qos)
+            exo_cls = PaexoForces if p.exo_message_type == "PaexoForces" else LinkWrenches
+            self.create_subscription(exo_cls, p.exo_topic, lambda m: self.on_group("exo", m), qos)
         self.create_timer(0.02, self.process)
         if p.diagnostic_period_s > 0:
             self.create_timer(p.diagnostic_period_s, self.publish_diagnostics)
