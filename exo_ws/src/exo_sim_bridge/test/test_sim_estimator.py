@@ -58,3 +58,27 @@ def test_estimator_on_exact_we_case_with_paexo(tmp_path):
           f"WE {we['tau_true'][:, j].mean():.2f} N m")
     assert rmse <= 0.05
     assert abs(we["tau_true"][:, j].mean()) < abs(ne["tau_true"][:, j].mean())  # PAEXO supports the arm
+
+
+@pytest.mark.parametrize("name, n_links", [("pam", 4), ("sees", 5), ("cam", 4)])
+def test_estimator_on_exact_we_case_with_each_device(tmp_path, name, n_links):
+    """WE with the other exoskeleton models (docs/models/exo-interface.md): the device acts on the
+    MuJoCo subject through `model_source` on its own links (PAM and cam four, SEES five) and the
+    estimator, given the same wrenches, recovers MuJoCo's torques; the device changes them."""
+    from exo_estimation.model import HumanModel
+    from exo_sim_bridge.sim.exo_loads import links_of, model_source
+    from exo_sim_bridge.sim.subject import DEFAULT_URDF
+
+    exo = model_source(HumanModel.from_urdf(DEFAULT_URDF), name)
+    assert len(links_of(exo)) == n_links
+    we = run_session(SessionConfig(duration=0.5, seed=1, exo=exo))
+    assert list(we["exo_links"]) == list(links_of(exo))
+    assert np.abs(we["base_residual"]).max() < 1e-6
+    ne = run_session(SessionConfig(duration=0.5, seed=1))
+    rmse, worst, _ = _rmse(we, tmp_path / f"we_{name}.npz", measured=False)
+    shoulder = [list(we["joint_names"]).index(j) for j in ("jRightShoulder_rotx", "jRightShoulder_roty",
+                                                         "jRightShoulder_rotz")]
+    change = np.abs(we["tau_true"][:, shoulder] - ne["tau_true"][:, shoulder]).mean()
+    print(f"{name} WE exact: RMSE {rmse:.2e} N m (max {worst:.2e}); right-shoulder truth change {change:.2f} N m")
+    assert rmse <= 0.05
+    assert change > 0.5

@@ -14,7 +14,7 @@ sim_human:
     tool_mass: 0.66
     tool_length: 0.158            # m, grip (exoSubject01 hand CoM, 0.0918 m from the wrist) to tip: tip 0.25 m from the wrist
     noise: true
-    paexo: false
+    exo_model: ""                # no exoskeleton (NE); overhead_we.yaml: paexo
 human_state:
   ros__parameters:
     urdf_path: exoSubject01

@@ -17,10 +17,11 @@ sim_human:
     sway_amplitude: 0.01         # m, pelvis sway (0.2 Hz)
     reach_duration: 0.8          # s, minimum-jerk reach
     noise: true                  # default noise models (exo_sim_bridge/sim/noise.py)
-    paexo: false                 # WE session: PAEXO forces (exo_control.paexo) act on the subject
-    paexo_support_level: 1.0
-    paexo_device_mass: 0.0       # kg on the hip belt (PAEXO: 1.8, seed 003 §II-E; profiles/params/overhead_we.yaml)
-    paexo_belt_couple: true      # the belt carries the device's equilibrium couple (exo_control/paexo/forces.py)
+    exo_model: ""                # WE session: paexo, pam, sees or cam (exo_control.exo_model) acts on the subject;
+                                 # "" = NE. The model's parameters as exo.<field> (defaults: the seed's device), e.g.
+    # exo:
+    #   device_mass: 1.8         # kg (PAEXO on the hip belt, seed 003 §II-E; profiles/params/overhead_we.yaml)
+    #   belt_couple: true        # the belt carries the device's equilibrium couple (exo_control/paexo/forces.py)
     mvn_host: 127.0.0.1
     mvn_port: 9763               # xsens_ingest
     shoe_host: 127.0.0.1

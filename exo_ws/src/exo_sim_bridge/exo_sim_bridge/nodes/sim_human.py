@@ -10,9 +10,11 @@ Streams the subject at ``rate`` Hz (shoes at ``shoe_rate``, an integer multiple)
 Always publishes the truth: ``sim/truth/joint_torques`` (exo_msgs/JointTorques, mode "truth")
 and ``sim/truth/wrenches`` (exo_msgs/LinkWrenches, source "ground_truth": feet, hands, exo;
 link frame, about the link origin; the exo wrenches ``[f; p x f + m]`` include PAEXO's belt
-couple), and ``/diagnostics`` every second. WE: ``paexo`` (true), ``paexo_support_level``,
-``paexo_device_mass`` (kg on the hip belt, 0 by default; PAEXO 1.8), ``paexo_belt_couple`` (true:
-the belt carries the device's equilibrium couple, ``exo_control/paexo/forces.py``).
+couple), and ``/diagnostics`` every second. WE: ``exo_model`` (``paexo``, ``pam``, ``sees``, ``cam``;
+"" = NE) puts that exoskeleton model (``exo_control.exo_model``, docs/models/exo-interface.md)
+on the subject; its parameters are ``exo.<field>`` (e.g. ``exo.device_mass``, PAEXO 1.8 kg on
+the hip belt; ``exo.belt_couple``), defaults the seed's device, so the subject wears what
+``exo_injection`` (or ``paexo_injection``) computes with the same values.
 Follows the overhead game once a ``game/target`` (exo_msgs/GameTarget) arrives: to the trial's
 start point, then to the target when ``game/status`` enters REACH; else runs the built-in
 sequence (``n_trials``, then holds the target). NB: the game must know the screen centre of the
@@ -43,7 +45,6 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from exo_sim_bridge.errors import SimError, SimParameterError, TargetOutOfReach
 from exo_sim_bridge.sim.noise import NoiseParams
 from exo_sim_bridge.sim.session import SessionConfig
-from exo_sim_bridge.sim.subject import EXO_LINKS
 from exo_sim_bridge.sim.truth import FEET, HAND_LINKS
 
 OUTPUTS = ("direct", "udp")
@@ -72,10 +73,7 @@ class SimHuman(ExoNode):
         d("sway_amplitude", 0.01)
         d("reach_duration", 0.8)
         d("noise", True)
-        d("paexo", False)
-        d("paexo_support_level", 1.0)
-        d("paexo_device_mass", 0.0)
-        d("paexo_belt_couple", True)
+        d("exo_model", "")  # "" = no exoskeleton (NE); paexo, pam, sees, cam: WE, parameters exo.<field>
         d("mvn_host", "127.0.0.1")
         d("mvn_port", 9763)
         d("shoe_host", "127.0.0.1")
@@ -106,15 +104,9 @@ class SimHuman(ExoNode):
         except ModelError as exc:
             raise SimParameterError("urdf", str(exc)) from None
         exo = None
-        if p("paexo"):
-            from exo_estimation.model import HumanModel
-            from exo_sim_bridge.sim.exo_loads import paexo_source
-            mass = float(p("paexo_device_mass"))
-            if not np.isfinite(mass) or mass < 0:
-                raise SimParameterError("paexo_device_mass", f"must be >= 0 kg, got {mass}")
-            exo = paexo_source(HumanModel.from_urdf(urdf),
-                               support_level=float(p("paexo_support_level")), device_mass=mass,
-                               belt_couple=bool(p("paexo_belt_couple")))
+        exo_name = str(p("exo_model"))
+        if exo_name:
+            exo = self._exo_source(exo_name, urdf)
         config = SessionConfig(
             urdf=urdf, n_trials=int(p("n_trials")), rate=float(p("rate")),
             shoe_rate=float(p("shoe_rate")), seed=int(p("seed")), tool_mass=float(p("tool_mass")),
@@ -243,6 +235,21 @@ class SimHuman(ExoNode):
         feet = sample.foot_wrenches_measured(s.shoe_sensors)
         self.pub_shoes.publish(link_wrenches_to_msg((FEET, feet), "shoes", stamp))
 
+    def _exo_source(self, name: str, urdf: str):
+        """The registry model ``name`` on the subject, its fields declared as ``exo.<field>`` with
+        the device's defaults (SimParameterError names ``exo_model`` or ``exo.<field>``)."""
+        from exo_control.errors import UnknownExoModel
+        from exo_control.exo_model.registry import exo_model_class, parameter_defaults
+        from exo_estimation.model import HumanModel
+        from exo_sim_bridge.sim.exo_loads import model_source
+
+        try:
+            key = exo_model_class(name).name
+        except UnknownExoModel as exc:
+            raise SimParameterError("exo_model", str(exc).split(": ", 1)[-1]) from None
+        overrides = {k: self.declare_parameter(f"exo.{k}", v).value for k, v in parameter_defaults(key).items()}
+        return model_source(HumanModel.from_urdf(urdf), key, overrides)
+
     def _publish_truth(self, sample, stamp: float) -> None:
         from types import SimpleNamespace
 
@@ -256,8 +263,9 @@ class SimHuman(ExoNode):
         wr.update({h: tr.hand_wrenches[k] for k, h in enumerate(HAND_LINKS)})
         if self.session == "WE":
             pts = self.sim.config.exo(sample.frame.t, sample.frame.q)[1]
-            wr.update({e: np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k]) + tr.exo_moments_link[k]]
-                       for k, e in enumerate(EXO_LINKS)})
+            for k, e in enumerate(self.sim.exo_links):  # (a link loaded twice: its wrenches summed)
+                w = np.r_[tr.exo_forces_link[k], np.cross(pts[k], tr.exo_forces_link[k]) + tr.exo_moments_link[k]]
+                wr[e] = wr[e] + w if e in wr else w
         self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
 
     def publish_diagnostics(self) -> None:

@@ -21,11 +21,11 @@ import numpy as np
 
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_sim_bridge.errors import SimParameterError
-from exo_sim_bridge.sim.exo_loads import unpack
+from exo_sim_bridge.sim.exo_loads import links_of, unpack
 from exo_sim_bridge.sim.noise import NoiseParams, SensorNoise
 from exo_sim_bridge.sim.overhead_motion import BuiltinSequence, OverheadMotion, PostureVariation
 from exo_sim_bridge.sim.shoe_layout import combine
-from exo_sim_bridge.sim.subject import EXO_LINKS, SimSubject
+from exo_sim_bridge.sim.subject import SimSubject
 from exo_sim_bridge.sim.task_geometry import build_task_geometry
 from exo_sim_bridge.sim.truth import FEET, HAND_LINKS, AppliedLoads, TruthComputer
 
@@ -53,7 +53,7 @@ class SessionConfig:
     dwell: float = 2.0
     start_angle_deg: float = 45.0
     noise: NoiseParams | None = field(default_factory=NoiseParams)
-    exo: Callable | None = None  # exo(t, q) -> (forces_world, points[, moments_world]) (3,3); see exo_loads
+    exo: Callable | None = None  # exo(t, q) -> (forces_world, points[, moments_world]) (e,3); see exo_loads
     substep_rate: float = 240.0  # Hz, RK4 steps of the motion
 
     def validate(self) -> None:
@@ -120,6 +120,7 @@ def run_session(config: SessionConfig | None = None) -> Recording:
                         len(subject.shoe_sensors), seed=config.seed)
     seg_bodies = [subject.body_id(s) for s in SEGMENT_NAMES]
     lh_force = np.asarray(config.left_hand_force, dtype=float)
+    exo_links = links_of(config.exo) if config.exo is not None else None
     rows: dict[str, list] = {}
     shoe_rows: dict[str, list] = {"shoe_t": [], "shoe_wrenches": [], "shoe_wrenches_true": []}
 
@@ -133,7 +134,7 @@ def run_session(config: SessionConfig | None = None) -> Recording:
         exo_f = exo_p = exo_m = None
         if config.exo is not None:
             exo_f, exo_p, exo_m = unpack(config.exo(frame.t, frame.q))
-        loads = AppliedLoads(lh_force, geometry.left_hand_link_point, exo_f, exo_p, exo_m)
+        loads = AppliedLoads(lh_force, geometry.left_hand_link_point, exo_f, exo_p, exo_m, exo_links)
         tr = truth.compute(frame.q, frame.v, frame.a, loads)
         shoe_rows["shoe_t"].append(frame.t)
         shoe_rows["shoe_wrenches_true"].append(tr.shoe_wrenches)
@@ -178,6 +179,7 @@ def run_session(config: SessionConfig | None = None) -> Recording:
         left_hand_point_world=geometry.left_hand_point,
         hand_points=np.array([geometry.left_hand_link_point, subject.tool.com]),
         exo_points=(np.asarray(config.exo(0.0, motion.geometry.q_standing)[1]) if config.exo else np.zeros((3, 3))),
+        exo_links=np.array(links_of(config.exo)),
     )
     cfg = asdict(config)
     cfg.pop("exo")
@@ -219,7 +221,7 @@ def export_case(recording: Recording, path: str | os.PathLike, *, measured: bool
         hand_wrenches_true=r["hand_wrenches_true"], hand_points=r["hand_points"],
     )
     if meta["with_exo"]:
-        case.update(exo_links=np.array(EXO_LINKS), exo_points=r["exo_points"],
+        case.update(exo_links=r["exo_links"], exo_points=r["exo_points"],
                     exo_forces=r["exo_forces_true"], exo_force_frame=np.array("link"),
                     exo_forces_true=r["exo_forces_true"], exo_moments=r["exo_moments_true"])
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -228,8 +230,8 @@ def export_case(recording: Recording, path: str | os.PathLike, *, measured: bool
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``exo simulate --out CASE.npz [--duration S | --trials N] [--seed K] [--no-noise] [--paexo]
-    [--urdf F] [--rate HZ]``: run a simulated session and write its estimator case file.
+    """``exo simulate --out CASE.npz [--duration S | --trials N] [--seed K] [--no-noise] [--paexo |
+    --exo-model NAME] [--device-mass KG] [--urdf F] [--rate HZ]``: run a simulated session and write its estimator case file.
     Exit codes: 0 ok, 2 bad parameter (the message names it)."""
     import argparse
     import sys
@@ -244,16 +246,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rate", type=float, default=60.0)
     ap.add_argument("--urdf", default=None)
     ap.add_argument("--no-noise", action="store_true")
-    ap.add_argument("--paexo", action="store_true")
-    ap.add_argument("--device-mass", type=float, default=1.8, help="kg on the hip belt with --paexo (seed 003 §II-E)")
+    ap.add_argument("--paexo", action="store_true", help="WE with PAEXO (the same as --exo-model paexo)")
+    ap.add_argument("--exo-model", default="", help="WE with this exoskeleton model: paexo, pam, sees, cam")
+    ap.add_argument("--device-mass", type=float, default=None,
+                    help="kg, the device's weight (default: PAEXO 1.8 kg on the belt, seed 003 §II-E; the others "
+                         "their model's default)")
     args = ap.parse_args(argv)
     try:
         exo = None
-        if args.paexo:
+        name = args.exo_model or ("paexo" if args.paexo else "")
+        if name:
             from exo_estimation.model import HumanModel
-            from exo_sim_bridge.sim.exo_loads import paexo_source
+            from exo_sim_bridge.sim.exo_loads import model_source
             from exo_sim_bridge.sim.subject import DEFAULT_URDF
-            exo = paexo_source(HumanModel.from_urdf(args.urdf or DEFAULT_URDF), device_mass=args.device_mass)
+            mass = args.device_mass if args.device_mass is not None else (1.8 if name.lower() == "paexo" else None)
+            overrides = {} if mass is None else ({"chassis_mass": mass} if name.lower() == "sees" else {"device_mass": mass})
+            exo = model_source(HumanModel.from_urdf(args.urdf or DEFAULT_URDF), name, overrides)
         cfg = SessionConfig(urdf=args.urdf, n_trials=args.trials, duration=args.duration, rate=args.rate,
                             shoe_rate=args.rate, seed=args.seed, exo=exo,
                             noise=None if args.no_noise else NoiseParams())

@@ -19,7 +19,7 @@ import numpy as np
 
 from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES, segment_id
-from exo_sim_bridge.sim.exo_loads import unpack
+from exo_sim_bridge.sim.exo_loads import links_of, unpack
 from exo_sim_bridge.sim.noise import NoiseParams, SensorNoise
 from exo_sim_bridge.sim.overhead_motion import MotionFrame, TargetFollower
 from exo_sim_bridge.sim.session import SessionConfig, build_session
@@ -59,6 +59,7 @@ class SimStreamer:
         self.decim = int(round(config.shoe_rate / config.rate))
         self.seg_bodies = [self.subject.body_id(s) for s in SEGMENT_NAMES]
         self.lh_force = np.asarray(config.left_hand_force, dtype=float)
+        self.exo_links = links_of(config.exo) if config.exo is not None else ()
         self._frame = self.motion.current()
         self._index = 0
         self._follower: TargetFollower | None = None
@@ -99,7 +100,8 @@ class SimStreamer:
         if self.config.exo is not None:
             exo_f, exo_p, exo_m = unpack(self.config.exo(frame.t, frame.q))
         return self.truth.compute(frame.q, frame.v, frame.a,
-                                  AppliedLoads(self.lh_force, self.geometry.left_hand_link_point, exo_f, exo_p, exo_m))
+                                  AppliedLoads(self.lh_force, self.geometry.left_hand_link_point, exo_f, exo_p, exo_m,
+                                               self.exo_links or None))
 
     def next_sample(self) -> SimSample:
         """The sample at the current time (suit and first shoe instant), then the following

@@ -40,7 +40,8 @@ DEFAULT_URDF = DEFAULT_SUBJECT
 TOOL_MASS = 0.66  # kg, seed 003 §III (power drill)
 TOOL_LENGTH = 0.20  # m, grip to tip (not given in the seed: a parameter)
 TOOL_HAND = "RightHand"
-EXO_LINKS = ("RightUpperArm", "LeftUpperArm", "Pelvis")  # PAEXO attachments, seed 003 §II-E
+EXO_LINKS = ("RightUpperArm", "LeftUpperArm", "Pelvis")  # PAEXO attachments, seed 003 §II-E (the default;
+#                                                            any model's links: sim.exo_loads.links_of)
 
 
 @dataclass(frozen=True)

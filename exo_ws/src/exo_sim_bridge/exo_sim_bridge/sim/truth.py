@@ -9,9 +9,10 @@ about their application point ``p_c``, generalized force ``Jp_c^T F_c + Jr_c^T M
     qfrc_inverse = S^T tau + sum_c J_c^T w_c,      S = [0_{n x 6}, I_n].
 
 Known wrenches: the left-hand support on the screen frame (a pure force, a session parameter)
-and the exoskeleton's forces at points of RightUpperArm, LeftUpperArm and Pelvis with their
-moments (optional; PAEXO's belt couple on Pelvis, generalized force ``Jr^T M`` through the
-rotational Jacobian of the body).
+and the exoskeleton's forces at points of the links it loads (``AppliedLoads.exo_links``; PAEXO's
+RightUpperArm, LeftUpperArm and Pelvis by default, any model of ``exo_control.exo_model``
+otherwise) with their moments (optional; PAEXO's belt couple on Pelvis, the anchors' couples of
+PAM, SEES, cam: generalized force ``Jr^T M`` through the rotational Jacobian of the body).
 The two foot wrenches (about the foot origins, world coordinates) are the unknowns of the six
 base rows ``G [w_L; w_R] = r``; **split rule: weighted minimum norm**
 ``min sum_f |F_f|^2 + |M_f|^2 / L^2`` (``L = moment_length``, 0.05 m: moments cost as forces
@@ -56,8 +57,8 @@ class AppliedLoads:
     """Known external loads of one sample, world coordinates (N).
 
     ``left_hand_force`` acts at the left-hand contact point (``left_hand_point``, LeftHand frame,
-    m); ``exo_forces`` (3, 3) act at ``exo_points`` (3, 3, link frames) of ``EXO_LINKS``, with the
-    moments ``exo_moments`` (3, 3, world, N m; None = pure forces).
+    m); ``exo_forces`` (e, 3) act at ``exo_points`` (e, 3, link frames) of ``exo_links`` (None:
+    PAEXO's ``EXO_LINKS``), with the moments ``exo_moments`` (e, 3, world, N m; None = pure forces).
     """
 
     left_hand_force: np.ndarray
@@ -65,6 +66,7 @@ class AppliedLoads:
     exo_forces: np.ndarray | None = None
     exo_points: np.ndarray | None = None
     exo_moments: np.ndarray | None = None
+    exo_links: tuple | None = None
 
 
 @dataclass
@@ -73,8 +75,8 @@ class TruthFrame:
     foot_wrenches: np.ndarray  # (2, 6) [LeftFoot, RightFoot], link frame about the link origin
     foot_wrenches_world: np.ndarray  # (2, 6) world coordinates, about the foot origins
     hand_wrenches: np.ndarray  # (2, 6) [LeftHand support, RightHand tool payload], link frame
-    exo_forces_link: np.ndarray  # (3, 3) exo forces in their link frames (zeros if none)
-    exo_moments_link: np.ndarray  # (3, 3) exo moments (N m) in their link frames (zeros if none)
+    exo_forces_link: np.ndarray  # (e, 3) exo forces in their link frames (zeros if none)
+    exo_moments_link: np.ndarray  # (e, 3) exo moments (N m) in their link frames (zeros if none)
     imu_acc: np.ndarray  # (k, 3) m/s^2
     imu_gyro: np.ndarray  # (k, 3) rad/s
     imu_quat_xyzw: np.ndarray  # (k, 4)
@@ -97,7 +99,7 @@ class TruthComputer:
         self.L = float(moment_length)
         self.foot_bodies = [subject.body_id(f) for f in FEET]
         self.hand_bodies = [subject.body_id(h) for h in HAND_LINKS]
-        self.exo_bodies = [subject.body_id(e) for e in EXO_LINKS]
+        self._exo_bodies: dict[tuple, list] = {}
         self.tool_body = (mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_BODY, "Tool")
                           if subject.tool.mass > 0 else -1)
         self._jp = np.zeros((3, self.m.nv))
@@ -117,6 +119,14 @@ class TruthComputer:
         M0 = M + _cross(point - self.d.xpos[body], F)
         return np.concatenate([R.T @ F, R.T @ M0])
 
+    def exo_bodies(self, links) -> list:
+        """MuJoCo body ids of exo links (cached per link tuple)."""
+        links = tuple(EXO_LINKS if links is None else links)
+        ids = self._exo_bodies.get(links)
+        if ids is None:
+            ids = self._exo_bodies[links] = [self.subject.body_id(e) for e in links]
+        return ids
+
     # ----------------------------------------------------------------- main
     def compute(self, q: np.ndarray, v: np.ndarray, a: np.ndarray, loads: AppliedLoads) -> TruthFrame:
         m, d, s = self.m, self.d, self.subject
@@ -135,15 +145,17 @@ class TruthComputer:
         known += jp.T @ F_lh
         hand = np.zeros((2, 6))
         hand[0] = self._to_link(lh_body, F_lh, np.zeros(3), p_lh)
-        # exoskeleton pure forces
-        exo_link = np.zeros((len(EXO_LINKS), 3))
-        exo_mom_link = np.zeros((len(EXO_LINKS), 3))
+        # exoskeleton forces at points and free moments
+        bodies = self.exo_bodies(loads.exo_links)
+        ne = len(bodies)
+        exo_link = np.zeros((ne, 3))
+        exo_mom_link = np.zeros((ne, 3))
         if loads.exo_forces is not None:
-            Fx = np.asarray(loads.exo_forces, float).reshape(len(EXO_LINKS), 3)
-            Px = np.asarray(loads.exo_points, float).reshape(len(EXO_LINKS), 3)
-            Mx = (np.zeros((len(EXO_LINKS), 3)) if loads.exo_moments is None
-                  else np.asarray(loads.exo_moments, float).reshape(len(EXO_LINKS), 3))
-            for k, body in enumerate(self.exo_bodies):
+            Fx = np.asarray(loads.exo_forces, float).reshape(ne, 3)
+            Px = np.asarray(loads.exo_points, float).reshape(ne, 3)
+            Mx = (np.zeros((ne, 3)) if loads.exo_moments is None
+                  else np.asarray(loads.exo_moments, float).reshape(ne, 3))
+            for k, body in enumerate(bodies):
                 p = self._world_point(body, Px[k])
                 jp, jr = self._jac(body, p)
                 known += jp.T @ Fx[k] + jr.T @ Mx[k]
