@@ -21,6 +21,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "recover-bag": ("exo_bag.recover", "make a killed recorder's bag readable again"),
     "analyze": ("exo_bag.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
+    "study": ("exo_sim_bridge.study.runner", "virtual multi-subject NE/WE study on Dask (Table I per device)"),
     "demo": ("exo_bringup.demo", "the simulated overhead session end to end"),
 }
 
