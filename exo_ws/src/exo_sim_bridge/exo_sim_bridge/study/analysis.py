@@ -99,7 +99,7 @@ def legs_bound(results) -> pd.DataFrame:
 
 def analyze(results, out: Path, labels=None) -> dict:
     """All tables and figures of the study into ``out``; returns them (and ``report``: the HTML)."""
-    from exo_bag.analysis.report import FIGURE_AREAS, _img, plot_differences, plot_whole_body
+    from exo_bag.analysis.report import FIGURE_AREAS, plot_differences, plot_whole_body
 
     out.mkdir(parents=True, exist_ok=True)
     present = []
