@@ -23,6 +23,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "import-mvnx": ("exo_bag.import_mvnx", "a real Xsens MVNX recording as a bag of the graph's topics"),
     "analyze": ("exo_bag.analysis.report", "NE/WE effort analysis report from bags"),
     "wexos-study": ("exo_sim_bridge.wexos.study", "simulated W-EXOS assist / no-assist study"),
+    "study": ("exo_sim_bridge.study.runner", "virtual multi-subject NE/WE study on Dask (Table I per device)"),
     "demo": ("exo_bringup.demo", "the simulated overhead session end to end"),
     "view": ("exo_viz.view.app", "the subject live in a web page (or a bag replayed)"),
 }

@@ -339,7 +339,7 @@ def exo_fields(wrenches) -> dict:
     from exo_estimation.errors import MeasurementError
     names, W, frames = link_wrench_arrays_from_msg(wrenches)
     if len(set(frames)) > 1:
-        raise MeasurementError("paexo.wrenches.frame", f"mixed frames {sorted(set(frames))}")
+        raise MeasurementError("exo.wrenches.frame", f"mixed frames {sorted(set(frames))}")
     return dict(exo_links=names, exo_wrenches=W, exo_force_frame=frames[0] if frames else "link")
 
 
@@ -373,6 +373,15 @@ def feet_in_contact(msg) -> tuple[str, ...]:
         if v > 0.5:
             on.add(str(name).split("_", 1)[0])
     return tuple(sorted(on))
+
+
+def exo_link_wrenches(msg):
+    """The LinkWrenches of an exoskeleton message: exo_msgs/PaexoForces (paexo_injection) carries
+    them in `wrenches`; exo_msgs/LinkWrenches (exo_injection, any model) is one. Any number of
+    links: PAEXO loads three, PAM and the cam four, SEES five."""
+    if hasattr(msg, "link_names"):
+        return msg
+    return msg.wrenches
 
 
 def exo_wrench_names(wrenches) -> tuple[str, ...]:
