@@ -239,17 +239,17 @@ def main(argv=None) -> int:
 def wrench_measurements(est: Estimator, frame):
     """The external-wrench measurements (body frames) and variances our Task 2 uses for `frame`."""
     captured = {}
-    orig = est.task2.solve
+    orig = est.task2.solve_batch
 
-    def spy(kin, sd, dds, acc, wimu, Y, V, want_var=True):
-        captured["Y"], captured["V"] = Y.copy(), V.copy()
-        return orig(kin, sd, dds, acc, wimu, Y, V, want_var=False)
+    def spy(kb, sd, dds, acc, wimu, Y, V, want_var=True):
+        captured["Y"], captured["V"] = Y[0].copy(), V[0].copy()
+        return orig(kb, sd, dds, acc, wimu, Y, V, want_var=False)
 
-    est.task2.solve = spy
+    est.task2.solve_batch = spy
     try:
         est.estimate(frame, want_var=False)
     finally:
-        est.task2.solve = orig
+        est.task2.solve_batch = orig
     return captured["Y"], captured["V"]
 
 

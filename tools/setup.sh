@@ -72,14 +72,17 @@ if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
 fi
 
 # 5. compile the estimator's Numba kernels into their on-disk cache (so no node compiles at start-up)
-kern="$WS/src/exo_estimation/exo_estimation/estimation/task2_kernels.py"
-kern_hash="$( (sha256sum "$kern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
+kdir="$WS/src/exo_estimation/exo_estimation/estimation"
+kern_hash="$( (sha256sum "$kdir/task2_kernels.py" "$kdir/task2_frames.py"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
   step "kernels: compiling the Numba kernels of the estimator (cached on disk)"
+  # Numba's cache does not follow calls across modules (task2_frames inlines task2_kernels):
+  # drop both modules' cached code so that neither is loaded stale after an edit
+  rm -f "$kdir"/__pycache__/task2_kernels.*.nb[ic] "$kdir"/__pycache__/task2_frames.*.nb[ic]
   (
     # shellcheck disable=SC1091
     set +u; . "$top/tools/env.sh"
-    python -c 'from exo_estimation.estimation.task2_kernels import warm_up; warm_up()'
+    python -c 'from exo_estimation.estimation import task2_frames, task2_kernels; task2_kernels.warm_up(); task2_frames.warm_up()'
   ) || fail "kernels: numba compilation"
   echo "$kern_hash" > "$WS/install/.exo-kernels"
 fi

@@ -147,3 +147,43 @@ def test_compiled_tree_loops_report_an_indefinite_system(hm):
     with pytest.raises(MeasurementError, match="not positive definite"):
         tree.solve(kin, v[6:], a[6:], rng.normal(size=(K, 3)), np.full(K, -1e6), rng.normal(size=(nb, 6)),
                    np.full((nb, 6), 1e-6))
+
+
+@pytest.mark.parametrize("mode,session", [("sot", "WE"), ("task2", "NE")])
+def test_batch_of_frames_equals_frame_by_frame(hm, mode, session):
+    """`Estimator.estimate_batch` (what `exo reestimate` runs) gives every frame the same bits as
+    `Estimator.estimate` (what the torque_estimator node runs), whatever the batch holds: frames
+    of different structure (an IMU missing, the exo absent) and a frame that cannot be estimated
+    (a NaN) keep their place; the other frames are untouched by it."""
+    import dataclasses
+
+    from exo_estimation.errors import MeasurementError
+    from exo_estimation.estimation.case_generator import generate_case
+    from exo_estimation.estimation.case_io import case_frames, case_payloads
+    from exo_estimation.estimation.estimator import Estimator
+
+    case = generate_case(hm, 12)
+    est = Estimator(hm, EstimatorParams().replace(payloads=case_payloads(case)), mode=mode, session=session)
+    frames = list(case_frames(case))
+    frames[3] = dataclasses.replace(frames[3], imu_links=tuple(frames[3].imu_links)[1:], imu_acc=frames[3].imu_acc[1:])
+    frames[5] = dataclasses.replace(frames[5], s=np.where(np.arange(len(frames[5].s)) == 2, np.nan, frames[5].s))
+    frames[7] = dataclasses.replace(frames[7], exo_links=(), exo_forces=np.zeros((0, 3)), exo_points=np.zeros((0, 3)),
+                                    exo_wrenches=None)
+    batch = est.estimate_batch(frames)
+    assert isinstance(batch[5], MeasurementError) and batch[5].field == "s"
+    with pytest.raises(MeasurementError):
+        est.estimate(frames[5])
+    for k, f in enumerate(frames):
+        if k == 5:
+            continue
+        one = est.estimate(f)
+        b = batch[k]
+        assert b.degraded == one.degraded
+        for name in ("tau", "tau_var", "ext_wrenches", "joint_wrenches"):
+            assert np.array_equal(getattr(b, name), getattr(one, name)), (k, name)
+        assert b.effort_area == one.effort_area and b.effort_whole_body == one.effort_whole_body
+        assert np.array_equal(list(b.relative_error.values()), list(one.relative_error.values()), equal_nan=True)
+        assert b.task1_wrenches.keys() == one.task1_wrenches.keys()
+        assert all(np.array_equal(b.task1_wrenches[u], one.task1_wrenches[u]) for u in one.task1_wrenches)
+    assert "accelerometers" in batch[3].degraded
+    assert session == "NE" or "exo" in batch[7].degraded

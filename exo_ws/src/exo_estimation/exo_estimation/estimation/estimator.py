@@ -23,13 +23,13 @@ from typing import Sequence
 import numpy as np
 import pinocchio as pin
 
-from exo_estimation.errors import MeasurementError, ModelError
+from exo_estimation.errors import ExoEstimationError, MeasurementError, ModelError
 from exo_estimation.estimation.frame import EstimatorFrame, validate
 from exo_estimation.estimation.kinematics_terms import FrameKinematics, cross
 from exo_estimation.estimation.metrics import effort, relative_error
 from exo_estimation.estimation.params import EstimatorParams
-from exo_estimation.estimation.payload import payload_wrench
-from exo_estimation.estimation.task1 import centroidal_maps, solve_task1
+from exo_estimation.estimation.payload import payload_wrench_batch
+from exo_estimation.estimation.task1 import centroidal_maps, check_identifiable, solve_task1_batch
 from exo_estimation.estimation.task2 import Task2Solver
 from exo_estimation.estimation.task2_tree import TreeTask2Solver
 from exo_estimation.model.human_model import HumanModel
@@ -209,23 +209,25 @@ class Estimator:
             self._joint_idx_cache[raw] = hit
         return hit
 
-    def _state(self, x: dict, frame: EstimatorFrame):
-        """Pinocchio q, nu and (if the base acceleration is known) nu_dot; joints not listed are 0."""
-        idx = self._joint_index(frame.joint_names)
+    def _state_batch(self, xs: list, idx):
+        """Pinocchio q (F,nq), nu (F,nv) and (if the base accelerations are known) nu_dot (F,nv),
+        and s_ddot (F,n) of F validated frames; joints not listed are 0."""
         n = self.hm.n_joints
 
-        def scatter(values):
+        def stack(key):
+            v = np.stack([x[key] for x in xs])
             if idx is None:
-                return values
-            out = np.zeros(n)
-            out[idx] = values
+                return v
+            out = np.zeros((len(xs), n))
+            out[:, idx] = v
             return out
 
-        quat = x["base_quat_xyzw"]
-        q = np.concatenate([x["base_pos"], quat / np.sqrt(quat @ quat), scatter(x["s"])])
-        nu = np.concatenate([x["base_twist"], scatter(x["ds"])])
-        dds = scatter(x["dds"])
-        a = None if x["base_acc"] is None else np.concatenate([x["base_acc"], dds])
+        quat = np.stack([x["base_quat_xyzw"] for x in xs])
+        qn = np.sqrt(quat[:, None, :] @ quat[:, :, None])[:, 0]
+        q = np.concatenate([np.stack([x["base_pos"] for x in xs]), quat / qn, stack("s")], axis=1)
+        nu = np.concatenate([np.stack([x["base_twist"] for x in xs]), stack("ds")], axis=1)
+        dds = stack("dds")
+        a = None if xs[0]["base_acc"] is None else np.concatenate([np.stack([x["base_acc"] for x in xs]), dds], axis=1)
         return q, nu, a, dds
 
     def _imu_slots(self, links) -> tuple[np.ndarray, np.ndarray]:
@@ -251,133 +253,204 @@ class Estimator:
     # ------------------------------------------------------------------ estimation
     def estimate(self, frame: EstimatorFrame, mode: str | None = None, session: str | None = None,
                  want_var: bool = True) -> TorqueEstimate:
+        """One frame (the batch of one of `estimate_batch`); raises the frame's error."""
+        out = self.estimate_batch([frame], mode, session, want_var)[0]
+        if isinstance(out, Exception):
+            raise out
+        return out
+
+    def estimate_batch(self, frames: Sequence[EstimatorFrame], mode: str | None = None, session: str | None = None,
+                       want_var: bool = True) -> list:
+        """F frames at once: in their order, each frame's `TorqueEstimate`, or the
+        `ExoEstimationError` that prevented it (the error `estimate` raises for that frame).
+
+        Frames of the same structure (joint, IMU, contact and exo names and frames, base
+        acceleration given or not) are estimated together: one Pinocchio pass and one compiled
+        elimination per frame, every numpy step once for all of them (its numbers per frame are
+        those of a one-frame batch). Measured (CPU time per frame, 600 frames of the simulated 60 Hz
+        session, this 2-core machine at load ~8): one frame at a time 1.5-1.8 ms (2.4-3.4 ms with
+        the former numpy Task 2 assembly), batches of 32 0.71-0.78 ms; without Numba 4.0 ms one
+        by one, 2.4 ms in batches of 32."""
         t0 = time.perf_counter()
         mode = self.mode if mode is None else self._check_mode(mode)
         session = self.session if session is None else self._check_session(session)
+        out: list = [None] * len(frames)
+        groups: dict = {}
+        for i, frame in enumerate(frames):
+            try:
+                x = validate(frame, self.hm.n_joints)
+                key = self._structure(frame, x, mode, session)
+            except ExoEstimationError as exc:
+                out[i] = exc
+                continue
+            groups.setdefault(key, []).append((i, frame, x))
+        for key, members in groups.items():
+            self._estimate_group(key, members, mode, session, want_var, out)
+        dt = (time.perf_counter() - t0) / max(len(frames), 1)
+        for r in out:
+            if isinstance(r, TorqueEstimate):
+                r.solve_time_s = dt
+        return out
+
+    def _structure(self, frame: EstimatorFrame, x: dict, mode: str, session: str) -> tuple:
+        """What frames must share to be estimated together; raises the errors `estimate` would
+        raise for this frame before any number is computed, in the same order."""
         P = self.params
-        x = validate(frame, self.hm.n_joints)
-        q, nu, a, dds = self._state(x, frame)
+        jn = frame.joint_names
+        jkey = None if jn is None else (jn if isinstance(jn, tuple) else tuple(jn))
+        self._joint_index(jkey)
         needs_acc = mode == "sot" or bool(P.payloads)
-        if needs_acc and a is None:
+        if needs_acc and x["base_acc"] is None:
             raise MeasurementError("base_acc", "the base acceleration is required for Task 1 and the payload")
-        kin = self.kin.update(q, nu, a if needs_acc else None, centroidal=mode == "sot")
+        contacts = tuple(frame.contact_links)
+        measured = set()
+        if contacts:
+            measured.update(self._links(contacts, "contact_links")[0].tolist())
+        exo = None
+        if session == "WE" and len(frame.exo_links):
+            exo = (tuple(frame.exo_links), frame.exo_force_frame == "world", "exo_wrenches" in x)
+            measured.update(self._links(exo[0], "exo_links")[0].tolist())
+        for p in P.payloads:
+            measured.add(self._body_of_link[p.link])
+        if mode == "sot":
+            missing = [self._body_of_link[c] for c in self.contact_links if c not in contacts]
+            unknown = missing + [self._body_of_link[u] for u in P.unknown_wrench_links
+                                 if self._body_of_link[u] not in measured and self._body_of_link[u] not in missing]
+            check_identifiable(tuple(unknown), self.body_links)
+        imus = tuple(frame.imu_links)
+        self._imu_slots(imus)
+        return (jkey, x["base_acc"] is not None, contacts, frame.contact_wrench_frame, exo, imus)
+
+    def _estimate_group(self, key: tuple, members: list, mode: str, session: str, want_var: bool, out: list) -> None:
+        """Estimate frames of one structure (`_structure`), results into `out` at their indices."""
+        jkey, _, contacts, contact_frame, exo, imus = key
+        P = self.params
+        frames = [m[1] for m in members]
+        xs = [m[2] for m in members]
+        F = len(xs)
+        q, nu, a, dds = self._state_batch(xs, self._joint_index(jkey))
+        needs_acc = mode == "sot" or bool(P.payloads)
+        pj = tuple(self._body_of_link[p.link] + 1 for p in P.payloads)
+        kb = self.kin.update_batch(q, nu, a if needs_acc else None, centroidal=mode == "sot", joints=pj)
         nb = self.nb
         degraded: list[str] = []
 
         # -- external wrench measurements, body frames (sum of sources, variances add)
-        Y = np.zeros((nb, 6))
-        V = np.full((nb, 6), P.unmeasured_wrench_cov)
+        Y = np.zeros((F, nb, 6))
+        V = np.full((F, nb, 6), P.unmeasured_wrench_cov)
         measured = np.zeros(nb, dtype=bool)
         shoe_bodies: list[int] = []
-        if len(frame.contact_links):
-            bodies, duals, Rlk = self._links(frame.contact_links, "contact_links")
-            w = x["contact_wrenches"]
-            if frame.contact_wrench_frame == "mixed":
-                w = _rotate_T(kin.oR[bodies] @ Rlk, w)
-            wb = (duals @ w[:, :, None])[:, :, 0]
+        if len(contacts):
+            bodies, duals, Rlk = self._links(contacts, "contact_links")
+            w = np.stack([x["contact_wrenches"] for x in xs])
+            if contact_frame == "mixed":
+                w = _rotate_T(kb.oR[:, bodies] @ Rlk, w)
+            wb = (duals @ w[..., None])[..., 0]
             ft = np.asarray(P.foot_ft_cov, dtype=float)
             shoe_bodies = bodies.tolist()
             for k, b in enumerate(shoe_bodies):
-                self._add(Y, V, measured, b, wb[k], ft)
-        missing_contacts = [c for c in self.contact_links if c not in frame.contact_links]
+                self._add(Y, V, measured, b, wb[:, k], ft)
+        missing_contacts = [c for c in self.contact_links if c not in contacts]
         if missing_contacts:
             degraded.append("shoes")
         exo_bodies: list[int] = []
         if session == "WE":
-            if len(frame.exo_links) == 0:
+            if exo is None:
                 degraded.append("exo")
             else:
-                bodies, duals, Rlk = self._links(frame.exo_links, "exo_links")
-                world = frame.exo_force_frame == "world"
-                Rl = kin.oR[bodies] @ Rlk if world else None
-                if "exo_wrenches" in x:
-                    w = x["exo_wrenches"]
+                links, world, as_wrenches = exo
+                bodies, duals, Rlk = self._links(links, "exo_links")
+                Rl = kb.oR[:, bodies] @ Rlk if world else None
+                if as_wrenches:
+                    w = np.stack([x["exo_wrenches"] for x in xs])
                     if world:
                         w = _rotate_T(Rl, w)
                 else:
-                    f = x["exo_forces"]
+                    f = np.stack([x["exo_forces"] for x in xs])
                     if world:
-                        f = (f[:, None, :] @ Rl)[:, 0, :]
-                    w = np.concatenate([f, cross(x["exo_points"], f)], axis=1)
-                wb = (duals @ w[:, :, None])[:, :, 0]
+                        f = (f[..., None, :] @ Rl)[..., 0, :]
+                    w = np.concatenate([f, cross(np.stack([x["exo_points"] for x in xs]), f)], axis=-1)
+                wb = (duals @ w[..., None])[..., 0]
                 ec = P.exo_cov6()
                 exo_bodies = bodies.tolist()
                 for k, b in enumerate(exo_bodies):
-                    self._add(Y, V, measured, b, wb[k], ec)
+                    self._add(Y, V, measured, b, wb[:, k], ec)
         for p in P.payloads:
             b = self._body_of_link[p.link]
-            jd = kin.data
-            wl = payload_wrench(p.mass, np.asarray(p.point), self.link_rotation(p.link),
-                                _link_motion(jd.v[b + 1], self._link_dual[p.link]),
-                                _link_motion(jd.a[b + 1], self._link_dual[p.link]), self._g)
-            self._add(Y, V, measured, b, self._to_body(p.link, wl), np.full(6, P.payload_cov))
+            dual = self._link_dual[p.link]
+            wl = payload_wrench_batch(p.mass, np.asarray(p.point), kb.oR[:, b] @ self._link_R[p.link],
+                                      (dual.T @ kb.joint_v[b + 1][..., None])[..., 0],
+                                      (dual.T @ kb.joint_a[b + 1][..., None])[..., 0], self._g)
+            self._add(Y, V, measured, b, (dual @ wl[..., None])[..., 0], np.full(6, P.payload_cov))
         unknown = [self._body_of_link[c] for c in missing_contacts]
         unknown += [self._body_of_link[u] for u in P.unknown_wrench_links
                     if not measured[self._body_of_link[u]] and self._body_of_link[u] not in unknown]
 
         # -- Task 1
-        task1_wrenches: dict[str, np.ndarray] = {}
+        task1: dict[str, np.ndarray] = {}
         if mode == "sot":
-            d = kin.data
             Pv = V.copy()
             Yt = Y.copy()
             for u in unknown:
-                Pv[u] = P.unknown_wrench_prior_cov
-                Yt[u] = 0.0
-            A = centroidal_maps(kin.oR, kin.op, d.com[0])
-            b = d.dhg.vector - self._mg6
-            r1 = solve_task1(A, Yt, Pv, b, P.centroidal_cov, tuple(unknown), self.body_links)
+                Pv[:, u] = P.unknown_wrench_prior_cov
+                Yt[:, u] = 0.0
+            A = centroidal_maps(kb.oR, kb.op, kb.com)
+            b = kb.dhg - self._mg6
+            r1, _ = solve_task1_batch(A, Yt, Pv, b, P.centroidal_cov, tuple(unknown), self.body_links)
             for u in unknown:
-                Y[u] = r1.wrenches[u]
-                V[u] = P.task1_wrench_cov
-                task1_wrenches[self.body_links[u]] = r1.wrenches[u].copy()
+                Y[:, u] = r1[:, u]
+                V[:, u] = P.task1_wrench_cov
+                task1[self.body_links[u]] = r1[:, u]
         else:
             for u in missing_contacts:
-                V[self._body_of_link[u]] = np.inf
+                V[:, self._body_of_link[u]] = np.inf
 
         # -- IMUs present in this frame
         K = len(self.imu_links)
-        slots, wimu = self._imu_slots(frame.imu_links)
-        acc = np.zeros((K, 3))
-        acc[slots] = x["imu_acc"]
+        slots, wimu = self._imu_slots(imus)
+        acc = np.zeros((F, K, 3))
+        acc[:, slots] = np.stack([x["imu_acc"] for x in xs])
         if len(slots) < K:
             degraded.append("accelerometers")
 
         # -- Task 2
-        r2 = self.task2.solve(kin, nu[6:], dds, acc, wimu, Y, V, want_var=want_var)
+        r2 = self.task2.solve_batch(kb, nu[:, 6:], dds, acc, wimu, Y, V, want_var=want_var)
 
         ext = r2.f_ext.copy()
         on = wimu > 0
-        rel = {
-            "accelerometers": relative_error(acc[on], self.task2.predicted_imu(kin, r2.alpha)[on]),
-            "shoes": relative_error(Y[shoe_bodies], r2.f_ext[shoe_bodies]) if shoe_bodies else float("nan"),
-            "exo": relative_error(Y[exo_bodies], r2.f_ext[exo_bodies]) if exo_bodies else float("nan"),
-        }
-        wb_eff, area_eff = effort(r2.tau, self._area_idx, self.hm.body_areas)
-        return TorqueEstimate(
-            t=float(frame.t), joint_names=self.hm.joint_names, tau=r2.tau, tau_var=r2.tau_var,
-            body_area=self._body_area,
-            ext_wrench_links=self.body_links, ext_wrenches=ext, task1_wrenches=task1_wrenches,
-            effort_whole_body=wb_eff, effort_area=area_eff, relative_error=rel, mode=mode,
-            session=session, degraded=tuple(degraded), solve_time_s=time.perf_counter() - t0,
-            joint_wrenches=r2.f)
+        pred = self.task2.predicted_imu_batch(r2.alpha, r2.imu_bias)
+        for k, (i, frame, _) in enumerate(members):
+            if not r2.ok[k]:
+                out[i] = MeasurementError("task2", "the MAP information matrix is not positive definite "
+                                                   "(a zero or negative covariance?): no estimate for this frame")
+                continue
+            rel = {
+                "accelerometers": relative_error(acc[k][on], pred[k][on]),
+                "shoes": relative_error(Y[k][shoe_bodies], r2.f_ext[k][shoe_bodies]) if shoe_bodies else float("nan"),
+                "exo": relative_error(Y[k][exo_bodies], r2.f_ext[k][exo_bodies]) if exo_bodies else float("nan"),
+            }
+            wb_eff, area_eff = effort(r2.tau[k], self._area_idx, self.hm.body_areas)
+            out[i] = TorqueEstimate(
+                t=float(frame.t), joint_names=self.hm.joint_names, tau=r2.tau[k],
+                tau_var=None if r2.tau_var is None else r2.tau_var[k], body_area=self._body_area,
+                ext_wrench_links=self.body_links, ext_wrenches=ext[k],
+                task1_wrenches={name: w[k].copy() for name, w in task1.items()},
+                effort_whole_body=wb_eff, effort_area=area_eff, relative_error=rel, mode=mode,
+                session=session, degraded=tuple(degraded), joint_wrenches=r2.f[k])
 
     @staticmethod
     def _add(Y, V, measured, b, w, var):
+        """Add the wrench `w` (F,6) with variance `var` (6,) to body b of every frame."""
         if measured[b]:
-            Y[b] += w
-            V[b] += var
+            Y[:, b] += w
+            V[:, b] += var
         else:
-            Y[b] = w
-            V[b] = var
+            Y[:, b] = w
+            V[:, b] = var
             measured[b] = True
 
 
 def _rotate_T(R: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """[R^T f; R^T t] for (e,3,3) rotations and (e,6) wrenches."""
-    return (w.reshape(-1, 2, 3) @ R).reshape(-1, 6)
-
-
-def _link_motion(m_body: pin.Motion, dual_jHl: np.ndarray) -> np.ndarray:
-    """Body motion (joint frame) expressed in a link frame fixed to it: X^-1 m (X^-T = dual)."""
-    return dual_jHl.T @ m_body.vector
+    """[R^T f; R^T t] for (..., e,3,3) rotations and (..., e,6) wrenches (body motion in a link frame
+    fixed to it: X^-1 m with X^-T the link's dual transform, written inline where used)."""
+    return (w.reshape(w.shape[:-1] + (2, 3)) @ R).reshape(w.shape)

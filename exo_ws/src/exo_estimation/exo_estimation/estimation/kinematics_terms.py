@@ -111,43 +111,91 @@ class FrameKinematics:
                centroidal: bool = True) -> "FrameKinematics":
         """Kinematics at (q, nu); with the acceleration `a` also `data.a` and, if `centroidal`,
         `data.com[0]` and the centroidal momentum rate `data.dhg` (COM, world axes;
-        pin.computeCentroidalMomentumTimeVariation)."""
-        d = self.data
-        if a is None:
-            pin.forwardKinematics(self.model, d, q, nu)
-        elif centroidal:
-            pin.computeCentroidalMomentumTimeVariation(self.model, d, q, nu, a)
-        else:
-            pin.forwardKinematics(self.model, d, q, nu, a)
-        pin.computeJointJacobians(self.model, d)
+        pin.computeCentroidalMomentumTimeVariation). The batch of one frame of `update_batch`
+        (same arithmetic), its arrays copied into this object's workspace."""
+        kb = self.update_batch(q[None], nu[None], None if a is None else a[None], centroidal)
+        self.R_lp[:], self.p_lp[:], self.v[:], self.oR[:], self.op[:] = kb.R_lp[0], kb.p_lp[0], kb.v[0], kb.oR[0], kb.op[0]
         self.q, self.nu = q, nu
         self.stamp += 1
-        oR, op = self.oR, self.op
-        if self._fast:
-            qj = q[self._iq]
-            sn, cs = np.sin(qj), np.cos(qj)
-            self.R_lp[:] = self._Rpl + sn[:, None, None] * self._RK + (1.0 - cs)[:, None, None] * self._RK2
-            self.p_lp[:] = self._ppl
-            nb = self.n_bodies
-            H = self._H0.copy()
-            H[0] = d.oMi[1].homogeneous
-            H[1:nb, :3, :3] = self.R_lp
-            A = self._anc
-            for _ in range(self._rounds):  # H_b <- H_A(b) H_b, A(b) <- A(A(b))
-                H = H[A] @ H
-                A = A[A]
-            oR[:] = H[:nb, :3, :3]
-            op[:] = H[:nb, :3, 3]
-        else:
-            H = np.array([M.homogeneous for M in d.oMi])
-            oR[:] = H[1:, :3, :3]
-            op[:] = H[1:, :3, 3]
-            par = self._parent
-            RpT = oR[par].transpose(0, 2, 1)
-            np.matmul(RpT, oR[1:], out=self.R_lp)
-            self.p_lp[:] = (RpT @ (op[1:] - op[par])[:, :, None])[:, :, 0]
-        Vw = (self._support * nu) @ d.J.T  # (nb, 6) world-frame spatial velocities
-        vlin = Vw[:, :3] + cross(Vw[:, 3:], op)
-        self.v[:, :3] = (vlin[:, None, :] @ oR)[:, 0, :]
-        self.v[:, 3:] = (Vw[:, None, 3:] @ oR)[:, 0, :]
         return self
+
+    def update_batch(self, Q: np.ndarray, NU: np.ndarray, A: np.ndarray | None = None, centroidal: bool = True,
+                     joints: tuple = ()) -> "KinematicsBatch":
+        """The kinematics of F frames, (F, nq) configurations, (F, nv) velocities and optionally
+        (F, nv) accelerations: one Pinocchio pass per frame (`data` holds the last frame), the
+        per-body arrays of `update` stacked along a first axis of length F, computed with the
+        same operations per frame (so every frame's numbers are those of a single `update`).
+        `joints`: Pinocchio joint ids whose `data.v` / `data.a` (LOCAL, [linear; angular]) are
+        kept per frame (the payload links' motion)."""
+        d, m = self.data, self.model
+        F, nb = len(Q), self.n_bodies
+        Jt = np.empty((F, m.nv, 6))
+        H1 = np.empty((F, 4, 4)) if self._fast else np.empty((F, nb + 1, 4, 4))
+        com = dhg = None
+        if A is not None and centroidal:
+            com, dhg = np.empty((F, 3)), np.empty((F, 6))
+        jv = {j: np.empty((F, 6)) for j in joints}
+        ja = {j: np.empty((F, 6)) for j in joints} if A is not None else {}
+        for f in range(F):
+            q, nu = Q[f], NU[f]
+            if A is None:
+                pin.forwardKinematics(m, d, q, nu)
+            elif centroidal:
+                pin.computeCentroidalMomentumTimeVariation(m, d, q, nu, A[f])
+                com[f] = d.com[0]
+                dhg[f] = d.dhg.vector
+            else:
+                pin.forwardKinematics(m, d, q, nu, A[f])
+            pin.computeJointJacobians(m, d)
+            Jt[f] = d.J.T  # C-ordered (nv, 6), as `d.J.T` is
+            if self._fast:
+                H1[f] = d.oMi[1].homogeneous
+            else:
+                H1[f] = [M.homogeneous for M in d.oMi]
+            for j, out in jv.items():
+                out[f] = d.v[j].vector
+            for j, out in ja.items():
+                out[f] = d.a[j].vector
+        if self._fast:
+            qj = Q[:, self._iq]
+            sn, cs = np.sin(qj), np.cos(qj)
+            R_lp = self._Rpl + sn[:, :, None, None] * self._RK + (1.0 - cs)[:, :, None, None] * self._RK2
+            p_lp = np.repeat(self._ppl[None], F, axis=0)
+            H = np.repeat(self._H0[None], F, axis=0)
+            H[:, 0] = H1
+            H[:, 1:nb, :3, :3] = R_lp
+            anc = self._anc
+            for _ in range(self._rounds):  # H_b <- H_A(b) H_b, A(b) <- A(A(b))
+                H = H[:, anc] @ H
+                anc = anc[anc]
+            oR = np.ascontiguousarray(H[:, :nb, :3, :3])
+            op = np.ascontiguousarray(H[:, :nb, :3, 3])
+        else:
+            oR = np.ascontiguousarray(H1[:, 1:, :3, :3])
+            op = np.ascontiguousarray(H1[:, 1:, :3, 3])
+            par = self._parent
+            RpT = oR[:, par].transpose(0, 1, 3, 2)
+            R_lp = RpT @ oR[:, 1:]
+            p_lp = (RpT @ (op[:, 1:] - op[:, par])[..., None])[..., 0]
+        Vw = (self._support * NU[:, None, :]) @ Jt  # (F, nb, 6) world-frame spatial velocities
+        vlin = Vw[..., :3] + cross(Vw[..., 3:], op)
+        v = np.empty((F, nb, 6))
+        v[..., :3] = (vlin[..., None, :] @ oR)[..., 0, :]
+        v[..., 3:] = (Vw[..., None, 3:] @ oR)[..., 0, :]
+        return KinematicsBatch(R_lp, p_lp, v, oR, op, com, dhg, jv, ja)
+
+
+class KinematicsBatch:
+    """The per-frame kinematic terms of F frames (`FrameKinematics.update_batch`), each array
+    with a first axis of length F: `R_lp` (F, n, 3, 3), `p_lp` (F, n, 3), `v` (F, N_B, 6),
+    `oR` (F, N_B, 3, 3), `op` (F, N_B, 3); `com` (F, 3) and `dhg` (F, 6) (centroidal), `joint_v`,
+    `joint_a`: {joint id: (F, 6)} (Pinocchio LOCAL motions of the requested joints)."""
+
+    __slots__ = ("R_lp", "p_lp", "v", "oR", "op", "com", "dhg", "joint_v", "joint_a")
+
+    def __init__(self, R_lp, p_lp, v, oR, op, com=None, dhg=None, joint_v=None, joint_a=None):
+        self.R_lp, self.p_lp, self.v, self.oR, self.op = R_lp, p_lp, v, oR, op
+        self.com, self.dhg, self.joint_v, self.joint_a = com, dhg, joint_v or {}, joint_a or {}
+
+    def __len__(self) -> int:
+        return len(self.v)

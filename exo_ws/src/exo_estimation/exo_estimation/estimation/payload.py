@@ -10,20 +10,26 @@ from __future__ import annotations
 
 import numpy as np
 
-
-
-def _cx(a, b) -> tuple[float, float, float]:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+from exo_estimation.estimation.kinematics_terms import cross
 
 
 def payload_wrench(mass: float, point: np.ndarray, R_world_link: np.ndarray, v_link: np.ndarray,
                    a_link: np.ndarray, gravity: np.ndarray) -> np.ndarray:
-    """Wrench [N; N m] of the payload on its link, link frame, about the link origin.
-    (3-vectors in Python floats: a dozen numpy calls on 3 elements cost more than the arithmetic.)"""
-    c = np.asarray(point, dtype=float).tolist()
-    v, a = np.asarray(v_link, dtype=float).tolist(), np.asarray(a_link, dtype=float).tolist()
-    w, vl, al, ad = v[3:], v[:3], a[:3], a[3:]
-    gl = (np.asarray(R_world_link).T @ np.asarray(gravity, dtype=float)).tolist()
-    wv, adc, wwc = _cx(w, vl), _cx(ad, c), _cx(w, _cx(w, c))
-    F = [-mass * (al[i] + wv[i] + adc[i] + wwc[i] - gl[i]) for i in range(3)]
-    return np.array(F + list(_cx(c, F)))
+    """Wrench [N; N m] of the payload on its link, link frame, about the link origin (one frame of
+    `payload_wrench_batch`)."""
+    return payload_wrench_batch(mass, point, np.asarray(R_world_link)[None], np.asarray(v_link, dtype=float)[None],
+                                np.asarray(a_link, dtype=float)[None], gravity)[0]
+
+
+def payload_wrench_batch(mass: float, point: np.ndarray, R_world_link: np.ndarray, v_link: np.ndarray,
+                         a_link: np.ndarray, gravity: np.ndarray) -> np.ndarray:
+    """`payload_wrench` of F frames: `R_world_link` (F,3,3) world rotations of the link, `v_link`,
+    `a_link` (F,6) its twist and spatial acceleration in link coordinates -> (F,6) wrenches, one
+    numpy expression for the batch (the former per-frame Python-float arithmetic, same
+    operation order)."""
+    c = np.asarray(point, dtype=float)
+    w, vl, al, ad = v_link[:, 3:], v_link[:, :3], a_link[:, :3], a_link[:, 3:]
+    gl = np.asarray(R_world_link).transpose(0, 2, 1) @ np.asarray(gravity, dtype=float)
+    wv, adc, wwc = cross(w, vl), cross(ad, c), cross(w, cross(w, c))
+    F = -mass * (al + wv + adc + wwc - gl)
+    return np.concatenate([F, cross(c, F)], axis=1)

@@ -35,30 +35,45 @@ class Task1Result:
 
 
 def centroidal_maps(oR: np.ndarray, op: np.ndarray, com: np.ndarray) -> np.ndarray:
-    """G_X*_b (N_B, 6, 6): body-frame wrench -> world axes about the COM."""
-    nb = len(oR)
-    A = np.zeros((nb, 6, 6))
-    A[:, :3, :3] = oR
-    A[:, 3:, 3:] = oR
-    A[:, 3:, :3] = skew(op - com) @ oR
+    """G_X*_b (..., N_B, 6, 6): body-frame wrench -> world axes about the COM, for the body
+    poses `oR` (..., N_B, 3, 3), `op` (..., N_B, 3) and the COM `com` (..., 3) of one frame or
+    of a batch of frames (leading axis)."""
+    A = np.zeros(oR.shape[:-2] + (6, 6))
+    A[..., :3, :3] = oR
+    A[..., 3:, 3:] = oR
+    A[..., 3:, :3] = skew(op - com[..., None, :]) @ oR
     return A
 
 
 def solve_task1(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, centroidal_cov: float,
                 unknown_bodies: tuple[int, ...], body_names: tuple[str, ...]) -> Task1Result:
     """MAP of the external wrenches. `A` (N_B,6,6) from `centroidal_maps`, `y` (N_B,6) means,
-    `P` (N_B,6) variances, `b` (6,) = h_dot_G - [m g; 0]."""
+    `P` (N_B,6) variances, `b` (6,) = h_dot_G - [m g; 0]. One frame of `solve_task1_batch`."""
+    f, resid = solve_task1_batch(A[None], y[None], P[None], b[None], centroidal_cov, unknown_bodies, body_names)
+    return Task1Result(wrenches=f[0], unknown_bodies=tuple(unknown_bodies), residual=resid[0])
+
+
+def check_identifiable(unknown_bodies: tuple[int, ...], body_names: tuple[str, ...]) -> None:
+    """`NotIdentifiable` when more than one body's wrench is unknown (see the module docstring)."""
     if len(unknown_bodies) > 1:
         names = [body_names[u] for u in unknown_bodies]
         raise NotIdentifiable(
             f"task 1: {len(names)} unmeasured 6-D wrenches ({', '.join(names)}) but only the 6 "
             "centroidal equations: a wrench can flow between them through the body; measure all but one")
-    nb = len(A)
-    AP = A * P[:, None, :]  # A_b diag(P_b)
-    Aw = A.transpose(1, 0, 2).reshape(6, 6 * nb)  # [A_0 ... A_NB]
-    APw = AP.transpose(1, 0, 2).reshape(6, 6 * nb)
-    S = APw @ Aw.T + centroidal_cov * _EYE6
-    resid = b - Aw @ y.ravel()
+
+
+def solve_task1_batch(A: np.ndarray, y: np.ndarray, P: np.ndarray, b: np.ndarray, centroidal_cov: float,
+                      unknown_bodies: tuple[int, ...], body_names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """`solve_task1` of F frames with the same unknown bodies: `A` (F,N_B,6,6), `y`, `P`
+    (F,N_B,6), `b` (F,6) -> (wrenches (F,N_B,6), residuals (F,6)); each frame's numbers are
+    those of a one-frame solve (the same products with a leading frame axis)."""
+    check_identifiable(tuple(unknown_bodies), body_names)
+    F, nb = A.shape[0], A.shape[1]
+    AP = A * P[..., None, :]  # A_b diag(P_b)
+    Aw = A.transpose(0, 2, 1, 3).reshape(F, 6, 6 * nb)  # [A_0 ... A_NB]
+    APw = AP.transpose(0, 2, 1, 3).reshape(F, 6, 6 * nb)
+    S = APw @ Aw.transpose(0, 2, 1) + centroidal_cov * _EYE6
+    resid = b - (Aw @ y.reshape(F, 6 * nb, 1))[..., 0]
     lam = _solve1(S, resid)  # S is SPD (centroidal_cov > 0)
-    f = y + (lam @ APw).reshape(nb, 6)
-    return Task1Result(wrenches=f, unknown_bodies=tuple(unknown_bodies), residual=resid)
+    f = y + (lam[:, None, :] @ APw).reshape(F, nb, 6)
+    return f, resid

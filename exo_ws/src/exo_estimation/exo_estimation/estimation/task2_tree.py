@@ -32,8 +32,8 @@ from __future__ import annotations
 import numpy as np
 
 from exo_estimation.errors import MeasurementError
-from exo_estimation.estimation import task2_kernels
-from exo_estimation.estimation.kinematics_terms import FrameKinematics, skew
+from exo_estimation.estimation import task2_frames, task2_kernels
+from exo_estimation.estimation.kinematics_terms import FrameKinematics, KinematicsBatch, skew
 from exo_estimation.estimation.task2 import Task2Result, Task2Solver
 from exo_estimation.linalg import inv as _inv
 from exo_estimation.linalg import solve as _solve
@@ -48,8 +48,33 @@ for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise a x b for (N,3) arrays."""
-    return (a[:, :, None] * b[:, None, :]).reshape(len(a), 9) @ _EPS
+    """Row-wise a x b for (..., N, 3) arrays (broadcast)."""
+    ab = a[..., :, None] * b[..., None, :]
+    return ab.reshape(ab.shape[:-2] + (9,)) @ _EPS
+
+
+def _not_positive_definite() -> MeasurementError:
+    return MeasurementError("task2", "the MAP information matrix is not positive definite "
+                                     "(a zero or negative covariance?): no estimate for this frame")
+
+
+class Task2BatchResult:
+    """Posterior of F frames (`TreeTask2Solver.solve_batch`): `tau`, `tau_var` (F, n), `alpha`,
+    `f_ext` (F, N_B, 6), `f` (F, n, 6), `s_ddot` (F, n), `ok` (F,) (False: not positive
+    definite, no estimate), `imu_bias` (F, K, 3) (the accelerometers' b_Y, for
+    `predicted_imu_batch`)."""
+
+    __slots__ = ("tau", "tau_var", "alpha", "f_ext", "f", "s_ddot", "ok", "imu_bias")
+
+    def __init__(self, **kw):
+        for k, v in kw.items():
+            setattr(self, k, v)
+
+    def frame(self, k: int) -> Task2Result:
+        """Frame k as a `Task2Result` (`d` the concatenated posterior mean)."""
+        d = np.concatenate([self.alpha[k].ravel(), self.f_ext[k].ravel(), self.f[k].ravel(), self.s_ddot[k]])
+        return Task2Result(d=d, tau=self.tau[k], tau_var=None if self.tau_var is None else self.tau_var[k],
+                           alpha=self.alpha[k], f_ext=self.f_ext[k], f=self.f[k], s_ddot=self.s_ddot[k])
 
 
 class TreeTask2Solver(Task2Solver):
@@ -114,6 +139,10 @@ class TreeTask2Solver(Task2Solver):
             self._sx_flat[k] = sxflat
             self._x_flat[k] = xflat
         self._need_sig = self._gsize > C0
+        # children of each body in slot order (CSR), for the compiled frames (task2_frames)
+        self._child_ptr = np.zeros(nb + 1, dtype=np.int64)
+        self._child_ptr[1:] = np.cumsum([len(c) for c in children])
+        self._child_idx = np.array([c for cs in children for c in cs], dtype=np.int64)
         self._Li_all = np.zeros((nb, m, m))
         self._sol_all = np.zeros((nb, m, 13))
         self.use_kernels = task2_kernels.available()
@@ -198,122 +227,186 @@ class TreeTask2Solver(Task2Solver):
 
     def imu_prediction_bias(self, kin: FrameKinematics) -> np.ndarray:
         """b_Y of the accelerometers: R_s^T omega x (omega x p_s), (K,3) m/s^2."""
-        om = kin.v[self.imu_bodies, 3:]
-        cc = _cross(om, _cross(om, self.imu_p))
-        bias = (cc[:, None, :] @ self.imu_R)[:, 0, :]
+        bias = self.imu_prediction_bias_batch(kin.v[None])[0]
         self._bias_of = (kin, getattr(kin, "stamp", None), bias)
         return bias
+
+    def imu_prediction_bias_batch(self, v: np.ndarray) -> np.ndarray:
+        """The same for F frames of body twists `v` (F, N_B, 6): (F, K, 3)."""
+        om = v[:, self.imu_bodies, 3:]
+        cc = _cross(om, _cross(om, self.imu_p))
+        return (cc[..., None, :] @ self.imu_R)[..., 0, :]
 
     def predicted_imu(self, kin: FrameKinematics, alpha: np.ndarray) -> np.ndarray:
         """Accelerometer readings implied by the estimated proper accelerations, (K,3) (the bias
         of the last `solve` is reused when `kin` has not been updated since)."""
-        a = alpha[self.imu_bodies]
-        lin = a[:, :3] - _cross(self.imu_p, a[:, 3:])
         hit = getattr(self, "_bias_of", None)
         if hit is not None and hit[0] is kin and hit[1] is not None and hit[1] == getattr(kin, "stamp", None):
             bias = hit[2]
         else:
             bias = self.imu_prediction_bias(kin)
-        return (lin[:, None, :] @ self.imu_R)[:, 0, :] + bias
+        return self.predicted_imu_batch(alpha[None], bias[None])[0]
+
+    def predicted_imu_batch(self, alpha: np.ndarray, bias: np.ndarray) -> np.ndarray:
+        """`predicted_imu` of F frames: `alpha` (F, N_B, 6), `bias` (F, K, 3) from
+        `imu_prediction_bias_batch` (or `Task2BatchResult.imu_bias`): (F, K, 3)."""
+        a = alpha[:, self.imu_bodies]
+        lin = a[..., :3] - _cross(self.imu_p, a[..., 3:])
+        return (lin[..., None, :] @ self.imu_R)[..., 0, :] + bias
 
     def model_terms(self, kin: FrameKinematics, sd: np.ndarray):
         """`Task2Solver.model_terms` (same X, X*, c_acc, h) with the eight cross products in one
         product and X = X*^T."""
+        kb = KinematicsBatch(kin.R_lp[None], kin.p_lp[None], kin.v[None], kin.oR[None], kin.op[None])
+        return tuple(x[0] for x in self.model_terms_batch(kb, sd[None]))
+
+    def model_terms_batch(self, kb: KinematicsBatch, sd: np.ndarray):
+        """`model_terms` of F frames (`kb`, `sd` (F, n)): X, X* (F, n, 6, 6), c_acc (F, n, 6),
+        h (F, N_B, 6)."""
         nb, n = self.nb, self.n
-        R = kin.R_lp
-        Xs = np.zeros((n, 6, 6))
-        Xs[:, :3, :3] = R
-        Xs[:, 3:, 3:] = R
-        Xs[:, 3:, :3] = skew(kin.p_lp) @ R
-        X = Xs.transpose(0, 2, 1)
-        v = kin.v
-        vJ = self.S * sd[:, None]
-        Iv = (self.inertia @ v[:, :, None])[:, :, 0]
-        cr = _cross(v.reshape(-1)[self._cl], np.concatenate([v.reshape(-1), vJ.reshape(-1), Iv.reshape(-1)])[self._cr])
+        F = len(sd)
+        R = kb.R_lp
+        Xs = np.zeros((F, n, 6, 6))
+        Xs[..., :3, :3] = R
+        Xs[..., 3:, 3:] = R
+        Xs[..., 3:, :3] = skew(kb.p_lp) @ R
+        X = Xs.transpose(0, 1, 3, 2)
+        v = kb.v
+        vJ = self.S * sd[:, :, None]
+        Iv = (self.inertia @ v[..., None])[..., 0]
+        cr = _cross(v.reshape(F, -1)[:, self._cl],
+                    np.concatenate([v.reshape(F, -1), vJ.reshape(F, -1), Iv.reshape(F, -1)], axis=1)[:, self._cr])
         o = 0
-        wv = cr[o:o + nb]; o += nb
-        mc_l = cr[o:o + n] + cr[o + n:o + 2 * n]
-        mc_a = cr[o + 2 * n:o + 3 * n]; o += 3 * n
-        fc_f = cr[o:o + nb]
-        fc_t = cr[o + nb:o + 2 * nb] + cr[o + 2 * nb:o + 3 * nb]
+        wv = cr[:, o:o + nb]; o += nb
+        mc_l = cr[:, o:o + n] + cr[:, o + n:o + 2 * n]
+        mc_a = cr[:, o + 2 * n:o + 3 * n]; o += 3 * n
+        fc_f = cr[:, o:o + nb]
+        fc_t = cr[:, o + nb:o + 2 * nb] + cr[:, o + 2 * nb:o + 3 * nb]
         # c_acc = w_b - X_b w_p + v_b x (S s_dot), w = [omega x v; 0]: X w_p = [R^T (omega x v)_p; 0]
-        c_acc = np.empty((n, 6))
-        c_acc[:, :3] = wv[1:] - (wv[self.parent][:, None, :] @ R)[:, 0, :] + mc_l
-        c_acc[:, 3:] = mc_a
+        c_acc = np.empty((F, n, 6))
+        c_acc[..., :3] = wv[:, 1:] - (wv[:, self.parent][..., None, :] @ R)[..., 0, :] + mc_l
+        c_acc[..., 3:] = mc_a
         # h = -I_b w_b + v_b x* I_b v_b
-        h = np.empty((nb, 6))
-        h[:, :3] = fc_f
-        h[:, 3:] = fc_t
-        h -= (self.inertia[:, :, :3] @ wv[:, :, None])[:, :, 0]
+        h = np.empty((F, nb, 6))
+        h[..., :3] = fc_f
+        h[..., 3:] = fc_t
+        h -= (self.inertia[:, :, :3] @ wv[..., None])[..., 0]
         return X, Xs, c_acc, h
 
     def solve(self, kin: FrameKinematics, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
               want_var: bool = True) -> Task2Result:
+        """One frame: the batch of one of `solve_batch` (same arithmetic)."""
+        kb = KinematicsBatch(kin.R_lp[None], kin.p_lp[None], kin.v[None], kin.oR[None], kin.op[None])
+        r = self.solve_batch(kb, np.asarray(sd)[None], np.asarray(dds)[None], np.asarray(imu_acc)[None], imu_weight,
+                             np.asarray(wrench)[None], np.asarray(wrench_var)[None], want_var=want_var)
+        if not r.ok[0]:
+            raise _not_positive_definite()
+        self._bias_of = (kin, getattr(kin, "stamp", None), r.imu_bias[0])
+        return r.frame(0)
+
+    def solve_batch(self, kb: KinematicsBatch, sd, dds, imu_acc, imu_weight, wrench, wrench_var,
+                    want_var: bool = True) -> "Task2BatchResult":
+        """F frames with the same accelerometer pattern: `kb` (`FrameKinematics.update_batch`),
+        `sd`, `dds` (F, n), `imu_acc` (F, K, 3), `imu_weight` (K,), `wrench`, `wrench_var`
+        (F, N_B, 6). The numpy assembly runs on the whole batch (each frame's numbers are those
+        of a one-frame solve: the same operations with a leading frame axis), the compiled
+        elimination frame by frame. A frame whose system is not positive definite has
+        `ok[f]` False (and non-finite values)."""
+        if self.use_kernels and task2_frames.available():
+            return self._solve_frames_compiled(kb, sd, dds, imu_acc, imu_weight, wrench, wrench_var, want_var)
         nb, n, m, wm, wp, mu = self.nb, self.n, self.m, self.wm, self.wp, self.mu
         par = self.parent
-        X, Xs, c_acc, h = self.model_terms(kin, sd)
+        F = len(sd)
+        X, Xs, c_acc, h = self.model_terms_batch(kb, sd)
         # --- marginalize f_ext (diagonal) and s_ddot (scalar) out, see the module docstring
         wf = np.zeros_like(wrench_var)
         np.divide(1.0, wrench_var, out=wf, where=np.isfinite(wrench_var))
         af = wf + wp
         amf = wf * wrench + wp * mu  # a m
-        weff = wm * af / (wm + af)  # (nb,6)
+        weff = wm * af / (wm + af)  # (F,nb,6)
         hp = h - amf / af  # wrench balance right-hand side with f_ext integrated out
         m_s = (self.w_sdd * dds + wp * mu) / self._as
-        cp = c_acc + self.S * m_s[:, None]  # acceleration equation right-hand side
-        Z = np.empty(self._zsize)  # work buffer: [L | Lbp | eta of the base]
-        Lflat = Z[:nb * m * m]
-        L = Lflat.reshape(nb, m, m)
+        cp = c_acc + self.S * m_s[:, :, None]  # acceleration equation right-hand side
+        Z = np.empty((F, self._zsize))  # work buffers: [L | Lbp | eta of the base] per frame
+        Lflat = Z[:, :nb * m * m]
+        L = Lflat.reshape(F, nb, m, m)
         wi = self.w_imu * np.asarray(imu_weight, dtype=float)
         L[:] = self._base_information(wi)
-        eta = self.eta0.copy()
+        eta = np.repeat(self.eta0[None], F, axis=0)
         # --- wrench balance of every body (H_b part): Jd^T W Jd, Jd^T W h'
-        Jd = self.Jd0.copy()
-        Jd.reshape(-1)[self._jd_flat] = -Xs.ravel()
-        JdTW = Jd.transpose(0, 2, 1) * weff[:, None, :]  # (nb,m,6)
+        Jd = np.repeat(self.Jd0[None], F, axis=0)
+        Jd.reshape(F, -1)[:, self._jd_flat] = -Xs.reshape(F, -1)
+        JdTW = Jd.transpose(0, 1, 3, 2) * weff[:, :, None, :]  # (F,nb,m,6)
         L += JdTW @ Jd
-        eta += (JdTW @ hp[:, :, None])[:, :, 0]
+        eta += (JdTW @ hp[..., None])[..., 0]
         # f_b slot of the parent: weight on the diagonal, W h'_b in eta ((parent, slot) pairs unique)
-        Lflat[self._slot_diag] += weff[1:].ravel()
-        eta.reshape(-1)[self._f_flat] += (weff[1:] * hp[1:]).ravel()
+        Lflat[:, self._slot_diag] += weff[:, 1:].reshape(F, -1)
+        eta.reshape(F, -1)[:, self._f_flat] += (weff[:, 1:] * hp[:, 1:]).reshape(F, -1)
         # --- acceleration equation of body c: alpha_p part and the cross blocks
-        WX = self.W_acc @ X  # (n,6,6)
-        XT = X.transpose(0, 2, 1)
-        L[:, A0:A0 + 6, A0:A0 + 6] += (self._Pinc @ (XT @ WX).reshape(n, 36)).reshape(nb, 6, 6)
-        Wc = (self.W_acc @ cp[:, :, None])[:, :, 0]
-        eta[1:, A0:A0 + 6] += Wc
-        eta[:, A0:A0 + 6] -= self._Pinc @ (XT @ Wc[:, :, None])[:, :, 0]
+        WX = self.W_acc @ X  # (F,n,6,6)
+        XT = X.transpose(0, 1, 3, 2)
+        L[:, :, A0:A0 + 6, A0:A0 + 6] += (self._Pinc @ (XT @ WX).reshape(F, n, 36)).reshape(F, nb, 6, 6)
+        Wc = (self.W_acc @ cp[..., None])[..., 0]
+        eta[:, 1:, A0:A0 + 6] += Wc
+        eta[:, :, A0:A0 + 6] -= self._Pinc @ (XT @ Wc[..., None])[..., 0]
         # coupling of H_b with its parent's (alpha_p, f_b) columns, compact (n, m, 13)
-        Lbp = Z[nb * m * m:nb * m * m + n * m * 13].reshape(n, m, 13)
-        Lbp[:, :, 6:12] = JdTW[1:]
-        Lbp[:, A0:A0 + 6, 0:6] = -WX
-        Lbp[:, C0:, 0:6] = 0.0
+        Lbp = Z[:, nb * m * m:nb * m * m + n * m * 13].reshape(F, n, m, 13)
+        Lbp[..., 6:12] = JdTW[:, 1:]
+        Lbp[:, :, A0:A0 + 6, 0:6] = -WX
+        Lbp[:, :, C0:, 0:6] = 0.0
         # --- accelerometers (local to a group)
+        bias = self.imu_prediction_bias_batch(kb.v)
         if self.K:
-            yb = imu_acc - self.imu_prediction_bias(kin)
-            eta[:, A0:A0 + 6] += self._Iinc @ (wi[:, None] * (self._imu_HT @ yb[:, :, None])[:, :, 0])
+            yb = imu_acc - bias
+            eta[:, :, A0:A0 + 6] += self._Iinc @ (wi[:, None] * (self._imu_HT @ yb[..., None])[..., 0])
         # --- elimination, leaves to root (each level batched; only the 12 coupled parent columns).
         # The 13th column of the coupling block carries eta_b (kept current by the children's updates).
-        Lbp[:, :, 12] = eta[1:]
-        eta_root = Z[nb * m * m + n * m * 13:]
-        eta_root[:] = eta[0]
-        if self.use_kernels:
-            x, f, tau_var = self._eliminate_compiled(Z, L, eta_root, want_var)
-        else:
-            x, f, tau_var = self._eliminate_numpy(Z, L, Lbp, eta_root, want_var)
-        if not np.isfinite(x).all():  # a block that is not positive definite (e.g. a zero covariance)
-            raise MeasurementError("task2", "the MAP information matrix is not positive definite "
-                                            "(a zero or negative covariance?): no estimate for this frame")
-        tau = np.add.reduce(f * self.S, axis=1)
-        alpha = x[:, A0:A0 + 6]
+        Lbp[..., 12] = eta[:, 1:]
+        eta_root = Z[:, nb * m * m + n * m * 13:]
+        eta_root[:] = eta[:, 0]
+        x = np.empty((F, nb, m))
+        f = np.empty((F, n, 6))
+        tau_var = np.empty((F, n)) if want_var else None
+        for k in range(F):
+            if self.use_kernels:
+                out = self._eliminate_compiled(Z[k], L[k], eta_root[k], want_var)
+            else:
+                out = self._eliminate_numpy(Z[k], L[k], Lbp[k], eta_root[k], want_var)
+            x[k], f[k] = out[0], out[1]
+            if want_var:
+                tau_var[k] = out[2]
+        # a block that is not positive definite (e.g. a zero covariance) gives non-finite values
+        ok = np.isfinite(x.reshape(F, -1)).all(axis=1)
+        tau = np.add.reduce(f * self.S, axis=2)
+        alpha = x[..., A0:A0 + 6]
         # --- the marginalized variables at the posterior mean
-        u = (Jd @ x[:, :, None])[:, :, 0] - h  # -I alpha - sum X* f_c - h
-        u[1:] += f
+        u = (Jd @ x[..., None])[..., 0] - h  # -I alpha - sum X* f_c - h
+        u[:, 1:] += f
         fext = (amf - wm * u) / (wm + af)
-        g = alpha[1:] - (X @ alpha[par][:, :, None])[:, :, 0] - cp
-        sdd = m_s + wm * np.add.reduce(self.S * g, axis=1) / self._den_s
-        d = np.concatenate([alpha.ravel(), fext.ravel(), f.ravel(), sdd])
-        return Task2Result(d=d, tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd)
+        g = alpha[:, 1:] - (X @ alpha[:, par][..., None])[..., 0] - cp
+        sdd = m_s + wm * np.add.reduce(self.S * g, axis=2) / self._den_s
+        return Task2BatchResult(tau=tau, tau_var=tau_var, alpha=alpha, f_ext=fext, f=f, s_ddot=sdd, ok=ok,
+                                imu_bias=bias)
+
+    def _solve_frames_compiled(self, kb, sd, dds, imu_acc, imu_weight, wrench, wrench_var, want_var):
+        """`solve_batch` by `task2_frames.solve_frames` (assembly, elimination and posterior
+        compiled, one call for the batch)."""
+        nb, n, F = self.nb, self.n, len(sd)
+        c = np.ascontiguousarray
+        wi = self.w_imu * np.asarray(imu_weight, dtype=float)
+        tau, alpha, fext, f = np.empty((F, n)), np.empty((F, nb, 6)), np.empty((F, nb, 6)), np.empty((F, n, 6))
+        tau_var = np.empty((F, n)) if want_var else np.empty((0, n))
+        sdd, bias, ok = np.empty((F, n)), np.empty((F, self.K, 3)), np.empty(F, dtype=np.bool_)
+        task2_frames.solve_frames(
+            c(kb.R_lp, dtype=float), c(kb.p_lp, dtype=float), c(kb.v, dtype=float), c(sd, dtype=float),
+            c(dds, dtype=float), c(imu_acc, dtype=float), c(wrench, dtype=float), c(wrench_var, dtype=float),
+            self.inertia, self.S, self.parent, self.slot, self._gsize, self._child_ptr, self._child_idx, self.W_acc,
+            self._base_information(wi), self.eta0, self.imu_bodies, self.imu_R, self.imu_p, self._imu_HT, c(wi),
+            float(self.wm), float(self.wp), float(self.mu), float(self.w_sdd), float(self._as), self._den_s,
+            int(self.m), self._order, self._upd_flat, self._need_sig, self._sx_flat, self._x_flat, bool(want_var),
+            tau, tau_var, alpha, fext, f, sdd, bias, ok)
+        return Task2BatchResult(tau=tau, tau_var=tau_var if want_var else None, alpha=alpha, f_ext=fext, f=f,
+                                s_ddot=sdd, ok=ok, imu_bias=bias)
 
     def _root_block(self, L, eta_root):
         """[Sigma_0 | x_0] of the root group in a zeroed (nb, m, m+1) array (and its flat view)."""
