@@ -43,17 +43,23 @@ class MessageKit:
         return cls
 
     def stamp(self, t: float):
-        sec = math.floor(t)
-        nsec = int(round((t - sec) * 1e9))
-        if nsec >= 1_000_000_000:
-            sec, nsec = sec + 1, nsec - 1_000_000_000
-        return self.T("builtin_interfaces/msg/Time")(sec=int(sec), nanosec=nsec)
+        sec, nsec = stamp_parts(t)
+        return self.T("builtin_interfaces/msg/Time")(sec=sec, nanosec=nsec)
 
     def header(self, t: float, frame_id: str = ""):
         return self.T("std_msgs/msg/Header")(stamp=self.stamp(t), frame_id=frame_id)
 
     def vec(self, name: str, v):
         return self.T(name)(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def stamp_parts(t: float) -> tuple[int, int]:
+    """Seconds -> the (sec, nanosec) of builtin_interfaces/Time (nanoseconds rounded)."""
+    sec = math.floor(t)
+    nsec = int(round((t - sec) * 1e9))
+    if nsec >= 1_000_000_000:
+        sec, nsec = sec + 1, nsec - 1_000_000_000
+    return int(sec), nsec
 
 
 def _rclpy_class(name: str):
@@ -340,9 +346,14 @@ def estimator_frame_from_msgs(state, imu=None, shoes=None, exo_wrenches=None):
     origins. Link-wrench frames: "link" or "world" (world axes about the link origin = the case
     format's "mixed"); one frame per message is required (mixed lists raise MeasurementError).
     """
+    return estimator_frame(human_state_from_msg(state), imu, shoes, exo_wrenches)
+
+
+def estimator_frame(s: dict, imu=None, shoes=None, exo_wrenches=None):
+    """`estimator_frame_from_msgs` with the human state as the dict of `human_state_from_msg`
+    (what `exo reestimate` has, from its human_state stage, without a HumanState message)."""
     from exo_estimation.estimation.frame import EstimatorFrame
 
-    s = human_state_from_msg(state)
     kw = {}
     if imu is not None:
         kw["imu_links"], kw["imu_acc"] = imu_links_and_accelerations(imu)
