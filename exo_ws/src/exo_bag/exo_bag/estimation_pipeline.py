@@ -2,11 +2,10 @@
 
 The live nodes and this module run the same objects: `kinematics.state_assembler.HumanStateAssembler`
 (pairing, IK, rates, accelerations) with `HumanStateParams`, and
-`estimation.estimator_core.TorqueEstimatorCore` (synchronization, estimation, counters) with
-`TorqueEstimatorParams` + `EstimatorParams`; the messages are the bag's, decoded by rosbags
-with the bag's own definitions and read by `exo_estimation.convert` (the one message path of the
-nodes); the outputs are the nodes' messages, built by the same functions with rosbags classes and
-serialized by rosbags (deterministic bytes).
+`estimation.estimator_core.TorqueEstimatorCore` (synchronization, counters) with
+`TorqueEstimatorParams` + `EstimatorParams`; the messages are the bag's, read by
+`exo_estimation.convert` (the one message path of the nodes); the outputs are the nodes' messages
+(`frame_messages`: the same builders with rosbags classes, rosbags' bytes).
 
 Synchronization (seed 003 §II-D): the rule of `estimation.frame_sync`. Offline, two differences
 from the live node, both because a bag has no wall clock:
@@ -21,43 +20,248 @@ from the live node, both because a bag has no wall clock:
    the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
 tests/test_reestimate_graph.py checks the two paths against each other on a live recording.
 
-Estimation jobs (`EstimatorJob`: the assembled `EstimatorFrame`, the state's stamp, the missing
-groups) are independent given their synchronized inputs: `EstimatorDispatcher` solves them here
-or in worker processes, and `EstimatorWorker.solve` (the same code in both) returns the four
-serialized outputs, so the output bag is byte-identical for any number of workers.
+Messages cross process boundaries undecoded (`StoredMessage`: type, CDR bytes, stamp) when the
+bag's definition of their type is this environment's (`BagTypes.same`): they are then decoded
+where they are used (the human_state stage, the estimator workers) with `typestore.exo_typestore`,
+which is what `BagReader.decode` does for them; otherwise this process decodes them with the bag's
+definitions and passes what the cores read (`convert`'s arrays). A group message's stamp for the
+synchronization is read from its header (`StoredMessage.of`). Measured (rosbags, this machine at
+load ~5, per 60 Hz frame): ImuFrame 0.14 ms, SegmentKinematics 0.12 ms, LinkWrenches 0.055 ms;
+rclpy's `deserialize_message` of the same bytes 0.15, 0.09, 0.055 ms: no gain worth a second
+decoder, so rosbags decodes everything, in the process that needs the message.
+
+Estimation jobs (`EstimatorJob`: the state, the chosen group messages, the missing groups) are
+independent given their synchronized inputs: `estimator_workers.EstimatorDispatcher` solves them
+here or in worker processes (`estimator_workers.EstimatorWorker`, the same code in both), so the
+output bag is byte-identical for any number of workers.
 """
 from __future__ import annotations
 
+import struct
 from types import SimpleNamespace
-from typing import Mapping
 
 import numpy as np
 from exo_estimation import convert
 
 from .errors import BagError
+from .frame_messages import StateMessages
+from .typestore import exo_typestore, message_definition
 
 
 class ReestimateError(BagError):
     """A bag cannot be re-estimated (missing topic, bad parameter file...)."""
 
 
-def _serialize(msg) -> bytes:
-    from .typestore import serialize
+# ============================================================================ stored messages
+class BagTypes:
+    """Which of a bag's message types decode with this environment's definition (cached)."""
 
-    return serialize(msg)
+    def __init__(self, reader):
+        self.reader = reader
+        self._same: dict[str, bool] = {}
+
+    def same(self, msgtype: str) -> bool:
+        """True when the reader decodes `msgtype` with this environment's definition (the bag
+        stores none, or the same text): its raw CDR then decodes with `exo_typestore()` in any
+        process exactly as `BagReader.decode` does."""
+        hit = self._same.get(msgtype)
+        if hit is None:
+            store = exo_typestore()
+            text = self.reader.definitions.get(msgtype, "")
+            hit = self._same[msgtype] = msgtype in store.fielddefs and (
+                not text or text == message_definition(store, msgtype)[0])
+        return hit
 
 
-def _kit():
-    from .typestore import bag_kit
+def _header_first(msgtype: str) -> bool:
+    """The type's first field is a std_msgs/Header: its stamp is the first 8 bytes of the CDR body."""
+    fields = exo_typestore().fielddefs[msgtype][1]
+    return bool(fields) and fields[0][0] == "header" and fields[0][1][1] == "std_msgs/msg/Header"
 
-    return bag_kit()
+
+_STAMP = {0: struct.Struct(">iI"), 1: struct.Struct("<iI")}
+
+
+class StoredMessage:
+    """A message passed on undecoded: type, CDR bytes, stamp (s, `convert.stamp_from_msg`).
+    Picklable; `decode()` gives the rosbags message of this environment's definition."""
+
+    __slots__ = ("msgtype", "data", "t")
+
+    def __init__(self, msgtype: str, data: bytes, t: float = 0.0):
+        self.msgtype, self.data, self.t = msgtype, data, t
+
+    @classmethod
+    def of(cls, msgtype: str, data) -> "StoredMessage":
+        """With the stamp of its header: read from the CDR (bytes 4-11: header.stamp sec, nanosec,
+        after the encapsulation header, its byte 1 the endianness) when the type starts with a
+        std_msgs/Header, else from the decoded message."""
+        data = bytes(data)
+        if _header_first(msgtype) and len(data) >= 12:
+            sec, nsec = _STAMP[data[1] & 1].unpack_from(data, 4)
+            return cls(msgtype, data, sec + nsec * 1e-9)
+        m = cls(msgtype, data)
+        m.t = convert.stamp_from_msg(m.decode().header.stamp)
+        return m
+
+    def decode(self):
+        return exo_typestore().deserialize_cdr(self.data, self.msgtype)
+
+    def __getstate__(self):
+        return (self.msgtype, self.data, self.t)
+
+    def __setstate__(self, s):
+        self.msgtype, self.data, self.t = s
+
+
+def group_item(types: BagTypes, m):
+    """A sensor group's bag message as the synchronization keeps it: a `StoredMessage`, or (a bag
+    definition of its own) the decoded message's fields the estimator reads, with `t`."""
+    if types.same(m.msgtype):
+        return StoredMessage.of(m.msgtype, m.data)
+    return flat_group_message(m.decode())
+
+
+class Unreadable:
+    """A group message whose fields `convert` could not read: the frame that takes it is dropped
+    with this error (as when the node assembles it)."""
+
+    __slots__ = ("t", "text")
+
+    def __init__(self, t: float, text: str):
+        self.t, self.text = t, text
+
+    def __getstate__(self):
+        return (self.t, self.text)
+
+    def __setstate__(self, s):
+        self.t, self.text = s
+
+
+def flat_group_message(msg):
+    """What `convert.estimator_frame` reads of an ImuFrame / LinkWrenches / PaexoForces message,
+    as a picklable namespace of the flat fields (the message's own stamp as `t`)."""
+    from exo_estimation.errors import ExoEstimationError
+
+    t = convert.stamp_from_msg(msg.header.stamp)
+    try:
+        return _flat(msg, t)
+    except ExoEstimationError as exc:
+        return Unreadable(t, str(exc))
+
+
+def _flat(msg, t: float):
+    if hasattr(msg, "linear_acceleration") or hasattr(msg, "imus"):
+        links, acc = convert.imu_links_and_accelerations(msg)
+        return SimpleNamespace(t=t, link_names=links, sensor_names=links, linear_acceleration=acc.ravel())
+    if hasattr(msg, "f_rsrf"):
+        return SimpleNamespace(t=t, wrenches=_flat_wrenches(msg.wrenches))
+    return _flat_wrenches(msg, t)
+
+
+def _flat_wrenches(msg, t: float = 0.0):
+    names, W, frames = convert.link_wrench_arrays_from_msg(msg)
+    return SimpleNamespace(t=t, link_names=names, wrenches=W.ravel(), frames=frames)
+
+
+def decoded(item):
+    """A group item as a message object (`StoredMessage` decoded; the flat namespace as it is;
+    `Unreadable` raises its error)."""
+    if isinstance(item, StoredMessage):
+        return item.decode()
+    if isinstance(item, Unreadable):
+        from exo_estimation.errors import ExoEstimationError
+        raise ExoEstimationError(item.text)
+    return item
 
 
 # ============================================================================ human_state
+class StateOut:
+    """One human state of the human_state stage: its stamp (sec, nanosec, as the HumanState
+    message carries it), the model's joint names, the numbers ([base position (3), base
+    orientation xyzw (4), base twist (6), base acceleration (6) | position | velocity |
+    acceleration (n each) | filter delay]) and its two messages' CDR bytes (human_state,
+    joint_states; None for a state read from the bag). Picklable."""
+
+    __slots__ = ("sec", "nsec", "names", "values", "hs", "js")
+
+    def __init__(self, sec: int, nsec: int, names: tuple, values: np.ndarray, hs=None, js=None):
+        self.sec, self.nsec, self.names, self.values, self.hs, self.js = sec, nsec, names, values, hs, js
+
+    @property
+    def t(self) -> float:
+        """The stamp in s, as `convert.stamp_from_msg` reads it from the message."""
+        return self.sec + self.nsec * 1e-9
+
+    @property
+    def position(self) -> np.ndarray:
+        n = len(self.names)
+        return self.values[19:19 + n]
+
+    @property
+    def velocity(self) -> np.ndarray:
+        n = len(self.names)
+        return self.values[19 + n:19 + 2 * n]
+
+    def as_dict(self) -> dict:
+        """The state as `convert.human_state_from_msg` gives it (for `convert.estimator_frame`)."""
+        v, n = self.values, len(self.names)
+        return {"t": self.t, "joint_names": self.names, "base_position": v[0:3], "base_orientation_xyzw": v[3:7],
+                "base_twist": v[7:13], "base_acceleration": v[13:19], "position": v[19:19 + n],
+                "velocity": v[19 + n:19 + 2 * n], "acceleration": v[19 + 2 * n:19 + 3 * n],
+                "filter_delay": float(v[19 + 3 * n])}
+
+    @classmethod
+    def from_msg(cls, msg) -> "StateOut":
+        """A HumanState message of the bag (``--state-from-bag``)."""
+        s = convert.human_state_from_msg(msg)
+        values = np.concatenate([s["base_position"], s["base_orientation_xyzw"], s["base_twist"],
+                                 s["base_acceleration"], s["position"], s["velocity"], s["acceleration"],
+                                 [s["filter_delay"]]])
+        st = msg.header.stamp
+        return cls(int(st.sec), int(st.nanosec), s["joint_names"], values)
+
+    def __getstate__(self):
+        return (self.sec, self.nsec, self.names, self.values, self.hs, self.js)
+
+    def __setstate__(self, s):
+        self.sec, self.nsec, self.names, self.values, self.hs, self.js = s
+
+
+class Undecodable:
+    """A suit message this process could not read (`convert` raised): counted by the assembler."""
+
+    __slots__ = ("topic", "text")
+
+    def __init__(self, topic: str, text: str):
+        self.topic, self.text = topic, text
+
+    def __getstate__(self):
+        return (self.topic, self.text)
+
+    def __setstate__(self, s):
+        self.topic, self.text = s
+
+
+def suit_item(types: BagTypes, m, kind: str):
+    """A segments (``kind="segments"``) or IMU (``"imu"``) bag message for the human_state stage:
+    a `StoredMessage` (decoded there), or, with a bag definition of its own, the decoded frame
+    (`convert.segment_kinematics_from_msg` dict / `ImuFrameData`) or `Undecodable`."""
+    from exo_estimation.errors import ExoEstimationError
+
+    if types.same(m.msgtype):
+        return StoredMessage(m.msgtype, bytes(m.data))
+    msg = m.decode()
+    try:
+        return convert.segment_kinematics_from_msg(msg) if kind == "segments" else convert.imu_frame_from_msg(msg)[1]
+    except (ExoEstimationError, AttributeError, ValueError) as exc:
+        return Undecodable("xsens/segments" if kind == "segments" else "xsens/imu_frame", str(exc))
+
+
 class HumanStatePipeline:
-    """The human_state node without rclpy: feed decoded messages with :meth:`on_imu` /
-    :meth:`on_segments`; each returns the frames completed by that message as
-    ``(t, HumanState message, JointState message)``."""
+    """The human_state node without rclpy: feed the suit's messages with :meth:`feed` (or decoded
+    messages with :meth:`on_imu` / :meth:`on_segments`); each returns the states completed by that
+    message as `StateOut` (with their human_state and joint_states bytes)."""
 
     def __init__(self, params=None):
         from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
@@ -68,10 +272,22 @@ class HumanStatePipeline:
         p = self.params
         self.topics = {"segments_topic": p.segments_topic, "imu_topic": p.imu_topic,
                        "state_topic": p.state_topic, "joint_states_topic": p.joint_states_topic}
+        self.messages = StateMessages(self.model.joint_names, self.model.base_link)
+
+    def feed(self, kind: str, item) -> list:
+        """A `suit_item` of kind "imu" or "segments"."""
+        if isinstance(item, StoredMessage):
+            item = item.decode()
+            return self.on_imu(item) if kind == "imu" else self.on_segments(item)
+        if kind == "imu" and not self.asm.use_gyros:
+            return []
+        if isinstance(item, Undecodable):
+            self.asm.decode_error(item.topic, ValueError(item.text))
+            return []
+        return self._outputs(self.asm.add_imu(item) if kind == "imu" else self.asm.add_segments(item))
 
     def on_imu(self, msg) -> list:
-        """An ImuFrame (any message object); the states it completed as (t, HumanState,
-        JointState) rosbags messages of `typestore.bag_kit()` (serialize with `typestore.serialize`)."""
+        """An ImuFrame (any message object)."""
         from exo_estimation.errors import ExoEstimationError
 
         if not self.asm.use_gyros:
@@ -81,7 +297,7 @@ class HumanStatePipeline:
         except (ExoEstimationError, AttributeError, ValueError) as exc:
             self.asm.decode_error("xsens/imu_frame", exc)
             return []
-        return self._messages(self.asm.add_imu(data))
+        return self._outputs(self.asm.add_imu(data))
 
     def on_segments(self, msg) -> list:
         from exo_estimation.errors import ExoEstimationError
@@ -91,53 +307,63 @@ class HumanStatePipeline:
         except (ExoEstimationError, AttributeError, ValueError) as exc:
             self.asm.decode_error("xsens/segments", exc)
             return []
-        return self._messages(self.asm.add_segments(seg))
+        return self._outputs(self.asm.add_segments(seg))
 
-    def _messages(self, states) -> list:
-        names, base, kit = self.model.joint_names, self.model.base_link, _kit()
-        return [(seg["t"], convert.human_state_to_msg(st, names, base, seg["t"], kit),
-                 convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"], kit=kit)) for seg, st in states]
+    def _outputs(self, states) -> list:
+        names = self.model.joint_names
+        out = []
+        for seg, st in states:
+            t = seg["t"]
+            sec, nsec = convert.stamp_parts(t)
+            hs, js = self.messages.encode(st, t)
+            values = np.concatenate([st.base_position, st.base_orientation_xyzw, st.base_twist, st.base_acceleration,
+                                     st.position, st.velocity, st.acceleration, [st.filter_delay]])
+            out.append(StateOut(sec, nsec, names, values, hs, js))
+        return out
 
-    @property
-    def errors(self) -> int:
-        return self.asm.errors
-
-    @property
-    def last_error(self) -> str:
-        return self.asm.last_error
-
-    @property
-    def frames(self) -> int:
-        return self.asm.frames
-
-    @property
-    def pending(self) -> int:
-        """Segment frames still waiting for their ImuFrame (the node would keep them waiting too)."""
-        return self.asm.pending
+    def summary(self) -> dict:
+        """The counters `exo reestimate` reports."""
+        return {"errors": self.asm.errors, "last_error": self.asm.last_error, "pending": self.asm.pending,
+                "frames": self.asm.frames}
 
 
 # ============================================================================ torque_estimator
 class EstimatorJob:
-    """One synchronized frame: the assembled EstimatorFrame (or the error that prevented it),
-    the state's stamp (sec, nanosec) and the groups missing from it. Picklable."""
+    """One synchronized frame: the state (`StateOut`), the chosen group messages (name -> item,
+    `group_item`) and the groups missing from it. Picklable."""
 
-    __slots__ = ("t", "sec", "nsec", "frame", "missing")
+    __slots__ = ("t", "state", "groups", "missing")
 
-    def __init__(self, t: float, sec: int, nsec: int, frame, missing: tuple = ()):
-        self.t, self.sec, self.nsec, self.frame, self.missing = t, sec, nsec, frame, missing
+    def __init__(self, t: float, state, groups: dict, missing: tuple = ()):
+        self.t, self.state, self.groups, self.missing = t, state, groups, missing
+
+    @property
+    def sec(self) -> int:
+        return self.state.sec
+
+    @property
+    def nsec(self) -> int:
+        return self.state.nsec
+
+    def frame(self):
+        """The EstimatorFrame (MeasurementError naming a bad field), as the node assembles it."""
+        g = self.groups
+        exo = decoded(g["exo"]).wrenches if "exo" in g else None
+        return convert.estimator_frame(self.state.as_dict(), decoded(g["imu"]) if "imu" in g else None,
+                                       decoded(g["shoes"]) if "shoes" in g else None, exo)
 
     def __getstate__(self):
-        return (self.t, self.sec, self.nsec, self.frame, self.missing)
+        return (self.t, self.state, self.groups, self.missing)
 
     def __setstate__(self, s):
-        self.t, self.sec, self.nsec, self.frame, self.missing = s
+        self.t, self.state, self.groups, self.missing = s
 
 
 class EstimatorPipeline:
-    """The torque_estimator node without rclpy: :meth:`on_state` (a HumanState message) and
-    :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` messages) return the :class:`EstimatorJob`
-    s they completed; :meth:`finish` releases what still waits at the end of the bag;
-    :meth:`collect` counts a solved job (in stamp order) and returns its outputs."""
+    """The torque_estimator node without rclpy: :meth:`on_state` (a `StateOut`) and
+    :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` items of `group_item`, stamped) return the
+    :class:`EstimatorJob` s they completed; :meth:`finish` releases what still waits at the end of
+    the bag; :meth:`collect` counts a solved job (in stamp order) and returns its outputs."""
 
     def __init__(self, params=None, est_params=None, *, complete: bool = True):
         from exo_estimation.estimation.estimator_core import TorqueEstimatorCore, TorqueEstimatorParams
@@ -161,31 +387,22 @@ class EstimatorPipeline:
     last_error = property(lambda self: self.core.last_error)
 
     def on_state(self, state) -> list:
-        self.core.add_state(state)
+        self.core.add_state(state, t=state.t)
         return self._jobs(self.core.ready(complete=self.complete))
 
-    def on_group(self, name: str, msg) -> list:
+    def on_group(self, name: str, item) -> list:
         if name not in self.core.groups:
             return []
-        self.core.add_group(name, msg)
+        self.core.add_group(name, item, t=item.t)
         return self._jobs(self.core.ready(complete=self.complete))
 
     def finish(self) -> list:
         """End of the bag: the waiting frames go with what they have (the live stale timeout)."""
         return self._jobs(self.core.ready(complete=self.complete, end=True))
 
-    def _jobs(self, ready) -> list:
-        from exo_estimation.errors import ExoEstimationError
-
-        out = []
-        for r in ready:
-            st = r.state.header.stamp
-            try:
-                frame = self.core.frame(r)
-            except ExoEstimationError as exc:
-                frame = str(exc)  # counted as dropped, in order, by collect
-            out.append(EstimatorJob(r.t, int(st.sec), int(st.nanosec), frame, tuple(r.missing)))
-        return out
+    @staticmethod
+    def _jobs(ready) -> list:
+        return [EstimatorJob(r.t, r.state, r.chosen, tuple(r.missing)) for r in ready]
 
     def worker_spec(self) -> dict:
         """What a worker process needs to build the same estimator (picklable)."""
@@ -200,165 +417,3 @@ class EstimatorPipeline:
         outputs, degraded = result
         self.core.count(job.missing, degraded)
         return outputs
-
-
-class EstimatorWorker:
-    """The estimator stage of one process: `Estimator.estimate` + the four outputs serialized.
-    Stateless across frames, so jobs may be solved in any process; :meth:`run` keeps their order."""
-
-    def __init__(self, model, est, want_var: bool, topics: Mapping):
-        self.model, self.est, self.want_var, self.topics = model, est, want_var, dict(topics)
-
-    @classmethod
-    def build(cls, spec: Mapping) -> "EstimatorWorker":
-        from exo_estimation.estimation.estimator_core import TorqueEstimatorCore
-
-        core = TorqueEstimatorCore(spec["params"], spec["est_params"])
-        core.warm_up()
-        return cls(core.model, core.est, core.want_var, spec["topics"])
-
-    def solve(self, job: EstimatorJob):
-        """(outputs {topic: bytes}, degraded groups) or the error text (frame dropped)."""
-        from exo_estimation.errors import ExoEstimationError
-
-        if isinstance(job.frame, str):
-            return job.frame
-        f = job.frame
-        try:
-            r = self.est.estimate(f, want_var=self.want_var)
-        except ExoEstimationError as exc:
-            return str(exc)
-        state = SimpleNamespace(header=SimpleNamespace(stamp=SimpleNamespace(sec=job.sec, nanosec=job.nsec)),
-                                joint_names=f.joint_names, position=np.asarray(f.s), velocity=np.asarray(f.ds))
-        T = self.topics
-        tau, js, w, eff = convert.estimate_to_msgs(self.model, r, state, _kit())
-        return ({T["torques_topic"]: _serialize(tau), T["torque_states_topic"]: _serialize(js),
-                 T["wrenches_topic"]: _serialize(w), T["effort_topic"]: _serialize(eff)}, tuple(r.degraded))
-
-    def run(self, jobs) -> list:
-        return [self.solve(j) for j in jobs]
-
-
-_WORKER: EstimatorWorker | None = None
-_WORKER_ERROR = ""
-
-
-def _worker_init(spec: Mapping) -> None:
-    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
-    A failure is kept and raised by the first task (an initializer that raises would make the
-    pool restart workers forever)."""
-    import signal
-    global _WORKER, _WORKER_ERROR
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        _WORKER = EstimatorWorker.build(spec)
-    except Exception as exc:  # noqa: BLE001 - reported to the parent by _worker_run
-        _WORKER_ERROR = f"{type(exc).__name__}: {exc}"
-
-
-def _worker_run(jobs: list) -> list:
-    if _WORKER is None:
-        raise RuntimeError(f"reestimate worker could not build its estimator: {_WORKER_ERROR}")
-    return _WORKER.run(jobs)
-
-
-class EstimatorDispatcher:
-    """Solves :class:`EstimatorJob` s in chunks. ``jobs=1``: in this process, as they come.
-    ``jobs=N>1``: ``N`` worker processes (multiprocessing 'forkserver' context, each with its own
-    Estimator built once); this process keeps the sequential stages (reading, human_state,
-    synchronization, writing) and never solves a chunk itself (on 2 cores, 2 workers + this one
-    measured 9.2x real time where 1 worker + this one solving when the worker lagged gave 7.5x).
-    At most ``3 N`` chunks are in flight; beyond that this process waits for the oldest (bounded
-    memory). The other bag writes go through :meth:`write` and are kept in sequence with the
-    jobs, so the output bag is written in exactly the order of the sequential path (``jobs=1``),
-    whatever the workers' timing: same bytes."""
-
-    def __init__(self, pipeline: EstimatorPipeline, emit, write, jobs: int = 1, chunk: int = 48,
-                 context: str = "forkserver"):
-        from collections import deque
-
-        self.pipeline, self.emit, self.raw_write, self.chunk_size = pipeline, emit, write, max(int(chunk), 1)
-        core = pipeline.core
-        self.local = EstimatorWorker(core.model, core.est, core.want_var, pipeline.topics)
-        self.workers = int(jobs) if int(jobs) > 1 else 0
-        self.pool = None
-        if self.workers:
-            import multiprocessing as mp
-            import os
-            for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-                os.environ.setdefault(k, "1")  # one core per process
-            self.pool = mp.get_context(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
-        self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order
-        self.n_jobs = 0
-        self.queue: deque = deque()  # (items, AsyncResult | list of results)
-        self.in_pool = 0
-        self.local_chunks = self.pool_chunks = 0
-
-    def submit(self, job: EstimatorJob, ts: int) -> None:
-        self.items.append((None, job, ts))
-        self.n_jobs += 1
-        if self.n_jobs >= self.chunk_size:
-            self._flush_chunk()
-
-    def write(self, topic: str, ts: int, data) -> None:
-        if self.items or self.queue:
-            self.items.append((topic, ts, data))
-        else:
-            self.raw_write(topic, ts, data)
-
-    def _flush_chunk(self) -> None:
-        if not self.items:
-            return
-        items, self.items, self.n_jobs = self.items, [], 0
-        jobs = [it[1] for it in items if it[0] is None]
-        if not jobs:
-            res: object = []
-        elif self.pool is not None:
-            res = self.pool.apply_async(_worker_run, (jobs,))
-            self.in_pool += 1
-            self.pool_chunks += 1
-        else:
-            res = self.local.run(jobs)
-            self.local_chunks += 1
-        self.queue.append((items, res))
-        self._drain(block=False)
-        while self.in_pool > 3 * self.workers:  # back-pressure: wait for the oldest chunk
-            self._drain_one()
-
-    def _drain(self, block: bool) -> None:
-        """Emit the finished chunks at the head of the queue (all of them with ``block``)."""
-        while self.queue:
-            res = self.queue[0][1]
-            if not (block or isinstance(res, list) or res.ready()):
-                return
-            self._drain_one()
-
-    def _drain_one(self) -> None:
-        """Emit the oldest chunk, waiting for its worker if needed."""
-        items, res = self.queue.popleft()
-        if not isinstance(res, list):
-            res = res.get()
-            self.in_pool -= 1
-        results = iter(res)
-        for it in items:
-            if it[0] is None:
-                out = self.pipeline.collect(it[1], next(results))
-                if out is not None:
-                    self.emit(out, it[2])
-            else:
-                self.raw_write(*it)
-
-    def finish(self) -> None:
-        """Solve what is left and emit everything, in order."""
-        self._flush_chunk()
-        self._drain(block=True)
-        self.close()
-
-    def close(self, terminate: bool = False) -> None:
-        if self.pool is not None:
-            if terminate:
-                self.pool.terminate()
-            else:
-                self.pool.close()
-            self.pool.join()
-            self.pool = None

@@ -17,15 +17,19 @@ metadata of BAG (custom_data, plus ``reestimated_from``, ``reestimate_mode``, ``
 ``exo analyze BAG2`` works. Every output message is logged at the bag time of the input
 message that completed it, in the order of the sequential run. Progress (frames, %, frames/s) on stderr.
 
-Parallel (``--jobs N``, default the number of cores): human_state stays sequential in this process
-(warm-started IK, causal filters) together with the reading, the synchronization and the writing;
-the estimator's frames are independent given their synchronized inputs, so they are solved in
-chunks by ``N`` worker processes (multiprocessing 'forkserver', one Estimator each, built once;
-``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with the assembled
-estimator frames, results written in stamp order: the output bag is byte-identical for every N
-(test_reestimate.py). The bag is written under a temporary name and
-renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
-``OUT.partial``, said on stderr (exit code 130).
+Parallel (``--jobs N``, default the number of cores): the estimator's frames are independent given
+their synchronized inputs, so they are solved in chunks by ``N`` worker processes
+(multiprocessing 'forkserver', one Estimator each, built once; a chunk is one
+`Estimator.estimate_batch` call) (``EstimatorDispatcher``, ``estimator_workers``); human_state is
+sequential (warm-started IK, causal filters) and runs in a process of its own
+(``state_stage.HumanStateStage``), fed with the suit's messages in storage order while this
+process reads, synchronizes and writes; ``--jobs 1``: everything in this process. The bag's
+messages are handled as events in storage order, each suit message's event waiting for its states,
+so the synchronization sees exactly the sequential run's sequence, and the results are written in
+stamp order: the output bag is byte-identical for every N (test_reestimate.py). The bag is written
+under a temporary name and renamed at the end; Ctrl-C / SIGTERM stops the workers and the
+human_state process, closes the bag (readable) and leaves it as ``OUT.partial``, said on stderr
+(exit code 130).
 
 Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
 ``torque_estimator:`` sections, the nodes' parameter names: ``HumanStateParams``,
@@ -51,8 +55,15 @@ import sys
 import time
 from pathlib import Path
 
+from collections import deque
+
 from .errors import BagError
-from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError
+from .estimation_pipeline import (BagTypes, EstimatorPipeline, ReestimateError, StateOut, StoredMessage, group_item,
+                                  suit_item)
+from .estimator_workers import EstimatorDispatcher
+from .state_stage import HumanStateStage
+
+_HS_BACKLOG = 512  # suit messages in flight to the human_state process at most (then this process waits)
 
 COPIED_TOPICS = ("game/status", "game/target", "sim/truth/joint_torques", "sim/truth/wrenches")
 OUT_TYPES = {
@@ -136,9 +147,10 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                chunk: int = 48) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
 
-    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``;
-    human_state, reading and writing stay sequential here), results written in stamp order,
-    bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
+    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``)
+    and human_state in a process of its own (``HumanStateStage``); reading, synchronization and
+    writing stay here; results written in stamp order, bytes equal to ``jobs=1``. ``chunk``:
+    frames per estimator task (one `Estimator.estimate_batch` call). The bag is written under a temporary name next to ``out`` and renamed
     at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
     and left as ``<out>.partial`` (said on stderr), ``out`` is not created."""
     from .reader import BagReader
@@ -192,7 +204,6 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if imu_t not in have:
         raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
 
-    hs = None if state_from_bag else HumanStatePipeline(hs_params)
     est = EstimatorPipeline(te_params.replace(session=session, mode=mode or te_params.mode), est_params,
                             complete=complete)
     custom = dict(reader.custom_data)
@@ -217,14 +228,15 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     tmp_dir = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     tmp = tmp_dir / out.name  # same bag name -> same storage file names as the final bag
     writer = BagWriter(tmp, custom_data=custom)
-    disp = None
+    disp = stage = None
+    hs_summary = {"errors": 0, "last_error": "", "pending": 0}
     ok = False
     try:
         T = est.topics
         out_topics = {T[k]: v for k, v in OUT_TYPES.items() if k in T}
-        if hs is not None:
-            out_topics[hs.topics["state_topic"]] = OUT_TYPES["human_state"]
-            out_topics[hs.topics["joint_states_topic"]] = OUT_TYPES["joint_states"]
+        if not state_from_bag:
+            out_topics[hs_params.state_topic] = OUT_TYPES["human_state"]
+            out_topics[hs_params.joint_states_topic] = OUT_TYPES["joint_states"]
         for topic, typ in out_topics.items():
             writer.add_topic(topic, typ)
         for topic in copied + [t for t in dict.fromkeys(inputs) if t not in out_topics]:
@@ -237,55 +249,89 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             n_est += 1
 
         disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
+        if not state_from_bag:  # its own process when the estimator has workers (see the module docstring)
+            stage = HumanStateStage(hs_params, own_process=jobs > 1)
         write = disp.write
 
         def emit(jobs_done, ts):
             for job in jobs_done:
                 disp.submit(job, ts)
 
-        def states(results, ts):
-            """human_state's outputs: written, then fed to the estimator's synchronization."""
+        def state(st, ts):
+            """A human state: its messages written, then it joins the estimator's synchronization."""
             nonlocal n_states
-            for _, state, js in results:
-                n_states += 1
-                write(hs.topics["state_topic"], ts, serialize(state))
-                write(hs.topics["joint_states_topic"], ts, serialize(js))
-                emit(est.on_state(state), ts)
-                if prog:
-                    prog.step()
+            n_states += 1
+            if st.hs is not None:
+                write(hs_params.state_topic, ts, st.hs)
+                write(hs_params.joint_states_topic, ts, st.js)
+            emit(est.on_state(st), ts)
+            if prog:
+                prog.step()
 
+        # The bag's messages become events in storage order; the suit's wait for their states from
+        # the human_state stage, so every event is handled in the sequential run's order.
+        events: deque = deque()
+
+        def drain(wait_below: int | None = None) -> None:
+            """Handle the events whose inputs are there (waiting for the human_state stage while more
+            than `wait_below` suit messages are pending)."""
+            while events:
+                ev = events[0]
+                if ev[0] == "hs":
+                    res = stage.next(block=wait_below is not None and stage.backlog > wait_below)
+                    if res is None:
+                        return
+                    events.popleft()
+                    for st in res:
+                        state(st, ev[1])
+                    continue
+                events.popleft()
+                if ev[0] == "g":
+                    emit(est.on_group(ev[1], ev[2]), ev[3])
+                elif ev[0] == "w":
+                    write(ev[1], ev[2], ev[3])
+                else:
+                    state(ev[1], ev[2])
+
+        types = BagTypes(reader)
         ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
             if topic in copied:
-                write(topic, ts, raw)
-                continue
-            if topic in inputs:
-                write(topic, ts, raw)
-            msg = m.decode()
-            if hs is not None and topic == imu_hs_t:
-                states(hs.on_imu(msg), ts)
-            if topic == imu_t:
-                emit(est.on_group("imu", msg), ts)
-            elif topic == shoes_t:
-                emit(est.on_group("shoes", msg), ts)
-            elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
-                lw = shoe_pairs.push(msg)
-                if lw is not None:
-                    emit(est.on_group("shoes", lw), ts)
-            elif topic == paexo_t:
-                emit(est.on_group("exo", msg), ts)
-            elif hs is not None and topic == seg_t:
-                states(hs.on_segments(msg), ts)
-            elif hs is None and topic == state_t:
-                n_states += 1
-                emit(est.on_state(msg), ts)
-                if prog:
-                    prog.step()
+                events.append(("w", topic, ts, raw))
+            else:
+                if topic in inputs:
+                    events.append(("w", topic, ts, raw))
+                if stage is not None and topic == imu_hs_t:
+                    stage.push("imu", suit_item(types, m, "imu"))
+                    events.append(("hs", ts))
+                if topic == imu_t:
+                    events.append(("g", "imu", group_item(types, m), ts))
+                elif topic == shoes_t:
+                    events.append(("g", "shoes", group_item(types, m), ts))
+                elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
+                    lw = shoe_pairs.push(m.decode())
+                    if lw is not None:
+                        events.append(("g", "shoes", StoredMessage.of(lw.__msgtype__, serialize(lw)), ts))
+                elif topic == paexo_t:
+                    events.append(("g", "exo", group_item(types, m), ts))
+                elif stage is not None and topic == seg_t:
+                    stage.push("segments", suit_item(types, m, "segments"))
+                    events.append(("hs", ts))
+                elif stage is None and topic == state_t:
+                    events.append(("s", StateOut.from_msg(m.decode()), ts))
+            busy = stage is not None and stage.backlog > _HS_BACKLOG
+            drain(_HS_BACKLOG // 2 if busy else None)
+        if stage is not None:
+            drain(-1)
+            hs_summary = stage.finish()
+        drain(-1)
         emit(est.finish(), ts)
         disp.finish()
         ok = True
     finally:
+        if stage is not None:
+            stage.close(terminate=not ok)
         if disp is not None:
             disp.close(terminate=not ok)
         writer.close()
@@ -306,9 +352,9 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         for p in reader.problems:
             print(f"reestimate: warning: {p}", file=sys.stderr)
     return {"states": n_states, "estimates": n_est, "dropped": est.dropped, "degraded": est.degraded,
-            "missing": dict(est.missing_counts), "human_state_errors": hs.errors if hs else 0,
-            "waiting_at_end": hs.pending if hs else 0, "wall_s": wall, "session": session, "mode": est.mode,
-            "last_error": est.last_error or (hs.last_error if hs else "")}
+            "missing": dict(est.missing_counts), "human_state_errors": hs_summary["errors"],
+            "waiting_at_end": hs_summary["pending"], "wall_s": wall, "session": session, "mode": est.mode,
+            "last_error": est.last_error or hs_summary["last_error"]}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -108,17 +108,19 @@ class TorqueEstimatorCore:
         self.last_error = ""
 
     # ---------------------------------------------------------------- input
-    def add_state(self, msg, now: float = 0.0) -> None:
+    def add_state(self, msg, now: float = 0.0, t: float | None = None) -> None:
+        """A human state (`t`: its stamp in s, when `msg` is not a message with a header)."""
         if len(self.pending) >= self.max_pending:
             self.pending.popleft()
             self.overflow += 1
             self.dropped += 1
-        self.pending.append((convert.stamp_from_msg(msg.header.stamp), msg, now))
+        self.pending.append((convert.stamp_from_msg(msg.header.stamp) if t is None else t, msg, now))
 
-    def add_group(self, name: str, msg) -> None:
+    def add_group(self, name: str, msg, t: float | None = None) -> None:
+        """A sensor group's message (`t`: its stamp in s, when `msg` is not a message with a header)."""
         buf = self.groups.get(name)
         if buf is not None:
-            buf.push(convert.stamp_from_msg(msg.header.stamp), msg)
+            buf.push(convert.stamp_from_msg(msg.header.stamp) if t is None else t, msg)
 
     # ---------------------------------------------------------------- synchronization
     def ready(self, now: float = 0.0, *, complete: bool = False, end: bool = False) -> list[ReadyFrame]:

@@ -1,0 +1,181 @@
+"""The estimator stage of `exo reestimate`: synchronized frames solved in chunks, here or in
+worker processes, the results emitted in the sequential order (so the bag's bytes do not depend
+on the number of workers).
+
+`EstimatorWorker.run(jobs)`: each job's frame assembled (`EstimatorJob.frame`, the node's
+`convert` path), the chunk estimated in one `Estimator.estimate_batch` call (one compiled Task 2
+per frame, the numpy steps once for the chunk: 0.71-0.78 ms/frame in chunks of 32 against
+1.5-1.8 ms one by one, load ~8), the four outputs of each written by `frame_messages` (template
+filling: ~0.03 ms against ~0.7 ms to build and serialize them). Stateless across chunks.
+"""
+from __future__ import annotations
+
+from collections import deque
+from typing import Mapping
+
+from .frame_messages import EstimateMessages
+
+
+class EstimatorWorker:
+    """The estimator stage of one process: frames, `Estimator.estimate_batch`, outputs' bytes."""
+
+    def __init__(self, model, est, want_var: bool, topics: Mapping):
+        self.model, self.est, self.want_var, self.topics = model, est, want_var, dict(topics)
+        self.messages = EstimateMessages(model, self.topics)
+
+    @classmethod
+    def build(cls, spec: Mapping) -> "EstimatorWorker":
+        from exo_estimation.estimation.estimator_core import TorqueEstimatorCore
+
+        core = TorqueEstimatorCore(spec["params"], spec["est_params"])
+        core.warm_up()
+        return cls(core.model, core.est, core.want_var, spec["topics"])
+
+    def run(self, jobs) -> list:
+        """Per job, in order: (outputs {topic: bytes}, degraded groups), or the error text (the
+        frame is dropped)."""
+        from exo_estimation.errors import ExoEstimationError
+
+        out: list = [None] * len(jobs)
+        frames, where = [], []
+        for k, job in enumerate(jobs):
+            try:
+                frames.append(job.frame())
+                where.append(k)
+            except ExoEstimationError as exc:
+                out[k] = str(exc)
+        for k, r in zip(where, self.est.estimate_batch(frames, want_var=self.want_var)):
+            if isinstance(r, Exception):
+                out[k] = str(r)
+                continue
+            st = jobs[k].state
+            out[k] = (self.messages.encode(r, st.sec, st.nsec, st.names, st.position, st.velocity), tuple(r.degraded))
+        return out
+
+
+_WORKER: EstimatorWorker | None = None
+_WORKER_ERROR = ""
+
+
+def _worker_init(spec: Mapping) -> None:
+    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
+    A failure is kept and raised by the first task (an initializer that raises would make the
+    pool restart workers forever)."""
+    import signal
+    global _WORKER, _WORKER_ERROR
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        _WORKER = EstimatorWorker.build(spec)
+    except Exception as exc:  # noqa: BLE001 - reported to the parent by _worker_run
+        _WORKER_ERROR = f"{type(exc).__name__}: {exc}"
+
+
+def _worker_run(jobs: list) -> list:
+    if _WORKER is None:
+        raise RuntimeError(f"reestimate worker could not build its estimator: {_WORKER_ERROR}")
+    return _WORKER.run(jobs)
+
+
+class EstimatorDispatcher:
+    """Solves `EstimatorJob` s in chunks of `chunk`. ``jobs=1``: in this process, as they come.
+    ``jobs=N>1``: ``N`` worker processes (multiprocessing 'forkserver' context, each with its own
+    Estimator built once); this process keeps the sequential stages (reading, synchronization,
+    writing) and never solves a chunk itself (on 2 cores, 2 workers + this one measured 9.2x real
+    time where 1 worker + this one solving when the worker lagged gave 7.5x). At most ``3 N``
+    chunks are in flight; beyond that this process waits for the oldest (bounded memory). The
+    other bag writes go through :meth:`write` and are kept in sequence with the jobs, so the
+    output bag is written in exactly the order of the sequential path (``jobs=1``), whatever the
+    workers' timing: same bytes."""
+
+    def __init__(self, pipeline, emit, write, jobs: int = 1, chunk: int = 48, context: str = "forkserver"):
+        self.pipeline, self.emit, self.raw_write, self.chunk_size = pipeline, emit, write, max(int(chunk), 1)
+        core = pipeline.core
+        self.local = None
+        self.workers = int(jobs) if int(jobs) > 1 else 0
+        self.pool = None
+        if self.workers:
+            import multiprocessing as mp
+            import os
+            for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+                os.environ.setdefault(k, "1")  # one core per process
+            self.pool = mp.get_context(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
+        else:
+            self.local = EstimatorWorker(core.model, core.est, core.want_var, pipeline.topics)
+        self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order
+        self.n_jobs = 0
+        self.queue: deque = deque()  # (items, AsyncResult | list of results)
+        self.in_pool = 0
+        self.local_chunks = self.pool_chunks = 0
+
+    def submit(self, job, ts: int) -> None:
+        self.items.append((None, job, ts))
+        self.n_jobs += 1
+        if self.n_jobs >= self.chunk_size:
+            self._flush_chunk()
+
+    def write(self, topic: str, ts: int, data) -> None:
+        if self.items or self.queue:
+            self.items.append((topic, ts, data))
+        else:
+            self.raw_write(topic, ts, data)
+
+    def poll(self) -> None:
+        """Emit the chunks that are done (call now and then: keeps the bag growing)."""
+        self._drain(block=False)
+
+    def _flush_chunk(self) -> None:
+        if not self.items:
+            return
+        items, self.items, self.n_jobs = self.items, [], 0
+        jobs = [it[1] for it in items if it[0] is None]
+        if not jobs:
+            res: object = []
+        elif self.pool is not None:
+            res = self.pool.apply_async(_worker_run, (jobs,))
+            self.in_pool += 1
+            self.pool_chunks += 1
+        else:
+            res = self.local.run(jobs)
+            self.local_chunks += 1
+        self.queue.append((items, res))
+        self._drain(block=False)
+        while self.in_pool > 3 * self.workers:  # back-pressure: wait for the oldest chunk
+            self._drain_one()
+
+    def _drain(self, block: bool) -> None:
+        """Emit the finished chunks at the head of the queue (all of them with ``block``)."""
+        while self.queue:
+            res = self.queue[0][1]
+            if not (block or isinstance(res, list) or res.ready()):
+                return
+            self._drain_one()
+
+    def _drain_one(self) -> None:
+        """Emit the oldest chunk, waiting for its worker if needed."""
+        items, res = self.queue.popleft()
+        if not isinstance(res, list):
+            res = res.get()
+            self.in_pool -= 1
+        results = iter(res)
+        for it in items:
+            if it[0] is None:
+                out = self.pipeline.collect(it[1], next(results))
+                if out is not None:
+                    self.emit(out, it[2])
+            else:
+                self.raw_write(*it)
+
+    def finish(self) -> None:
+        """Solve what is left and emit everything, in order."""
+        self._flush_chunk()
+        self._drain(block=True)
+        self.close()
+
+    def close(self, terminate: bool = False) -> None:
+        if self.pool is not None:
+            if terminate:
+                self.pool.terminate()
+            else:
+                self.pool.close()
+            self.pool.join()
+            self.pool = None
