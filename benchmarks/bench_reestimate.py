@@ -1,18 +1,31 @@
-"""Benchmark: `exo reestimate` on a 12-minute 60 Hz session (43 200 frames).
+"""Benchmark: `exo reestimate` on a 12-minute 60 Hz session (43 200 frames), before and after.
 
 Generates the session bag once (the simulated subject, ``exo_sim_bridge.sim.bag_export.write_simulated_bag``:
 ``--block`` seconds simulated, then repeated with shifted stamps and sample counters). Then, in
-the same process run and interleaved so that the load of the shared machine hits all of them alike
-(``--rounds`` rounds, each: baseline, jobs=1, jobs=N):
-- baseline: the estimator core alone (``Estimator.estimate`` on the re-estimation's own frames,
-  assembled beforehand from the input bag + a first run's human_state, no I/O timed), on
-  ``--base-frames`` frames (its time per frame is stationary), scaled to the session;
-- `exo reestimate` sequential (``jobs=1``) and parallel (``jobs=N``, default os.cpu_count()): read,
-  IK + filters, synchronization, estimator, serialization, MCAP write (the whole command).
-Prints per run the wall time, frames/s, real-time factor (target >= 10x, aim 30x) and the ratio
-to the baseline (reestimate wall / core-alone time on the same number of frames; < 1 = faster than
-the core alone on one core), then the medians. Also checks that the jobs=1 and jobs=N bags hold the
-same bytes. ``--minutes 3`` for a shorter run. Single-threaded BLAS in every process.
+the same run and interleaved so that the load of the shared machine hits all of them alike
+(``--rounds`` rounds, each: before jobs=1, after jobs=1, before jobs=N, after jobs=N):
+
+- **before**: the code of ``--before`` (default: the commit this work started from), extracted
+  with ``git archive`` into the bench directory and run as a subprocess of this script with that
+  tree first on ``PYTHONPATH`` (its Numba kernels compiled before the timed run);
+- **after**: this tree's `exo reestimate`, in this process.
+
+Each run is the whole command (read, human_state, synchronization, estimator, serialization, MCAP
+write, worker start-up); printed: wall time, frames/s, real-time factor (target >= 30x, aim 60x)
+and the ratio to the baseline, the estimator core alone in this process (``Estimator.estimate``
+frame by frame on the session's own frames, ``--base-frames`` of them, scaled to the session; the
+node's per-frame path), with the load average at the start and end of each run.
+
+Per stage (``--stage-minutes`` of the session, ``--jobs 1`` so that every stage runs in one
+process, before and after): the CPU time of each stage's functions (self time: nested stages
+excluded), as frames/s of that stage alone: read (MCAP records), decode (rosbags + conversion to
+the cores' arrays), human_state (pairing, IK, rates, accelerations), synchronization + frame
+assembly, estimator, output (message build + serialization + MCAP write).
+
+Checks: the after bags of jobs=1 and jobs=N hold the same bytes; before vs after: same messages in
+the same order, human_state/joint_states bytes equal, the estimator's torques within 1e-9 N m.
+``--minutes 3`` for a shorter run; ``--no-before``, ``--no-sequential`` to skip runs.
+Single-threaded BLAS in every process.
 """
 from __future__ import annotations
 
@@ -22,41 +35,221 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
+import json  # noqa: E402
 import shutil  # noqa: E402
 import statistics  # noqa: E402
+import subprocess  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
+from collections import defaultdict  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
+BEFORE = "8960408"  # main when the batched / multi-process re-estimation started
+TOP = Path(__file__).resolve().parents[1]
+PURE_PACKAGES = ("exo_bag", "exo_estimation", "exo_runtime")  # the code `exo reestimate` runs
+STAGES = ("read", "decode", "human_state", "sync+frame", "estimator", "output")
 
 
-def _frames(bag, out, n):
-    """The estimator frames of the first n states (from the output bag's human_state)."""
-    from exo_msgs.msg import HumanState, ImuFrame, LinkWrenches
-    from rclpy.serialization import deserialize_message
+# ---------------------------------------------------------------------------- stage clock
+class StageClock:
+    """CPU time (this thread) per stage of the wrapped functions, self time only (a wrapped
+    function called inside another counts for its own stage, not the caller's)."""
 
-    from exo_estimation import convert
+    def __init__(self):
+        self.t: dict = defaultdict(float)
+        self._stack: list = []
+
+    def _enter(self):
+        self._stack.append(0.0)
+        return time.thread_time()
+
+    def _leave(self, stage, t0):
+        dt = time.thread_time() - t0
+        self.t[stage] += dt - self._stack.pop()
+        if self._stack:
+            self._stack[-1] += dt
+
+    def wrap(self, owner, name: str, stage: str) -> None:
+        f = getattr(owner, name, None)
+        if f is None:
+            return
+        clock = self
+
+        def timed(*a, **k):
+            t0 = clock._enter()
+            try:
+                return f(*a, **k)
+            finally:
+                clock._leave(stage, t0)
+        setattr(owner, name, timed)
+
+    def wrap_generator(self, owner, name: str, stage: str) -> None:
+        f = getattr(owner, name)
+        clock = self
+
+        def timed(*a, **k):
+            it = f(*a, **k)
+            while True:
+                t0 = clock._enter()
+                try:
+                    m = next(it)
+                except StopIteration:
+                    return
+                finally:
+                    clock._leave(stage, t0)
+                yield m
+        setattr(owner, name, timed)
+
+
+def instrument(clock: StageClock) -> None:
+    """Wrap the stage functions of whichever version of the code is imported."""
+    from exo_bag import reestimate as re_mod
+    from exo_bag import typestore
+    from exo_bag.estimation_pipeline import EstimatorPipeline, HumanStatePipeline
     from exo_bag.reader import BagReader
-    imu, shoes = {}, {}
-    for m in BagReader(bag).messages(["xsens/imu_frame", "shoes/wrenches"]):
-        if len(imu) > n + 10 and len(shoes) > n + 10:
+    from exo_bag.writer import BagWriter
+    from exo_estimation import convert
+    from exo_estimation.estimation.estimator import Estimator
+
+    clock.wrap_generator(BagReader, "messages", "read")
+    clock.wrap(BagReader, "decode", "decode")
+    for name in ("on_state", "on_group", "finish"):
+        clock.wrap(EstimatorPipeline, name, "sync+frame")
+    clock.wrap(BagWriter, "write", "output")
+    if hasattr(HumanStatePipeline, "feed"):  # after: arrays from the reader's process, batches
+        from exo_bag.estimation_pipeline import EstimatorJob
+        from exo_bag.frame_messages import EstimateMessages, StateMessages
+        clock.wrap(re_mod, "suit_item", "decode")
+        clock.wrap(re_mod, "group_item", "decode")
+        clock.wrap(HumanStatePipeline, "feed", "human_state")
+        clock.wrap(EstimatorJob, "frame", "sync+frame")
+        clock.wrap(Estimator, "estimate_batch", "estimator")
+        clock.wrap(StateMessages, "encode", "output")
+        clock.wrap(EstimateMessages, "encode", "output")
+    else:  # before: messages decoded and built per frame
+        clock.wrap(convert, "imu_frame_from_msg", "decode")
+        clock.wrap(convert, "segment_kinematics_from_msg", "decode")
+        clock.wrap(HumanStatePipeline, "on_imu", "human_state")
+        clock.wrap(HumanStatePipeline, "on_segments", "human_state")
+        clock.wrap(HumanStatePipeline, "_messages", "output")
+        clock.wrap(Estimator, "estimate", "estimator")
+        clock.wrap(convert, "estimate_to_msgs", "output")
+        clock.wrap(typestore, "serialize", "output")
+
+
+# ---------------------------------------------------------------------------- runs
+def run_once(bag, out, params, mode, jobs) -> dict:
+    """One `exo reestimate` of this process's code; the summary plus load averages."""
+    from exo_bag.reestimate import reestimate
+    shutil.rmtree(out, ignore_errors=True)
+    load0 = os.getloadavg()[0]
+    s = reestimate(bag, out, params_file=str(params), mode=mode, jobs=jobs, progress_stream=None)
+    return {"wall_s": s["wall_s"], "states": s["states"], "estimates": s["estimates"], "dropped": s["dropped"],
+            "degraded": s["degraded"], "load0": load0, "load1": os.getloadavg()[0]}
+
+
+def stages_once(bag, out, params, mode) -> dict:
+    """A jobs=1 run with the stage clock: CPU s per stage, total CPU s, frames."""
+    clock = StageClock()
+    instrument(clock)
+    shutil.rmtree(out, ignore_errors=True)
+    c0 = time.thread_time()
+    from exo_bag.reestimate import reestimate
+    s = reestimate(bag, out, params_file=str(params), mode=mode, jobs=1, progress_stream=None)
+    total = time.thread_time() - c0
+    return {"stages": dict(clock.t), "total": total, "frames": s["states"], "wall_s": s["wall_s"]}
+
+
+def child(args) -> int:
+    """``--child run|stages``: one run of whichever code is first on the path, as JSON on stdout."""
+    import exo_bag
+    if args.child == "warm":
+        from exo_estimation.estimation import task2_kernels
+        task2_kernels.warm_up()
+        res = {"code": exo_bag.__file__}
+    elif args.child == "run":
+        res = run_once(args.bag, args.out, args.params, args.mode, args.jobs)
+    else:
+        res = stages_once(args.bag, args.out, args.params, args.mode)
+    res["code"] = exo_bag.__file__
+    print("RESULT " + json.dumps(res), flush=True)
+    return 0
+
+
+class Before:
+    """The code of a commit, extracted under `root`, run as subprocesses of this script."""
+
+    def __init__(self, root: Path, commit: str):
+        self.src = root / f"before_{commit}"
+        if not (self.src / "exo_ws").exists():
+            self.src.mkdir(parents=True, exist_ok=True)
+            arch = subprocess.run(["git", "-C", str(TOP), "archive", commit, "exo_ws/src"], capture_output=True,
+                                  check=True).stdout
+            subprocess.run(["tar", "-x", "-C", str(self.src)], input=arch, check=True)
+        paths = [str(self.src / "exo_ws" / "src" / p) for p in PURE_PACKAGES]
+        self.env = dict(os.environ, PYTHONPATH=os.pathsep.join(paths + [os.environ.get("PYTHONPATH", "")]))
+        self.commit = commit
+
+    def __call__(self, what: str, **kw) -> dict:
+        cmd = [sys.executable, __file__, "--child", what]
+        for k, v in kw.items():
+            cmd += [f"--{k}", str(v)]
+        p = subprocess.run(cmd, env=self.env, capture_output=True, text=True)
+        lines = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
+        if p.returncode or not lines:
+            raise RuntimeError(f"before ({self.commit}) {what} failed:\n{p.stdout[-2000:]}\n{p.stderr[-4000:]}")
+        res = json.loads(lines[-1][7:])
+        if str(self.src) not in res["code"]:
+            raise RuntimeError(f"the before run imported {res['code']}, not the extracted tree")
+        return res
+
+
+# ---------------------------------------------------------------------------- inputs, checks
+def prefix_bag(bag, out, seconds: float) -> Path:
+    """The first `seconds` of `bag` (by log time), copied message by message."""
+    from exo_bag.reader import BagReader
+    from exo_bag.writer import BagWriter
+    out = Path(out)
+    if out.exists():
+        return out
+    rd = BagReader(bag)
+    t_end = None
+    with BagWriter(out, custom_data=rd.custom_data) as w:
+        for t, typ in rd.topics.items():
+            w.add_topic(t, typ)
+        for m in rd.messages():
+            t_end = m.timestamp + int(seconds * 1e9) if t_end is None else t_end
+            if m.timestamp >= t_end:
+                break
+            w.write(m.topic, m.timestamp, m.data)
+    return out
+
+
+def estimator_frames(bag, out, n):
+    """The estimator frames of the first n states (the output bag's human_state + the input's groups)."""
+    from exo_bag.reader import BagReader
+    from exo_estimation import convert
+    rd = BagReader(bag)
+    groups: dict = {"imu": {}, "shoes": {}}
+    for m in rd.messages(["xsens/imu_frame", "shoes/wrenches"]):
+        g = groups["imu" if m.topic.endswith("imu_frame") else "shoes"]
+        g[m.timestamp] = m
+        if len(groups["imu"]) > n + 10 and len(groups["shoes"]) > n + 10:
             break
-        (imu if m.topic.endswith("imu_frame") else shoes)[m.timestamp] = m.data
     frames = []
     for m in BagReader(out).messages(["human_state"]):
         if len(frames) >= n:
             break
-        st = deserialize_message(m.data, HumanState)
+        st = m.decode()
         ts = st.header.stamp.sec * 10**9 + st.header.stamp.nanosec
-        ts = min(imu, key=lambda k: abs(k - ts)) if ts not in imu else ts
-        frames.append(convert.estimator_frame_from_msgs(st, deserialize_message(imu[ts], ImuFrame),
-                                                        deserialize_message(shoes[ts], LinkWrenches), None))
+        pick = {k: g[min(g, key=lambda x: abs(x - ts))].decode() for k, g in groups.items()}
+        frames.append(convert.estimator_frame_from_msgs(st, pick["imu"], pick["shoes"], None))
     return frames
 
 
-def _same_bytes(a, b) -> bool:
+def same_bytes(a, b) -> bool:
     from exo_bag.reader import BagReader
     ia, ib = BagReader(a).messages(), BagReader(b).messages()
     for x, y in zip(ia, ib):
@@ -65,71 +258,137 @@ def _same_bytes(a, b) -> bool:
     return next(ia, None) is None and next(ib, None) is None
 
 
+def compare_before_after(before, after) -> str:
+    """Same messages in the same order; state bytes equal; torques' largest difference."""
+    import numpy as np
+
+    from exo_bag.reader import BagReader
+    A, B = BagReader(before).messages(), BagReader(after).messages()
+    n = diff_state = 0
+    worst = 0.0
+    for x, y in zip(A, B):
+        n += 1
+        if (x.topic, x.timestamp) != (y.topic, y.timestamp):
+            return f"message {n}: {x.topic}@{x.timestamp} before, {y.topic}@{y.timestamp} after"
+        if x.topic in ("/human_state", "/joint_states"):
+            diff_state += bytes(x.data) != bytes(y.data)
+        elif x.topic == "/joint_torques":
+            worst = max(worst, float(np.max(np.abs(np.asarray(x.decode().torque) - np.asarray(y.decode().torque)))))
+    rest = next(A, None) is not None or next(B, None) is not None
+    return (f"{n} messages in the same order{' (but different counts!)' if rest else ''}; human_state/joint_states "
+            f"bytes {'equal' if not diff_state else f'DIFFERENT in {diff_state}'}; max |tau_before - tau_after| "
+            f"{worst:.2e} N m ({'<=' if worst <= 1e-9 else '>'} 1e-9)")
+
+
+# ---------------------------------------------------------------------------- main
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--minutes", type=float, default=12.0)
     ap.add_argument("--block", type=float, default=60.0, help="seconds simulated before repeating")
     ap.add_argument("--mode", default="sot")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="processes of the parallel run")
-    ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds (baseline, jobs=1, jobs=N)")
+    ap.add_argument("--rounds", type=int, default=1, help="interleaved rounds")
     ap.add_argument("--no-sequential", action="store_true", help="skip the jobs=1 runs")
-    ap.add_argument("--base-frames", type=int, default=3600, help="frames of the core-alone baseline")
+    ap.add_argument("--no-before", action="store_true", help="skip the runs of the before code")
+    ap.add_argument("--before", default=BEFORE, help="commit of the before code")
+    ap.add_argument("--stage-minutes", type=float, default=2.0, help="session prefix of the per-stage runs (0: none)")
+    ap.add_argument("--base-frames", type=int, default=1800, help="frames of the core-alone baseline")
     ap.add_argument("--keep", default="", help="directory to keep the bags in")
+    ap.add_argument("--child", default="", help=argparse.SUPPRESS)
+    ap.add_argument("--bag", default="", help=argparse.SUPPRESS)
+    ap.add_argument("--out", default="", help=argparse.SUPPRESS)
+    ap.add_argument("--params", default="", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.child:
+        return child(args)
     from exo_bag.estimation_pipeline import EstimatorPipeline
-    from exo_bag.reestimate import reestimate
+    from exo_estimation.estimation.estimator_core import TorqueEstimatorParams
     from exo_sim_bridge.sim.bag_export import write_simulated_bag
 
     root = Path(args.keep or tempfile.mkdtemp(prefix="bench_reest_"))
     root.mkdir(parents=True, exist_ok=True)
-    (root / "params.yaml").write_text(PARAMS)
+    params = root / "params.yaml"
+    params.write_text(PARAMS)
     bag = root / f"session_{args.minutes:g}min"
     if not bag.exists():
         t0 = time.perf_counter()
         n = write_simulated_bag(bag, args.minutes * 60.0, repeat_after=min(args.block, args.minutes * 60.0))
         print(f"generated {bag} ({n} frames) in {time.perf_counter() - t0:.1f} s", flush=True)
-    est = EstimatorPipeline({}, mode=args.mode, session="NE")
-    frames = None
-    runs: dict[str, list] = {"base": [], "jobs=1": [], f"jobs={args.jobs}": []}
-    outs: dict[str, Path] = {}
-    n_states = 0
+    before = None
+    if not args.no_before:
+        before = Before(root, args.before)
+        before("warm")  # the before tree's Numba kernels into its cache, not timed
+        print(f"before: commit {args.before}, extracted to {before.src}", flush=True)
+    core = EstimatorPipeline(TorqueEstimatorParams(session="NE", mode=args.mode)).core
+    core.warm_up()
     variants = ([] if args.no_sequential else [1]) + [args.jobs]
+    runs: dict = defaultdict(list)
+    outs: dict = {}
+    frames = None
+    n_states = 0
     for rnd in range(args.rounds):
         for j in variants:
-            out = root / f"out_j{j}_r{rnd}"
-            shutil.rmtree(out, ignore_errors=True)
-            s = reestimate(bag, out, params_file=str(root / "params.yaml"), mode=args.mode, jobs=j,
-                           progress_stream=sys.stderr)
-            n_states = s["states"]
-            runs[f"jobs={j}"].append(s["wall_s"])
-            print(f"round {rnd} jobs={j}: {s['wall_s']:.1f} s, {s['estimates']} estimates, {s['dropped']} dropped, "
-                  f"{s['degraded']} degraded", flush=True)
-            if rnd == 0:
-                outs[f"jobs={j}"] = out
-            else:
-                shutil.rmtree(out, ignore_errors=True)
+            for who in (["before"] if before else []) + ["after"]:
+                out = root / f"out_{who}_j{j}_r{rnd}"
+                kw = dict(bag=bag, out=out, params=params, mode=args.mode, jobs=j)
+                r = before("run", **kw) if who == "before" else run_once(**kw)
+                n_states = r["states"]
+                runs[(who, j)].append(r)
+                print(f"round {rnd} {who:6s} jobs={j}: {r['wall_s']:.1f} s, {r['states'] / r['wall_s']:.0f} frames/s, "
+                      f"{r['estimates']} estimates, {r['dropped']} dropped, {r['degraded']} degraded; load "
+                      f"{r['load0']:.2f} -> {r['load1']:.2f}", flush=True)
+                if rnd == 0:
+                    outs[(who, j)] = out
+                else:
+                    shutil.rmtree(out, ignore_errors=True)
             if frames is None:
-                frames = _frames(bag, out, min(n_states, args.base_frames))
-            # baseline right after each run: the estimator core alone, this process, one core
-            t0 = time.perf_counter()
+                frames = estimator_frames(bag, outs[("after", j)], min(n_states, args.base_frames))
+            t0 = time.perf_counter()  # baseline right after: the estimator core alone, this process
             for f in frames:
-                est.est.estimate(f, want_var=True)
-            runs["base"].append((time.perf_counter() - t0) / max(len(frames), 1) * n_states)
+                core.est.estimate(f, want_var=True)
+            runs[("base", 0)].append({"wall_s": (time.perf_counter() - t0) / max(len(frames), 1) * n_states,
+                                      "load0": os.getloadavg()[0], "load1": os.getloadavg()[0]})
+    stages = {}
+    if args.stage_minutes > 0:
+        short = prefix_bag(bag, root / f"session_{args.stage_minutes:g}min_prefix", args.stage_minutes * 60.0)
+        for who in (["before"] if before else []) + ["after"]:
+            kw = dict(bag=short, out=root / f"stages_{who}", params=params, mode=args.mode)
+            stages[who] = before("stages", **kw) if who == "before" else stages_once(**kw)
+
     duration = n_states / 60.0
-    base = statistics.median(runs["base"])
+    base = statistics.median(r["wall_s"] for r in runs[("base", 0)])
     print(f"\n== exo reestimate, {n_states} frames ({duration / 60:.1f} min at 60 Hz), mode {args.mode}, "
-          f"{os.cpu_count()} cores, rounds {args.rounds}, load average {os.getloadavg()[0]:.2f}")
-    print(f"{'run':22s} {'wall s':>8s} {'frames/s':>9s} {'ms/frame':>9s} {'RT factor':>10s} {'/ baseline':>11s}")
-    for name, walls in runs.items():
-        if not walls:
-            continue
-        w = statistics.median(walls)
-        label = "baseline (core alone)" if name == "base" else f"reestimate {name}"
-        print(f"{label:22s} {w:8.1f} {n_states / w:9.0f} {w / n_states * 1e3:9.3f} {duration / w:9.1f}x "
-              f"{w / base:10.2f}   (runs: {', '.join(f'{x:.1f}' for x in walls)})")
-    if len(outs) == 2:
-        print(f"jobs=1 and jobs={args.jobs} bags byte-identical: {_same_bytes(*outs.values())}")
-    print(f"target >= 10x real time, aim 30x; bags in {root}")
+          f"{os.cpu_count()} cores, rounds {args.rounds}, before = {args.before if before else '-'}")
+    print(f"{'run':24s} {'wall s':>8s} {'frames/s':>9s} {'RT factor':>10s} {'/ baseline':>11s}  load (start -> end)")
+    for (who, j), rs in runs.items():
+        w = statistics.median(r["wall_s"] for r in rs)
+        label = "baseline (core alone)" if who == "base" else f"{who} jobs={j}"
+        loads = ", ".join(f"{r['load0']:.1f}->{r['load1']:.1f}" for r in rs)
+        print(f"{label:24s} {w:8.1f} {n_states / w:9.0f} {duration / w:9.1f}x {w / base:10.2f}   {loads}")
+    for j in variants:
+        if ("before", j) in runs:
+            b = statistics.median(r["wall_s"] for r in runs[("before", j)])
+            a = statistics.median(r["wall_s"] for r in runs[("after", j)])
+            print(f"after / before, jobs={j}: {a / b:.3f} (speed-up {b / a:.1f}x)")
+    if stages:
+        print(f"\nper stage (jobs=1, {args.stage_minutes:g} min prefix; CPU time of the stage's functions, as frames/s "
+              "of that stage alone; other = the rest of the process's CPU)")
+        whos = list(stages)
+        print(f"{'stage':14s}" + "".join(f" {w + ' fr/s':>13s} {w + ' ms/fr':>13s}" for w in whos))
+        for st in STAGES + ("other", "total"):
+            row = f"{st:14s}"
+            for w in whos:
+                d = stages[w]
+                sec = d["total"] - sum(d["stages"].values()) if st == "other" else (
+                    d["total"] if st == "total" else d["stages"].get(st, 0.0))
+                row += f" {d['frames'] / max(sec, 1e-9):13.0f} {sec / d['frames'] * 1e3:13.3f}"
+            print(row)
+    if ("after", 1) in outs and ("after", args.jobs) in outs and args.jobs != 1:
+        print(f"\nafter: jobs=1 and jobs={args.jobs} bags byte-identical: "
+              f"{same_bytes(outs[('after', 1)], outs[('after', args.jobs)])}")
+    if ("before", args.jobs) in outs:
+        print(f"before vs after (jobs={args.jobs}): {compare_before_after(outs[('before', args.jobs)], outs[('after', args.jobs)])}")
+    print(f"target >= 30x real time, aim 60x; bags in {root}; load average now {os.getloadavg()}")
     return 0
 
 

@@ -20,15 +20,14 @@ from the live node, both because a bag has no wall clock:
    the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
 tests/test_reestimate_graph.py checks the two paths against each other on a live recording.
 
-Messages cross process boundaries undecoded (`StoredMessage`: type, CDR bytes, stamp) when the
-bag's definition of their type is this environment's (`BagTypes.same`): they are then decoded
-where they are used (the human_state stage, the estimator workers) with `typestore.exo_typestore`,
-which is what `BagReader.decode` does for them; otherwise this process decodes them with the bag's
-definitions and passes what the cores read (`convert`'s arrays). A group message's stamp for the
-synchronization is read from its header (`StoredMessage.of`). Measured (rosbags, this machine at
-load ~5, per 60 Hz frame): ImuFrame 0.14 ms, SegmentKinematics 0.12 ms, LinkWrenches 0.055 ms;
-rclpy's `deserialize_message` of the same bytes 0.15, 0.09, 0.055 ms: no gain worth a second
-decoder, so rosbags decodes everything, in the process that needs the message.
+Every message is decoded once, in the reading process, with the bag's own definitions
+(`BagReader.decode`), and what the cores read of it (`convert`'s arrays: `suit_item`,
+`group_item`) is what goes to the other processes. Measured (rosbags, this machine at load ~5, per
+60 Hz frame): ImuFrame 0.14 ms, SegmentKinematics 0.12 ms, LinkWrenches 0.055 ms; rclpy's
+`deserialize_message` of the same bytes 0.15, 0.09, 0.055 ms: no gain worth a second decoder
+(and rosbags reads old bags with their own definitions). Decoding here rather than in the
+human_state process keeps the sequential stage to the pairing and the tracker (decoding was 0.28
+of its 2.15 ms per frame at load ~12), and the ImuFrame is decoded once for both its users.
 
 Estimation jobs (`EstimatorJob`: the state, the chosen group messages, the missing groups) are
 independent given their synchronized inputs: `estimator_workers.EstimatorDispatcher` solves them
@@ -37,138 +36,100 @@ output bag is byte-identical for any number of workers.
 """
 from __future__ import annotations
 
-import struct
 from types import SimpleNamespace
 
 import numpy as np
 from exo_estimation import convert
 
 from .errors import BagError
-from .frame_messages import StateMessages
-from .typestore import exo_typestore, message_definition
 
 
 class ReestimateError(BagError):
     """A bag cannot be re-estimated (missing topic, bad parameter file...)."""
 
 
-# ============================================================================ stored messages
-class BagTypes:
-    """Which of a bag's message types decode with this environment's definition (cached)."""
+# ============================================================================ decoded messages
+class Names:
+    """One tuple object per distinct name list (so that the pickled batches carry each list once)."""
 
-    def __init__(self, reader):
-        self.reader = reader
-        self._same: dict[str, bool] = {}
+    def __init__(self):
+        self._seen: dict = {}
 
-    def same(self, msgtype: str) -> bool:
-        """True when the reader decodes `msgtype` with this environment's definition (the bag
-        stores none, or the same text): its raw CDR then decodes with `exo_typestore()` in any
-        process exactly as `BagReader.decode` does."""
-        hit = self._same.get(msgtype)
-        if hit is None:
-            store = exo_typestore()
-            text = self.reader.definitions.get(msgtype, "")
-            hit = self._same[msgtype] = msgtype in store.fielddefs and (
-                not text or text == message_definition(store, msgtype)[0])
-        return hit
-
-
-def _header_first(msgtype: str) -> bool:
-    """The type's first field is a std_msgs/Header: its stamp is the first 8 bytes of the CDR body."""
-    fields = exo_typestore().fielddefs[msgtype][1]
-    return bool(fields) and fields[0][0] == "header" and fields[0][1][1] == "std_msgs/msg/Header"
-
-
-_STAMP = {0: struct.Struct(">iI"), 1: struct.Struct("<iI")}
-
-
-class StoredMessage:
-    """A message passed on undecoded: type, CDR bytes, stamp (s, `convert.stamp_from_msg`).
-    Picklable; `decode()` gives the rosbags message of this environment's definition."""
-
-    __slots__ = ("msgtype", "data", "t")
-
-    def __init__(self, msgtype: str, data: bytes, t: float = 0.0):
-        self.msgtype, self.data, self.t = msgtype, data, t
-
-    @classmethod
-    def of(cls, msgtype: str, data) -> "StoredMessage":
-        """With the stamp of its header: read from the CDR (bytes 4-11: header.stamp sec, nanosec,
-        after the encapsulation header, its byte 1 the endianness) when the type starts with a
-        std_msgs/Header, else from the decoded message."""
-        data = bytes(data)
-        if _header_first(msgtype) and len(data) >= 12:
-            sec, nsec = _STAMP[data[1] & 1].unpack_from(data, 4)
-            return cls(msgtype, data, sec + nsec * 1e-9)
-        m = cls(msgtype, data)
-        m.t = convert.stamp_from_msg(m.decode().header.stamp)
-        return m
-
-    def decode(self):
-        return exo_typestore().deserialize_cdr(self.data, self.msgtype)
-
-    def __getstate__(self):
-        return (self.msgtype, self.data, self.t)
-
-    def __setstate__(self, s):
-        self.msgtype, self.data, self.t = s
-
-
-def group_item(types: BagTypes, m):
-    """A sensor group's bag message as the synchronization keeps it: a `StoredMessage`, or (a bag
-    definition of its own) the decoded message's fields the estimator reads, with `t`."""
-    if types.same(m.msgtype):
-        return StoredMessage.of(m.msgtype, m.data)
-    return flat_group_message(m.decode())
+    def __call__(self, names) -> tuple:
+        t = tuple(names)
+        return self._seen.setdefault(t, t)
 
 
 class Unreadable:
-    """A group message whose fields `convert` could not read: the frame that takes it is dropped
-    with this error (as when the node assembles it)."""
+    """A message whose fields `convert` could not read: counted as the node counts it (a suit
+    message: the assembler's decode error; a group message: the frame that takes it is dropped
+    with this error)."""
 
-    __slots__ = ("t", "text")
+    __slots__ = ("t", "topic", "text")
 
-    def __init__(self, t: float, text: str):
-        self.t, self.text = t, text
+    def __init__(self, t: float, topic: str, text: str):
+        self.t, self.topic, self.text = t, topic, text
 
     def __getstate__(self):
-        return (self.t, self.text)
+        return (self.t, self.topic, self.text)
 
     def __setstate__(self, s):
-        self.t, self.text = s
+        self.t, self.topic, self.text = s
 
 
-def flat_group_message(msg):
-    """What `convert.estimator_frame` reads of an ImuFrame / LinkWrenches / PaexoForces message,
-    as a picklable namespace of the flat fields (the message's own stamp as `t`)."""
-    from exo_estimation.errors import ExoEstimationError
+_READ_ERRORS = None
 
+
+def _read_errors() -> tuple:
+    global _READ_ERRORS
+    if _READ_ERRORS is None:
+        from exo_estimation.errors import ExoEstimationError
+        _READ_ERRORS = (ExoEstimationError, AttributeError, ValueError)
+    return _READ_ERRORS
+
+
+def suit_item(msg, kind: str, names: Names | None = None):
+    """A decoded SegmentKinematics (``kind="segments"``) or ImuFrame (``"imu"``) as the human_state
+    stage takes it: `convert.segment_kinematics_from_msg`'s dict / `convert.imu_frame_from_msg`'s
+    `ImuFrameData`, or `Unreadable`."""
+    names = names or Names()
+    try:
+        if kind == "segments":
+            seg = convert.segment_kinematics_from_msg(msg)
+            seg["names"] = names(seg["names"])
+            return seg
+        _, data = convert.imu_frame_from_msg(msg)
+        data.sensor_names, data.link_names = names(data.sensor_names), names(data.link_names)
+        return data
+    except _read_errors() as exc:
+        return Unreadable(0.0, "xsens/segments" if kind == "segments" else "xsens/imu_frame", str(exc))
+
+
+def group_item(msg, names: Names | None = None):
+    """A decoded ImuFrame / LinkWrenches / PaexoForces as the synchronization keeps it: what
+    `convert.estimator_frame` reads of it, as a picklable namespace of flat fields, with its stamp
+    `t` (s); `Unreadable` when `convert` cannot read it."""
+    names = names or Names()
     t = convert.stamp_from_msg(msg.header.stamp)
     try:
-        return _flat(msg, t)
-    except ExoEstimationError as exc:
-        return Unreadable(t, str(exc))
+        if hasattr(msg, "linear_acceleration") or hasattr(msg, "imus"):
+            links, acc = convert.imu_links_and_accelerations(msg)
+            links = names(links)
+            return SimpleNamespace(t=t, link_names=links, sensor_names=links, linear_acceleration=acc.ravel())
+        if hasattr(msg, "f_rsrf"):
+            return SimpleNamespace(t=t, wrenches=_flat_wrenches(msg.wrenches, names))
+        return _flat_wrenches(msg, names, t)
+    except _read_errors() as exc:
+        return Unreadable(t, "", str(exc))
 
 
-def _flat(msg, t: float):
-    if hasattr(msg, "linear_acceleration") or hasattr(msg, "imus"):
-        links, acc = convert.imu_links_and_accelerations(msg)
-        return SimpleNamespace(t=t, link_names=links, sensor_names=links, linear_acceleration=acc.ravel())
-    if hasattr(msg, "f_rsrf"):
-        return SimpleNamespace(t=t, wrenches=_flat_wrenches(msg.wrenches))
-    return _flat_wrenches(msg, t)
+def _flat_wrenches(msg, names: Names, t: float = 0.0):
+    n, W, frames = convert.link_wrench_arrays_from_msg(msg)
+    return SimpleNamespace(t=t, link_names=names(n), wrenches=W.ravel(), frames=names(frames))
 
 
-def _flat_wrenches(msg, t: float = 0.0):
-    names, W, frames = convert.link_wrench_arrays_from_msg(msg)
-    return SimpleNamespace(t=t, link_names=names, wrenches=W.ravel(), frames=frames)
-
-
-def decoded(item):
-    """A group item as a message object (`StoredMessage` decoded; the flat namespace as it is;
-    `Unreadable` raises its error)."""
-    if isinstance(item, StoredMessage):
-        return item.decode()
+def readable(item):
+    """A group item for `convert` (`Unreadable` raises its error, as `convert` did)."""
     if isinstance(item, Unreadable):
         from exo_estimation.errors import ExoEstimationError
         raise ExoEstimationError(item.text)
@@ -178,38 +139,45 @@ def decoded(item):
 # ============================================================================ human_state
 class StateOut:
     """One human state of the human_state stage: its stamp (sec, nanosec, as the HumanState
-    message carries it), the model's joint names, the numbers ([base position (3), base
-    orientation xyzw (4), base twist (6), base acceleration (6) | position | velocity |
-    acceleration (n each) | filter delay]) and its two messages' CDR bytes (human_state,
-    joint_states; None for a state read from the bag). Picklable."""
+    message carries it; `time` the segment frame's time in s, what the messages are stamped
+    from), the joint names and the numbers ([base position (3), base orientation xyzw (4), base
+    twist (6), base acceleration (6) | position | velocity | acceleration (n each) | filter
+    delay]), readable as the `HumanStateData` attributes. Picklable."""
 
-    __slots__ = ("sec", "nsec", "names", "values", "hs", "js")
+    __slots__ = ("sec", "nsec", "time", "names", "values", "base")
 
-    def __init__(self, sec: int, nsec: int, names: tuple, values: np.ndarray, hs=None, js=None):
-        self.sec, self.nsec, self.names, self.values, self.hs, self.js = sec, nsec, names, values, hs, js
+    def __init__(self, sec: int, nsec: int, time: float, names: tuple, values: np.ndarray, base: str = ""):
+        self.sec, self.nsec, self.time, self.names, self.values, self.base = sec, nsec, time, names, values, base
 
     @property
     def t(self) -> float:
         """The stamp in s, as `convert.stamp_from_msg` reads it from the message."""
         return self.sec + self.nsec * 1e-9
 
-    @property
-    def position(self) -> np.ndarray:
-        n = len(self.names)
-        return self.values[19:19 + n]
-
-    @property
-    def velocity(self) -> np.ndarray:
-        n = len(self.names)
-        return self.values[19 + n:19 + 2 * n]
+    base_position = property(lambda self: self.values[0:3])
+    base_orientation_xyzw = property(lambda self: self.values[3:7])
+    base_twist = property(lambda self: self.values[7:13])
+    base_acceleration = property(lambda self: self.values[13:19])
+    position = property(lambda self: self.values[19:19 + len(self.names)])
+    velocity = property(lambda self: self.values[19 + len(self.names):19 + 2 * len(self.names)])
+    acceleration = property(lambda self: self.values[19 + 2 * len(self.names):19 + 3 * len(self.names)])
+    filter_delay = property(lambda self: float(self.values[-1]))
 
     def as_dict(self) -> dict:
         """The state as `convert.human_state_from_msg` gives it (for `convert.estimator_frame`)."""
-        v, n = self.values, len(self.names)
-        return {"t": self.t, "joint_names": self.names, "base_position": v[0:3], "base_orientation_xyzw": v[3:7],
-                "base_twist": v[7:13], "base_acceleration": v[13:19], "position": v[19:19 + n],
-                "velocity": v[19 + n:19 + 2 * n], "acceleration": v[19 + 2 * n:19 + 3 * n],
-                "filter_delay": float(v[19 + 3 * n])}
+        return {"t": self.t, "joint_names": self.names, "base_position": self.base_position,
+                "base_orientation_xyzw": self.base_orientation_xyzw, "base_twist": self.base_twist,
+                "base_acceleration": self.base_acceleration, "position": self.position, "velocity": self.velocity,
+                "acceleration": self.acceleration, "filter_delay": self.filter_delay}
+
+    @classmethod
+    def of(cls, state, t: float, names: tuple, base: str) -> "StateOut":
+        """A `HumanStateData` of the segment frame at `t` (s), model joint `names`, base link `base`."""
+        sec, nsec = convert.stamp_parts(t)
+        values = np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
+                                 state.base_acceleration, state.position, state.velocity, state.acceleration,
+                                 [state.filter_delay]])
+        return cls(sec, nsec, t, names, values, base)
 
     @classmethod
     def from_msg(cls, msg) -> "StateOut":
@@ -219,49 +187,19 @@ class StateOut:
                                  s["base_acceleration"], s["position"], s["velocity"], s["acceleration"],
                                  [s["filter_delay"]]])
         st = msg.header.stamp
-        return cls(int(st.sec), int(st.nanosec), s["joint_names"], values)
+        return cls(int(st.sec), int(st.nanosec), s["t"], s["joint_names"], values)
 
     def __getstate__(self):
-        return (self.sec, self.nsec, self.names, self.values, self.hs, self.js)
+        return (self.sec, self.nsec, self.time, self.names, self.values, self.base)
 
     def __setstate__(self, s):
-        self.sec, self.nsec, self.names, self.values, self.hs, self.js = s
-
-
-class Undecodable:
-    """A suit message this process could not read (`convert` raised): counted by the assembler."""
-
-    __slots__ = ("topic", "text")
-
-    def __init__(self, topic: str, text: str):
-        self.topic, self.text = topic, text
-
-    def __getstate__(self):
-        return (self.topic, self.text)
-
-    def __setstate__(self, s):
-        self.topic, self.text = s
-
-
-def suit_item(types: BagTypes, m, kind: str):
-    """A segments (``kind="segments"``) or IMU (``"imu"``) bag message for the human_state stage:
-    a `StoredMessage` (decoded there), or, with a bag definition of its own, the decoded frame
-    (`convert.segment_kinematics_from_msg` dict / `ImuFrameData`) or `Undecodable`."""
-    from exo_estimation.errors import ExoEstimationError
-
-    if types.same(m.msgtype):
-        return StoredMessage(m.msgtype, bytes(m.data))
-    msg = m.decode()
-    try:
-        return convert.segment_kinematics_from_msg(msg) if kind == "segments" else convert.imu_frame_from_msg(msg)[1]
-    except (ExoEstimationError, AttributeError, ValueError) as exc:
-        return Undecodable("xsens/segments" if kind == "segments" else "xsens/imu_frame", str(exc))
+        self.sec, self.nsec, self.time, self.names, self.values, self.base = s
 
 
 class HumanStatePipeline:
-    """The human_state node without rclpy: feed the suit's messages with :meth:`feed` (or decoded
-    messages with :meth:`on_imu` / :meth:`on_segments`); each returns the states completed by that
-    message as `StateOut` (with their human_state and joint_states bytes)."""
+    """The human_state node without rclpy: :meth:`feed` the suit's messages as `suit_item` s, in
+    storage order; each returns the states completed by that message as `StateOut` (their
+    messages: `frame_messages.StateMessages`)."""
 
     def __init__(self, params=None):
         from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
@@ -272,54 +210,17 @@ class HumanStatePipeline:
         p = self.params
         self.topics = {"segments_topic": p.segments_topic, "imu_topic": p.imu_topic,
                        "state_topic": p.state_topic, "joint_states_topic": p.joint_states_topic}
-        self.messages = StateMessages(self.model.joint_names, self.model.base_link)
 
     def feed(self, kind: str, item) -> list:
-        """A `suit_item` of kind "imu" or "segments"."""
-        if isinstance(item, StoredMessage):
-            item = item.decode()
-            return self.on_imu(item) if kind == "imu" else self.on_segments(item)
+        """A `suit_item` of kind "imu" or "segments" (what the node's callbacks do with the message)."""
         if kind == "imu" and not self.asm.use_gyros:
             return []
-        if isinstance(item, Undecodable):
+        if isinstance(item, Unreadable):
             self.asm.decode_error(item.topic, ValueError(item.text))
             return []
-        return self._outputs(self.asm.add_imu(item) if kind == "imu" else self.asm.add_segments(item))
-
-    def on_imu(self, msg) -> list:
-        """An ImuFrame (any message object)."""
-        from exo_estimation.errors import ExoEstimationError
-
-        if not self.asm.use_gyros:
-            return []
-        try:
-            _, data = convert.imu_frame_from_msg(msg)
-        except (ExoEstimationError, AttributeError, ValueError) as exc:
-            self.asm.decode_error("xsens/imu_frame", exc)
-            return []
-        return self._outputs(self.asm.add_imu(data))
-
-    def on_segments(self, msg) -> list:
-        from exo_estimation.errors import ExoEstimationError
-
-        try:
-            seg = convert.segment_kinematics_from_msg(msg)
-        except (ExoEstimationError, AttributeError, ValueError) as exc:
-            self.asm.decode_error("xsens/segments", exc)
-            return []
-        return self._outputs(self.asm.add_segments(seg))
-
-    def _outputs(self, states) -> list:
-        names = self.model.joint_names
-        out = []
-        for seg, st in states:
-            t = seg["t"]
-            sec, nsec = convert.stamp_parts(t)
-            hs, js = self.messages.encode(st, t)
-            values = np.concatenate([st.base_position, st.base_orientation_xyzw, st.base_twist, st.base_acceleration,
-                                     st.position, st.velocity, st.acceleration, [st.filter_delay]])
-            out.append(StateOut(sec, nsec, names, values, hs, js))
-        return out
+        states = self.asm.add_imu(item) if kind == "imu" else self.asm.add_segments(item)
+        names, base = self.model.joint_names, self.model.base_link
+        return [StateOut.of(st, seg["t"], names, base) for seg, st in states]
 
     def summary(self) -> dict:
         """The counters `exo reestimate` reports."""
@@ -348,9 +249,9 @@ class EstimatorJob:
     def frame(self):
         """The EstimatorFrame (MeasurementError naming a bad field), as the node assembles it."""
         g = self.groups
-        exo = decoded(g["exo"]).wrenches if "exo" in g else None
-        return convert.estimator_frame(self.state.as_dict(), decoded(g["imu"]) if "imu" in g else None,
-                                       decoded(g["shoes"]) if "shoes" in g else None, exo)
+        exo = readable(g["exo"]).wrenches if "exo" in g else None
+        return convert.estimator_frame(self.state.as_dict(), readable(g["imu"]) if "imu" in g else None,
+                                       readable(g["shoes"]) if "shoes" in g else None, exo)
 
     def __getstate__(self):
         return (self.t, self.state, self.groups, self.missing)

@@ -53,6 +53,24 @@ class EstimatorWorker:
         return out
 
 
+def start_forkserver(context: str = "forkserver"):
+    """The multiprocessing context of the re-estimation's processes (one BLAS thread each). For
+    'forkserver' its server is started now, unless one runs already, preloading
+    `exo_bag.process_preload` (imports and the Numba kernels, once for all the workers and the
+    human_state process) while the caller goes on opening the bag."""
+    import multiprocessing as mp
+    import os
+
+    for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(k, "1")  # one core per process (inherited by the server)
+    ctx = mp.get_context(context)
+    if context == "forkserver":
+        from multiprocessing import forkserver
+        ctx.set_forkserver_preload(["exo_bag.process_preload"])
+        forkserver.ensure_running()
+    return ctx
+
+
 _WORKER: EstimatorWorker | None = None
 _WORKER_ERROR = ""
 
@@ -94,11 +112,7 @@ class EstimatorDispatcher:
         self.workers = int(jobs) if int(jobs) > 1 else 0
         self.pool = None
         if self.workers:
-            import multiprocessing as mp
-            import os
-            for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-                os.environ.setdefault(k, "1")  # one core per process
-            self.pool = mp.get_context(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
+            self.pool = start_forkserver(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
         else:
             self.local = EstimatorWorker(core.model, core.est, core.want_var, pipeline.topics)
         self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order

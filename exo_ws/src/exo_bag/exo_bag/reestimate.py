@@ -58,9 +58,9 @@ from pathlib import Path
 from collections import deque
 
 from .errors import BagError
-from .estimation_pipeline import (BagTypes, EstimatorPipeline, ReestimateError, StateOut, StoredMessage, group_item,
-                                  suit_item)
+from .estimation_pipeline import EstimatorPipeline, Names, ReestimateError, StateOut, group_item, suit_item
 from .estimator_workers import EstimatorDispatcher
+from .frame_messages import StateMessages
 from .state_stage import HumanStateStage
 
 _HS_BACKLOG = 512  # suit messages in flight to the human_state process at most (then this process waits)
@@ -160,6 +160,9 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if out.exists():
         from .errors import BagExistsError
         raise BagExistsError(f"output bag {out} exists already, not overwriting", out)
+    if jobs > 1:
+        from .estimator_workers import start_forkserver
+        start_forkserver()  # the workers' server loads while this process opens the bag
     from exo_estimation.estimation.estimator_core import TorqueEstimatorParams
     from exo_estimation.estimation.params import EstimatorParams
     from exo_estimation.kinematics.state_assembler import HumanStateParams
@@ -212,8 +215,6 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     inputs = [t for t in (seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, "/shoes/left", "/shoes/right")
               if copy_inputs and t in have and (t != state_t)]
     wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, "/shoes/left", "/shoes/right", *copied} & have
-    from .typestore import serialize
-
     total = reader.counts.get(state_t if state_from_bag else seg_t, 0)
     prog = _Progress(total, progress_stream) if progress_stream is not None else None
     n_states = n_est = 0
@@ -257,13 +258,20 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             for job in jobs_done:
                 disp.submit(job, ts)
 
+        state_msgs: dict = {}
+
         def state(st, ts):
-            """A human state: its messages written, then it joins the estimator's synchronization."""
+            """A human state: its messages written (computed states), then it joins the
+            estimator's synchronization."""
             nonlocal n_states
             n_states += 1
-            if st.hs is not None:
-                write(hs_params.state_topic, ts, st.hs)
-                write(hs_params.joint_states_topic, ts, st.js)
+            if stage is not None:
+                sm = state_msgs.get((st.names, st.base))
+                if sm is None:
+                    sm = state_msgs[(st.names, st.base)] = StateMessages(st.names, st.base)
+                hs_b, js_b = sm.encode(st, st.time)
+                write(hs_params.state_topic, ts, hs_b)
+                write(hs_params.joint_states_topic, ts, js_b)
             emit(est.on_state(st), ts)
             if prog:
                 prog.step()
@@ -293,7 +301,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                 else:
                     state(ev[1], ev[2])
 
-        types = BagTypes(reader)
+        names = Names()
         ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
@@ -302,24 +310,25 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             else:
                 if topic in inputs:
                     events.append(("w", topic, ts, raw))
+                msg = m.decode()
                 if stage is not None and topic == imu_hs_t:
-                    stage.push("imu", suit_item(types, m, "imu"))
+                    stage.push("imu", suit_item(msg, "imu", names))
                     events.append(("hs", ts))
                 if topic == imu_t:
-                    events.append(("g", "imu", group_item(types, m), ts))
+                    events.append(("g", "imu", group_item(msg, names), ts))
                 elif topic == shoes_t:
-                    events.append(("g", "shoes", group_item(types, m), ts))
+                    events.append(("g", "shoes", group_item(msg, names), ts))
                 elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
-                    lw = shoe_pairs.push(m.decode())
+                    lw = shoe_pairs.push(msg)
                     if lw is not None:
-                        events.append(("g", "shoes", StoredMessage.of(lw.__msgtype__, serialize(lw)), ts))
+                        events.append(("g", "shoes", group_item(lw, names), ts))
                 elif topic == paexo_t:
-                    events.append(("g", "exo", group_item(types, m), ts))
+                    events.append(("g", "exo", group_item(msg, names), ts))
                 elif stage is not None and topic == seg_t:
-                    stage.push("segments", suit_item(types, m, "segments"))
+                    stage.push("segments", suit_item(msg, "segments", names))
                     events.append(("hs", ts))
                 elif stage is None and topic == state_t:
-                    events.append(("s", StateOut.from_msg(m.decode()), ts))
+                    events.append(("s", StateOut.from_msg(msg), ts))
             busy = stage is not None and stage.backlog > _HS_BACKLOG
             drain(_HS_BACKLOG // 2 if busy else None)
         if stage is not None:

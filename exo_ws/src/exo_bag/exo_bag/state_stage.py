@@ -4,7 +4,7 @@ human_state is sequential within a session (the IK is warm-started from the prev
 acceleration filter is causal), but it does not depend on the rest of the re-estimation: in a
 process of its own it runs while this process reads, synchronizes and writes and the estimator
 workers solve. The suit's messages are pushed in storage order (`push`: `estimation_pipeline.
-suit_item` s, sent in batches) and their results (the `StateOut` s each message completed,
+suit_item` s, decoded by the caller, sent in batches) and their results (the `StateOut` s each message completed,
 possibly none) come back in the same order (`next`), so the caller replays the sequential run's
 order exactly. In this process (``own_process=False``, ``--jobs 1``) `push` computes at once.
 """
@@ -28,7 +28,8 @@ def _stage_main(params, inq, outq) -> None:  # pragma: no cover - runs in the ch
     while True:
         batch = inq.get()
         if batch is None:
-            outq.put(("summary", pipe.summary()))
+            import time
+            outq.put(("summary", dict(pipe.summary(), cpu_s=time.process_time())))
             return
         try:
             outq.put(("states", [pipe.feed(kind, item) for kind, item in batch]))
@@ -61,11 +62,9 @@ class HumanStateStage:
         if not own_process:
             self.pipe = HumanStatePipeline(params)
             return
-        import multiprocessing as mp
-        import os
-        for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-            os.environ.setdefault(k, "1")
-        ctx = mp.get_context(context)
+        from .estimator_workers import start_forkserver
+
+        ctx = start_forkserver(context)
         self.pipe = None
         self.inq, self.outq = ctx.Queue(), ctx.Queue()
         self.proc = ctx.Process(target=_stage_main, args=(params, self.inq, self.outq), daemon=True,

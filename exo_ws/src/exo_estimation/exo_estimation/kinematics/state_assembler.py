@@ -27,7 +27,11 @@ from exo_runtime.parameters import ParamsBase, param
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
-from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # imported where used: the tracker's modules load scipy.signal (2-4 s), which
+    # `exo reestimate`'s main process, reading only `HumanStateParams`, does not need
+    from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
 
 VELOCITY_SOURCES = ("segments", "gyros")
 KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
@@ -87,6 +91,7 @@ class HumanStateAssembler:
         ExoEstimationError naming a bad parameter."""
         import pinocchio as pin
 
+        from exo_estimation.kinematics.state_tracker import HumanStateTracker
         from exo_estimation.model.human_model import HumanModel
 
         calib = list(p.segment_calibration_rpy)
@@ -110,6 +115,7 @@ class HumanStateAssembler:
         own motion (ideal suit, `ingest.fake_mvn`), so that the first real frame does not pay the
         first-call costs; this assembler's state is untouched. Returns the seconds it took."""
         from exo_estimation.ingest.fake_mvn import builtin_motion, frame_from_model
+        from exo_estimation.kinematics.state_tracker import HumanStateTracker
 
         t0 = time.perf_counter()
         args = getattr(self, "_tracker_args", None)
