@@ -2,11 +2,10 @@
 
 The live nodes and this module run the same objects: `kinematics.state_assembler.HumanStateAssembler`
 (pairing, IK, rates, accelerations) with `HumanStateParams`, and
-`estimation.estimator_core.TorqueEstimatorCore` (synchronization, estimation, counters) with
-`TorqueEstimatorParams` + `EstimatorParams`; the messages are the bag's, decoded by rosbags
-with the bag's own definitions and read by `exo_estimation.convert` (the one message path of the
-nodes); the outputs are the nodes' messages, built by the same functions with rosbags classes and
-serialized by rosbags (deterministic bytes).
+`estimation.estimator_core.TorqueEstimatorCore` (synchronization, counters) with
+`TorqueEstimatorParams` + `EstimatorParams`; the messages are the bag's, read by
+`exo_estimation.convert` (the one message path of the nodes); the outputs are the nodes' messages
+(`frame_messages`: the same builders with rosbags classes, rosbags' bytes).
 
 Synchronization (seed 003 §II-D): the rule of `estimation.frame_sync`. Offline, two differences
 from the live node, both because a bag has no wall clock:
@@ -21,15 +20,23 @@ from the live node, both because a bag has no wall clock:
    the suit rate). ``complete=False`` is the node's greedy rule on the bag's storage order.
 tests/test_reestimate_graph.py checks the two paths against each other on a live recording.
 
-Estimation jobs (`EstimatorJob`: the assembled `EstimatorFrame`, the state's stamp, the missing
-groups) are independent given their synchronized inputs: `EstimatorDispatcher` solves them here
-or in worker processes, and `EstimatorWorker.solve` (the same code in both) returns the four
-serialized outputs, so the output bag is byte-identical for any number of workers.
+Every message is decoded once, in the reading process, with the bag's own definitions
+(`BagReader.decode`), and what the cores read of it (`convert`'s arrays: `suit_item`,
+`group_item`) is what goes to the other processes. Measured (rosbags, this machine at load ~5, per
+60 Hz frame): ImuFrame 0.14 ms, SegmentKinematics 0.12 ms, LinkWrenches 0.055 ms; rclpy's
+`deserialize_message` of the same bytes 0.15, 0.09, 0.055 ms: no gain worth a second decoder
+(and rosbags reads old bags with their own definitions). Decoding here rather than in the
+human_state process keeps the sequential stage to the pairing and the tracker (decoding was 0.28
+of its 2.15 ms per frame at load ~12), and the ImuFrame is decoded once for both its users.
+
+Estimation jobs (`EstimatorJob`: the state, the chosen group messages, the missing groups) are
+independent given their synchronized inputs: `estimator_workers.EstimatorDispatcher` solves them
+here or in worker processes (`estimator_workers.EstimatorWorker`, the same code in both), so the
+output bag is byte-identical for any number of workers.
 """
 from __future__ import annotations
 
 from types import SimpleNamespace
-from typing import Mapping
 
 import numpy as np
 from exo_estimation import convert
@@ -41,23 +48,160 @@ class ReestimateError(BagError):
     """A bag cannot be re-estimated (missing topic, bad parameter file...)."""
 
 
-def _serialize(msg) -> bytes:
-    from .typestore import serialize
+# ============================================================================ decoded messages
+class Names:
+    """One tuple object per distinct name list (so that the pickled batches carry each list once)."""
 
-    return serialize(msg)
+    def __init__(self):
+        self._seen: dict = {}
+
+    def __call__(self, names) -> tuple:
+        t = tuple(names)
+        return self._seen.setdefault(t, t)
 
 
-def _kit():
-    from .typestore import bag_kit
+class Unreadable:
+    """A message whose fields `convert` could not read: counted as the node counts it (a suit
+    message: the assembler's decode error; a group message: the frame that takes it is dropped
+    with this error)."""
 
-    return bag_kit()
+    __slots__ = ("t", "topic", "text")
+
+    def __init__(self, t: float, topic: str, text: str):
+        self.t, self.topic, self.text = t, topic, text
+
+    def __getstate__(self):
+        return (self.t, self.topic, self.text)
+
+    def __setstate__(self, s):
+        self.t, self.topic, self.text = s
+
+
+_READ_ERRORS = None
+
+
+def _read_errors() -> tuple:
+    global _READ_ERRORS
+    if _READ_ERRORS is None:
+        from exo_estimation.errors import ExoEstimationError
+        _READ_ERRORS = (ExoEstimationError, AttributeError, ValueError)
+    return _READ_ERRORS
+
+
+def suit_item(msg, kind: str, names: Names | None = None):
+    """A decoded SegmentKinematics (``kind="segments"``) or ImuFrame (``"imu"``) as the human_state
+    stage takes it: `convert.segment_kinematics_from_msg`'s dict / `convert.imu_frame_from_msg`'s
+    `ImuFrameData`, or `Unreadable`."""
+    names = names or Names()
+    try:
+        if kind == "segments":
+            seg = convert.segment_kinematics_from_msg(msg)
+            seg["names"] = names(seg["names"])
+            return seg
+        _, data = convert.imu_frame_from_msg(msg)
+        data.sensor_names, data.link_names = names(data.sensor_names), names(data.link_names)
+        return data
+    except _read_errors() as exc:
+        return Unreadable(0.0, "xsens/segments" if kind == "segments" else "xsens/imu_frame", str(exc))
+
+
+def group_item(msg, names: Names | None = None):
+    """A decoded ImuFrame / LinkWrenches / PaexoForces / JointState (foot contacts) as the synchronization keeps it: what
+    `convert.estimator_frame` reads of it, as a picklable namespace of flat fields, with its stamp
+    `t` (s); `Unreadable` when `convert` cannot read it."""
+    names = names or Names()
+    t = convert.stamp_from_msg(msg.header.stamp)
+    try:
+        if hasattr(msg, "linear_acceleration") or hasattr(msg, "imus"):
+            links, acc = convert.imu_links_and_accelerations(msg)
+            links = names(links)
+            return SimpleNamespace(t=t, link_names=links, sensor_names=links, linear_acceleration=acc.ravel())
+        if hasattr(msg, "f_rsrf"):
+            return SimpleNamespace(t=t, wrenches=_flat_wrenches(msg.wrenches, names))
+        if hasattr(msg, "position") and hasattr(msg, "name"):  # sensor_msgs/JointState: foot contact flags
+            return SimpleNamespace(t=t, feet=convert.feet_in_contact(msg))
+        return _flat_wrenches(msg, names, t)
+    except _read_errors() as exc:
+        return Unreadable(t, "", str(exc))
+
+
+def _flat_wrenches(msg, names: Names, t: float = 0.0):
+    n, W, frames = convert.link_wrench_arrays_from_msg(msg)
+    return SimpleNamespace(t=t, link_names=names(n), wrenches=W.ravel(), frames=names(frames))
+
+
+def readable(item):
+    """A group item for `convert` (`Unreadable` raises its error, as `convert` did)."""
+    if isinstance(item, Unreadable):
+        from exo_estimation.errors import ExoEstimationError
+        raise ExoEstimationError(item.text)
+    return item
 
 
 # ============================================================================ human_state
+class StateOut:
+    """One human state of the human_state stage: its stamp (sec, nanosec, as the HumanState
+    message carries it; `time` the segment frame's time in s, what the messages are stamped
+    from), the joint names and the numbers ([base position (3), base orientation xyzw (4), base
+    twist (6), base acceleration (6) | position | velocity | acceleration (n each) | filter
+    delay]), readable as the `HumanStateData` attributes. Picklable."""
+
+    __slots__ = ("sec", "nsec", "time", "names", "values", "base")
+
+    def __init__(self, sec: int, nsec: int, time: float, names: tuple, values: np.ndarray, base: str = ""):
+        self.sec, self.nsec, self.time, self.names, self.values, self.base = sec, nsec, time, names, values, base
+
+    @property
+    def t(self) -> float:
+        """The stamp in s, as `convert.stamp_from_msg` reads it from the message."""
+        return self.sec + self.nsec * 1e-9
+
+    base_position = property(lambda self: self.values[0:3])
+    base_orientation_xyzw = property(lambda self: self.values[3:7])
+    base_twist = property(lambda self: self.values[7:13])
+    base_acceleration = property(lambda self: self.values[13:19])
+    position = property(lambda self: self.values[19:19 + len(self.names)])
+    velocity = property(lambda self: self.values[19 + len(self.names):19 + 2 * len(self.names)])
+    acceleration = property(lambda self: self.values[19 + 2 * len(self.names):19 + 3 * len(self.names)])
+    filter_delay = property(lambda self: float(self.values[-1]))
+
+    def as_dict(self) -> dict:
+        """The state as `convert.human_state_from_msg` gives it (for `convert.estimator_frame`)."""
+        return {"t": self.t, "joint_names": self.names, "base_position": self.base_position,
+                "base_orientation_xyzw": self.base_orientation_xyzw, "base_twist": self.base_twist,
+                "base_acceleration": self.base_acceleration, "position": self.position, "velocity": self.velocity,
+                "acceleration": self.acceleration, "filter_delay": self.filter_delay}
+
+    @classmethod
+    def of(cls, state, t: float, names: tuple, base: str) -> "StateOut":
+        """A `HumanStateData` of the segment frame at `t` (s), model joint `names`, base link `base`."""
+        sec, nsec = convert.stamp_parts(t)
+        values = np.concatenate([state.base_position, state.base_orientation_xyzw, state.base_twist,
+                                 state.base_acceleration, state.position, state.velocity, state.acceleration,
+                                 [state.filter_delay]])
+        return cls(sec, nsec, t, names, values, base)
+
+    @classmethod
+    def from_msg(cls, msg) -> "StateOut":
+        """A HumanState message of the bag (``--state-from-bag``)."""
+        s = convert.human_state_from_msg(msg)
+        values = np.concatenate([s["base_position"], s["base_orientation_xyzw"], s["base_twist"],
+                                 s["base_acceleration"], s["position"], s["velocity"], s["acceleration"],
+                                 [s["filter_delay"]]])
+        st = msg.header.stamp
+        return cls(int(st.sec), int(st.nanosec), s["t"], s["joint_names"], values)
+
+    def __getstate__(self):
+        return (self.sec, self.nsec, self.time, self.names, self.values, self.base)
+
+    def __setstate__(self, s):
+        self.sec, self.nsec, self.time, self.names, self.values, self.base = s
+
+
 class HumanStatePipeline:
-    """The human_state node without rclpy: feed decoded messages with :meth:`on_imu` /
-    :meth:`on_segments`; each returns the frames completed by that message as
-    ``(t, HumanState message, JointState message)``."""
+    """The human_state node without rclpy: :meth:`feed` the suit's messages as `suit_item` s, in
+    storage order; each returns the states completed by that message as `StateOut` (their
+    messages: `frame_messages.StateMessages`)."""
 
     def __init__(self, params=None):
         from exo_estimation.kinematics.state_assembler import HumanStateAssembler, HumanStateParams
@@ -69,75 +213,63 @@ class HumanStatePipeline:
         self.topics = {"segments_topic": p.segments_topic, "imu_topic": p.imu_topic,
                        "state_topic": p.state_topic, "joint_states_topic": p.joint_states_topic}
 
-    def on_imu(self, msg) -> list:
-        """An ImuFrame (any message object); the states it completed as (t, HumanState,
-        JointState) rosbags messages of `typestore.bag_kit()` (serialize with `typestore.serialize`)."""
-        from exo_estimation.errors import ExoEstimationError
-
-        if not self.asm.use_gyros:
+    def feed(self, kind: str, item) -> list:
+        """A `suit_item` of kind "imu" or "segments" (what the node's callbacks do with the message)."""
+        if kind == "imu" and not self.asm.use_gyros:
             return []
-        try:
-            _, data = convert.imu_frame_from_msg(msg)
-        except (ExoEstimationError, AttributeError, ValueError) as exc:
-            self.asm.decode_error("xsens/imu_frame", exc)
+        if isinstance(item, Unreadable):
+            self.asm.decode_error(item.topic, ValueError(item.text))
             return []
-        return self._messages(self.asm.add_imu(data))
+        states = self.asm.add_imu(item) if kind == "imu" else self.asm.add_segments(item)
+        names, base = self.model.joint_names, self.model.base_link
+        return [StateOut.of(st, seg["t"], names, base) for seg, st in states]
 
-    def on_segments(self, msg) -> list:
-        from exo_estimation.errors import ExoEstimationError
-
-        try:
-            seg = convert.segment_kinematics_from_msg(msg)
-        except (ExoEstimationError, AttributeError, ValueError) as exc:
-            self.asm.decode_error("xsens/segments", exc)
-            return []
-        return self._messages(self.asm.add_segments(seg))
-
-    def _messages(self, states) -> list:
-        names, base, kit = self.model.joint_names, self.model.base_link, _kit()
-        return [(seg["t"], convert.human_state_to_msg(st, names, base, seg["t"], kit),
-                 convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"], kit=kit)) for seg, st in states]
-
-    @property
-    def errors(self) -> int:
-        return self.asm.errors
-
-    @property
-    def last_error(self) -> str:
-        return self.asm.last_error
-
-    @property
-    def frames(self) -> int:
-        return self.asm.frames
-
-    @property
-    def pending(self) -> int:
-        """Segment frames still waiting for their ImuFrame (the node would keep them waiting too)."""
-        return self.asm.pending
+    def summary(self) -> dict:
+        """The counters `exo reestimate` reports."""
+        return {"errors": self.asm.errors, "last_error": self.asm.last_error, "pending": self.asm.pending,
+                "frames": self.asm.frames}
 
 
 # ============================================================================ torque_estimator
 class EstimatorJob:
-    """One synchronized frame: the assembled EstimatorFrame (or the error that prevented it),
-    the state's stamp (sec, nanosec) and the groups missing from it. Picklable."""
+    """One synchronized frame: the state (`StateOut`), the chosen group messages (name -> item,
+    `group_item`) and the groups missing from it. Picklable."""
 
-    __slots__ = ("t", "sec", "nsec", "frame", "missing")
+    __slots__ = ("t", "state", "groups", "missing")
 
-    def __init__(self, t: float, sec: int, nsec: int, frame, missing: tuple = ()):
-        self.t, self.sec, self.nsec, self.frame, self.missing = t, sec, nsec, frame, missing
+    def __init__(self, t: float, state, groups: dict, missing: tuple = ()):
+        self.t, self.state, self.groups, self.missing = t, state, groups, missing
+
+    @property
+    def sec(self) -> int:
+        return self.state.sec
+
+    @property
+    def nsec(self) -> int:
+        return self.state.nsec
+
+    def frame(self):
+        """The EstimatorFrame (MeasurementError naming a bad field), as the node assembles it."""
+        g = self.groups
+        exo = convert.exo_link_wrenches(readable(g["exo"])) if "exo" in g else None
+        frame = convert.estimator_frame(self.state.as_dict(), readable(g["imu"]) if "imu" in g else None,
+                                        readable(g["shoes"]) if "shoes" in g else None, exo)
+        if "contacts" in g:
+            frame.foot_contacts = readable(g["contacts"]).feet
+        return frame
 
     def __getstate__(self):
-        return (self.t, self.sec, self.nsec, self.frame, self.missing)
+        return (self.t, self.state, self.groups, self.missing)
 
     def __setstate__(self, s):
-        self.t, self.sec, self.nsec, self.frame, self.missing = s
+        self.t, self.state, self.groups, self.missing = s
 
 
 class EstimatorPipeline:
-    """The torque_estimator node without rclpy: :meth:`on_state` (a HumanState message) and
-    :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"`` messages) return the :class:`EstimatorJob`
-    s they completed; :meth:`finish` releases what still waits at the end of the bag;
-    :meth:`collect` counts a solved job (in stamp order) and returns its outputs."""
+    """The torque_estimator node without rclpy: :meth:`on_state` (a `StateOut`) and
+    :meth:`on_group` (``"imu"``, ``"shoes"``, ``"exo"``, ``"contacts"`` items of `group_item`, stamped) return the
+    :class:`EstimatorJob` s they completed; :meth:`finish` releases what still waits at the end of
+    the bag; :meth:`collect` counts a solved job (in stamp order) and returns its outputs."""
 
     def __init__(self, params=None, est_params=None, *, complete: bool = True):
         from exo_estimation.estimation.estimator_core import TorqueEstimatorCore, TorqueEstimatorParams
@@ -161,31 +293,22 @@ class EstimatorPipeline:
     last_error = property(lambda self: self.core.last_error)
 
     def on_state(self, state) -> list:
-        self.core.add_state(state)
+        self.core.add_state(state, t=state.t)
         return self._jobs(self.core.ready(complete=self.complete))
 
-    def on_group(self, name: str, msg) -> list:
+    def on_group(self, name: str, item) -> list:
         if name not in self.core.groups:
             return []
-        self.core.add_group(name, msg)
+        self.core.add_group(name, item, t=item.t)
         return self._jobs(self.core.ready(complete=self.complete))
 
     def finish(self) -> list:
         """End of the bag: the waiting frames go with what they have (the live stale timeout)."""
         return self._jobs(self.core.ready(complete=self.complete, end=True))
 
-    def _jobs(self, ready) -> list:
-        from exo_estimation.errors import ExoEstimationError
-
-        out = []
-        for r in ready:
-            st = r.state.header.stamp
-            try:
-                frame = self.core.frame(r)
-            except ExoEstimationError as exc:
-                frame = str(exc)  # counted as dropped, in order, by collect
-            out.append(EstimatorJob(r.t, int(st.sec), int(st.nanosec), frame, tuple(r.missing)))
-        return out
+    @staticmethod
+    def _jobs(ready) -> list:
+        return [EstimatorJob(r.t, r.state, r.chosen, tuple(r.missing)) for r in ready]
 
     def worker_spec(self) -> dict:
         """What a worker process needs to build the same estimator (picklable)."""
@@ -200,165 +323,3 @@ class EstimatorPipeline:
         outputs, degraded = result
         self.core.count(job.missing, degraded)
         return outputs
-
-
-class EstimatorWorker:
-    """The estimator stage of one process: `Estimator.estimate` + the four outputs serialized.
-    Stateless across frames, so jobs may be solved in any process; :meth:`run` keeps their order."""
-
-    def __init__(self, model, est, want_var: bool, topics: Mapping):
-        self.model, self.est, self.want_var, self.topics = model, est, want_var, dict(topics)
-
-    @classmethod
-    def build(cls, spec: Mapping) -> "EstimatorWorker":
-        from exo_estimation.estimation.estimator_core import TorqueEstimatorCore
-
-        core = TorqueEstimatorCore(spec["params"], spec["est_params"])
-        core.warm_up()
-        return cls(core.model, core.est, core.want_var, spec["topics"])
-
-    def solve(self, job: EstimatorJob):
-        """(outputs {topic: bytes}, degraded groups) or the error text (frame dropped)."""
-        from exo_estimation.errors import ExoEstimationError
-
-        if isinstance(job.frame, str):
-            return job.frame
-        f = job.frame
-        try:
-            r = self.est.estimate(f, want_var=self.want_var)
-        except ExoEstimationError as exc:
-            return str(exc)
-        state = SimpleNamespace(header=SimpleNamespace(stamp=SimpleNamespace(sec=job.sec, nanosec=job.nsec)),
-                                joint_names=f.joint_names, position=np.asarray(f.s), velocity=np.asarray(f.ds))
-        T = self.topics
-        tau, js, w, eff = convert.estimate_to_msgs(self.model, r, state, _kit())
-        return ({T["torques_topic"]: _serialize(tau), T["torque_states_topic"]: _serialize(js),
-                 T["wrenches_topic"]: _serialize(w), T["effort_topic"]: _serialize(eff)}, tuple(r.degraded))
-
-    def run(self, jobs) -> list:
-        return [self.solve(j) for j in jobs]
-
-
-_WORKER: EstimatorWorker | None = None
-_WORKER_ERROR = ""
-
-
-def _worker_init(spec: Mapping) -> None:
-    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
-    A failure is kept and raised by the first task (an initializer that raises would make the
-    pool restart workers forever)."""
-    import signal
-    global _WORKER, _WORKER_ERROR
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        _WORKER = EstimatorWorker.build(spec)
-    except Exception as exc:  # noqa: BLE001 - reported to the parent by _worker_run
-        _WORKER_ERROR = f"{type(exc).__name__}: {exc}"
-
-
-def _worker_run(jobs: list) -> list:
-    if _WORKER is None:
-        raise RuntimeError(f"reestimate worker could not build its estimator: {_WORKER_ERROR}")
-    return _WORKER.run(jobs)
-
-
-class EstimatorDispatcher:
-    """Solves :class:`EstimatorJob` s in chunks. ``jobs=1``: in this process, as they come.
-    ``jobs=N>1``: ``N`` worker processes (multiprocessing 'forkserver' context, each with its own
-    Estimator built once); this process keeps the sequential stages (reading, human_state,
-    synchronization, writing) and never solves a chunk itself (on 2 cores, 2 workers + this one
-    measured 9.2x real time where 1 worker + this one solving when the worker lagged gave 7.5x).
-    At most ``3 N`` chunks are in flight; beyond that this process waits for the oldest (bounded
-    memory). The other bag writes go through :meth:`write` and are kept in sequence with the
-    jobs, so the output bag is written in exactly the order of the sequential path (``jobs=1``),
-    whatever the workers' timing: same bytes."""
-
-    def __init__(self, pipeline: EstimatorPipeline, emit, write, jobs: int = 1, chunk: int = 48,
-                 context: str = "forkserver"):
-        from collections import deque
-
-        self.pipeline, self.emit, self.raw_write, self.chunk_size = pipeline, emit, write, max(int(chunk), 1)
-        core = pipeline.core
-        self.local = EstimatorWorker(core.model, core.est, core.want_var, pipeline.topics)
-        self.workers = int(jobs) if int(jobs) > 1 else 0
-        self.pool = None
-        if self.workers:
-            import multiprocessing as mp
-            import os
-            for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-                os.environ.setdefault(k, "1")  # one core per process
-            self.pool = mp.get_context(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
-        self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order
-        self.n_jobs = 0
-        self.queue: deque = deque()  # (items, AsyncResult | list of results)
-        self.in_pool = 0
-        self.local_chunks = self.pool_chunks = 0
-
-    def submit(self, job: EstimatorJob, ts: int) -> None:
-        self.items.append((None, job, ts))
-        self.n_jobs += 1
-        if self.n_jobs >= self.chunk_size:
-            self._flush_chunk()
-
-    def write(self, topic: str, ts: int, data) -> None:
-        if self.items or self.queue:
-            self.items.append((topic, ts, data))
-        else:
-            self.raw_write(topic, ts, data)
-
-    def _flush_chunk(self) -> None:
-        if not self.items:
-            return
-        items, self.items, self.n_jobs = self.items, [], 0
-        jobs = [it[1] for it in items if it[0] is None]
-        if not jobs:
-            res: object = []
-        elif self.pool is not None:
-            res = self.pool.apply_async(_worker_run, (jobs,))
-            self.in_pool += 1
-            self.pool_chunks += 1
-        else:
-            res = self.local.run(jobs)
-            self.local_chunks += 1
-        self.queue.append((items, res))
-        self._drain(block=False)
-        while self.in_pool > 3 * self.workers:  # back-pressure: wait for the oldest chunk
-            self._drain_one()
-
-    def _drain(self, block: bool) -> None:
-        """Emit the finished chunks at the head of the queue (all of them with ``block``)."""
-        while self.queue:
-            res = self.queue[0][1]
-            if not (block or isinstance(res, list) or res.ready()):
-                return
-            self._drain_one()
-
-    def _drain_one(self) -> None:
-        """Emit the oldest chunk, waiting for its worker if needed."""
-        items, res = self.queue.popleft()
-        if not isinstance(res, list):
-            res = res.get()
-            self.in_pool -= 1
-        results = iter(res)
-        for it in items:
-            if it[0] is None:
-                out = self.pipeline.collect(it[1], next(results))
-                if out is not None:
-                    self.emit(out, it[2])
-            else:
-                self.raw_write(*it)
-
-    def finish(self) -> None:
-        """Solve what is left and emit everything, in order."""
-        self._flush_chunk()
-        self._drain(block=True)
-        self.close()
-
-    def close(self, terminate: bool = False) -> None:
-        if self.pool is not None:
-            if terminate:
-                self.pool.terminate()
-            else:
-                self.pool.close()
-            self.pool.join()
-            self.pool = None

@@ -17,15 +17,19 @@ metadata of BAG (custom_data, plus ``reestimated_from``, ``reestimate_mode``, ``
 ``exo analyze BAG2`` works. Every output message is logged at the bag time of the input
 message that completed it, in the order of the sequential run. Progress (frames, %, frames/s) on stderr.
 
-Parallel (``--jobs N``, default the number of cores): human_state stays sequential in this process
-(warm-started IK, causal filters) together with the reading, the synchronization and the writing;
-the estimator's frames are independent given their synchronized inputs, so they are solved in
-chunks by ``N`` worker processes (multiprocessing 'forkserver', one Estimator each, built once;
-``--jobs 1``: everything in this process) (``EstimatorDispatcher``), fed with the assembled
-estimator frames, results written in stamp order: the output bag is byte-identical for every N
-(test_reestimate.py). The bag is written under a temporary name and
-renamed at the end; Ctrl-C / SIGTERM stops the workers, closes the bag (readable) and leaves it as
-``OUT.partial``, said on stderr (exit code 130).
+Parallel (``--jobs N``, default the number of cores): the estimator's frames are independent given
+their synchronized inputs, so they are solved in chunks by ``N`` worker processes
+(multiprocessing 'forkserver', one Estimator each, built once; a chunk is one
+`Estimator.estimate_batch` call) (``EstimatorDispatcher``, ``estimator_workers``); human_state is
+sequential (warm-started IK, causal filters) and runs in a process of its own
+(``state_stage.HumanStateStage``), fed with the suit's messages in storage order while this
+process reads, synchronizes and writes; ``--jobs 1``: everything in this process. The bag's
+messages are handled as events in storage order, each suit message's event waiting for its states,
+so the synchronization sees exactly the sequential run's sequence, and the results are written in
+stamp order: the output bag is byte-identical for every N (test_reestimate.py). The bag is written
+under a temporary name and renamed at the end; Ctrl-C / SIGTERM stops the workers and the
+human_state process, closes the bag (readable) and leaves it as ``OUT.partial``, said on stderr
+(exit code 130).
 
 Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
 ``torque_estimator:`` sections, the nodes' parameter names: ``HumanStateParams``,
@@ -53,8 +57,15 @@ import sys
 import time
 from pathlib import Path
 
+from collections import deque
+
 from .errors import BagError
-from .estimation_pipeline import EstimatorDispatcher, EstimatorPipeline, HumanStatePipeline, ReestimateError
+from .estimation_pipeline import EstimatorPipeline, Names, ReestimateError, StateOut, group_item, suit_item
+from .estimator_workers import EstimatorDispatcher
+from .frame_messages import StateMessages
+from .state_stage import HumanStateStage
+
+_HS_BACKLOG = 512  # suit messages in flight to the human_state process at most (then this process waits)
 
 COPIED_TOPICS = ("game/status", "game/target", "sim/truth/joint_torques", "sim/truth/wrenches")
 OUT_TYPES = {
@@ -157,9 +168,10 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
                chunk: int = 48) -> dict:
     """Re-estimate ``bag`` into the new bag ``out``; returns a summary dict (counts, rates).
 
-    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``;
-    human_state, reading and writing stay sequential here), results written in stamp order,
-    bytes equal to ``jobs=1``. The bag is written under a temporary name next to ``out`` and renamed
+    ``jobs`` > 1: the estimator stage runs in ``jobs`` worker processes (``EstimatorDispatcher``)
+    and human_state in a process of its own (``HumanStateStage``); reading, synchronization and
+    writing stay here; results written in stamp order, bytes equal to ``jobs=1``. ``chunk``:
+    frames per estimator task (one `Estimator.estimate_batch` call). The bag is written under a temporary name next to ``out`` and renamed
     at the end; on Ctrl-C / an error the workers are stopped, the partial bag is closed (readable)
     and left as ``<out>.partial`` (said on stderr), ``out`` is not created."""
     from .reader import BagReader
@@ -169,6 +181,9 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if out.exists():
         from .errors import BagExistsError
         raise BagExistsError(f"output bag {out} exists already, not overwriting", out)
+    if jobs > 1:
+        from .estimator_workers import start_forkserver
+        start_forkserver()  # the workers' server loads while this process opens the bag
     from exo_estimation.estimation.estimator_core import TorqueEstimatorParams
     from exo_estimation.estimation.params import EstimatorParams
     from exo_estimation.kinematics.state_assembler import HumanStateParams
@@ -188,7 +203,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     state_t = _n(te_params.state_topic)
     imu_t = _n(te_params.imu_topic)
     shoes_t = _n(te_params.shoes_topic)
-    paexo_t = _n(te_params.paexo_topic)
+    paexo_t = _n(te_params.exo_topic)
     contacts_t = _n(te_params.foot_contacts_topic) if te_params.foot_contacts_topic else "/"
     have, copyable = usable_topics(reader)
     if not state_from_bag and seg_t not in have:
@@ -217,11 +232,18 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if session not in ("NE", "WE"):
         raise ReestimateError(f"--session must be NE or WE, got {session!r}")
     if session == "WE" and paexo_t not in have:
-        raise ReestimateError(f"session WE needs {paexo_t} (exo_msgs/PaexoForces), not in bag {bag}", bag)
+        raise ReestimateError(f"session WE needs {paexo_t} (the exoskeleton's wrenches: exo_msgs/PaexoForces or "
+                              f"LinkWrenches, torque_estimator's exo_topic), not in bag {bag}", bag)
     if imu_t not in have:
         raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
 
-    hs = None if state_from_bag else HumanStatePipeline(hs_params)
+    if est_params.ground_contacts == "estimated" and contacts_t == "/" and jobs > 1:
+        # the contact detector follows the feet frame by frame (the lowest sole seen, the sole speeds):
+        # in workers that each see a chunk it would start over per chunk, and the torques would depend
+        # on --jobs. Recorded contact flags (foot_contacts_topic) have no such state.
+        print("reestimate: note: ground contacts detected from the feet's motion run in order: --jobs 1",
+              file=sys.stderr)
+        jobs = 1
     est = EstimatorPipeline(te_params.replace(session=session, mode=mode or te_params.mode), est_params,
                             complete=complete)
     custom = dict(reader.custom_data)
@@ -236,8 +258,6 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
               if copy_inputs and t in copyable and (t != state_t)]
     wanted = {seg_t, imu_hs_t, imu_t, shoes_t, paexo_t, state_t, contacts_t, "/shoes/left", "/shoes/right",
               *copied} & have
-    from .typestore import serialize
-
     total = reader.counts.get(state_t if state_from_bag else seg_t, 0)
     prog = _Progress(total, progress_stream) if progress_stream is not None else None
     n_states = n_est = 0
@@ -252,14 +272,15 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     tmp_dir = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     tmp = tmp_dir / out.name  # same bag name -> same storage file names as the final bag
     writer = BagWriter(tmp, custom_data=custom)
-    disp = None
+    disp = stage = None
+    hs_summary = {"errors": 0, "last_error": "", "pending": 0}
     ok = False
     try:
         T = est.topics
         out_topics = {T[k]: v for k, v in OUT_TYPES.items() if k in T}
-        if hs is not None:
-            out_topics[hs.topics["state_topic"]] = OUT_TYPES["human_state"]
-            out_topics[hs.topics["joint_states_topic"]] = OUT_TYPES["joint_states"]
+        if not state_from_bag:
+            out_topics[hs_params.state_topic] = OUT_TYPES["human_state"]
+            out_topics[hs_params.joint_states_topic] = OUT_TYPES["joint_states"]
         for topic, typ in out_topics.items():
             writer.add_topic(topic, typ)
         for topic in copied + [t for t in dict.fromkeys(inputs) if t not in out_topics]:
@@ -272,57 +293,99 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             n_est += 1
 
         disp = EstimatorDispatcher(est, write_outputs, writer.write, jobs=jobs, chunk=chunk)
+        if not state_from_bag:  # its own process when the estimator has workers (see the module docstring)
+            stage = HumanStateStage(hs_params, own_process=jobs > 1)
         write = disp.write
 
         def emit(jobs_done, ts):
             for job in jobs_done:
                 disp.submit(job, ts)
 
-        def states(results, ts):
-            """human_state's outputs: written, then fed to the estimator's synchronization."""
-            nonlocal n_states
-            for _, state, js in results:
-                n_states += 1
-                write(hs.topics["state_topic"], ts, serialize(state))
-                write(hs.topics["joint_states_topic"], ts, serialize(js))
-                emit(est.on_state(state), ts)
-                if prog:
-                    prog.step()
+        state_msgs: dict = {}
 
+        def state(st, ts):
+            """A human state: its messages written (computed states), then it joins the
+            estimator's synchronization."""
+            nonlocal n_states
+            n_states += 1
+            if stage is not None:
+                sm = state_msgs.get((st.names, st.base))
+                if sm is None:
+                    sm = state_msgs[(st.names, st.base)] = StateMessages(st.names, st.base)
+                hs_b, js_b = sm.encode(st, st.time)
+                write(hs_params.state_topic, ts, hs_b)
+                write(hs_params.joint_states_topic, ts, js_b)
+            emit(est.on_state(st), ts)
+            if prog:
+                prog.step()
+
+        # The bag's messages become events in storage order; the suit's wait for their states from
+        # the human_state stage, so every event is handled in the sequential run's order.
+        events: deque = deque()
+
+        def drain(wait_below: int | None = None) -> None:
+            """Handle the events whose inputs are there (waiting for the human_state stage while more
+            than `wait_below` suit messages are pending)."""
+            while events:
+                ev = events[0]
+                if ev[0] == "hs":
+                    res = stage.next(block=wait_below is not None and stage.backlog > wait_below)
+                    if res is None:
+                        return
+                    events.popleft()
+                    for st in res:
+                        state(st, ev[1])
+                    continue
+                events.popleft()
+                if ev[0] == "g":
+                    emit(est.on_group(ev[1], ev[2]), ev[3])
+                elif ev[0] == "w":
+                    write(ev[1], ev[2], ev[3])
+                else:
+                    state(ev[1], ev[2])
+
+        names = Names()
         ts = 0
         for m in reader.messages(sorted(wanted)):
             topic, ts, raw = m.topic, m.timestamp, m.data
             if topic in copied:
-                write(topic, ts, raw)
-                continue
-            if topic in inputs:
-                write(topic, ts, raw)
-            msg = m.decode()
-            if hs is not None and topic == imu_hs_t:
-                states(hs.on_imu(msg), ts)
-            if topic == imu_t:
-                emit(est.on_group("imu", msg), ts)
-            elif topic == shoes_t:
-                emit(est.on_group("shoes", msg), ts)
-            elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
-                lw = shoe_pairs.push(msg)
-                if lw is not None:
-                    emit(est.on_group("shoes", lw), ts)
-            elif topic == paexo_t:
-                emit(est.on_group("exo", msg), ts)
-            elif topic == contacts_t:
-                emit(est.on_group("contacts", msg), ts)
-            elif hs is not None and topic == seg_t:
-                states(hs.on_segments(msg), ts)
-            elif hs is None and topic == state_t:
-                n_states += 1
-                emit(est.on_state(msg), ts)
-                if prog:
-                    prog.step()
+                events.append(("w", topic, ts, raw))
+            else:
+                if topic in inputs:
+                    events.append(("w", topic, ts, raw))
+                msg = m.decode()
+                if stage is not None and topic == imu_hs_t:
+                    stage.push("imu", suit_item(msg, "imu", names))
+                    events.append(("hs", ts))
+                if topic == imu_t:
+                    events.append(("g", "imu", group_item(msg, names), ts))
+                elif topic == shoes_t:
+                    events.append(("g", "shoes", group_item(msg, names), ts))
+                elif shoe_pairs is not None and topic in ("/shoes/left", "/shoes/right"):
+                    lw = shoe_pairs.push(msg)
+                    if lw is not None:
+                        events.append(("g", "shoes", group_item(lw, names), ts))
+                elif topic == paexo_t:
+                    events.append(("g", "exo", group_item(msg, names), ts))
+                elif topic == contacts_t:
+                    events.append(("g", "contacts", group_item(msg, names), ts))
+                elif stage is not None and topic == seg_t:
+                    stage.push("segments", suit_item(msg, "segments", names))
+                    events.append(("hs", ts))
+                elif stage is None and topic == state_t:
+                    events.append(("s", StateOut.from_msg(msg), ts))
+            busy = stage is not None and stage.backlog > _HS_BACKLOG
+            drain(_HS_BACKLOG // 2 if busy else None)
+        if stage is not None:
+            drain(-1)
+            hs_summary = stage.finish()
+        drain(-1)
         emit(est.finish(), ts)
         disp.finish()
         ok = True
     finally:
+        if stage is not None:
+            stage.close(terminate=not ok)
         if disp is not None:
             disp.close(terminate=not ok)
         writer.close()
@@ -343,9 +406,9 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         for p in reader.problems:
             print(f"reestimate: warning: {p}", file=sys.stderr)
     return {"states": n_states, "estimates": n_est, "dropped": est.dropped, "degraded": est.degraded,
-            "missing": dict(est.missing_counts), "human_state_errors": hs.errors if hs else 0,
-            "waiting_at_end": hs.pending if hs else 0, "wall_s": wall, "session": session, "mode": est.mode,
-            "last_error": est.last_error or (hs.last_error if hs else "")}
+            "missing": dict(est.missing_counts), "human_state_errors": hs_summary["errors"],
+            "waiting_at_end": hs_summary["pending"], "wall_s": wall, "session": session, "mode": est.mode,
+            "last_error": est.last_error or hs_summary["last_error"]}
 
 
 def main(argv: list[str] | None = None) -> int:

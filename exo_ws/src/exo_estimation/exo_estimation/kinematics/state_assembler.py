@@ -38,7 +38,11 @@ from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES
 from exo_estimation.kinematics.calibration import PoseCalibrator, SegmentCalibration, average_frames
-from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # imported where used: the tracker's modules load scipy.signal (2-4 s), which
+    # `exo reestimate`'s main process, reading only `HumanStateParams`, does not need
+    from exo_estimation.kinematics.state_tracker import HumanStateData, HumanStateTracker
 
 VELOCITY_SOURCES = ("segments", "gyros")
 KEPT_IMU_FRAMES = 50  # ImuFrames kept for pairing (the newest)
@@ -117,6 +121,9 @@ class HumanStateAssembler:
         """Built from the human_state node's parameters (`HumanStateParams`: the node declares
         them, `exo reestimate` and `exo import-mvnx` read them from a ROS 2 parameter file).
         Raises ExoEstimationError naming a bad parameter."""
+        import pinocchio as pin
+
+        from exo_estimation.kinematics.state_tracker import HumanStateTracker
         from exo_estimation.model.human_model import HumanModel
 
         calib = list(p.segment_calibration_rpy)
@@ -138,6 +145,7 @@ class HumanStateAssembler:
         own motion (ideal suit, `ingest.fake_mvn`), so that the first real frame does not pay the
         first-call costs; this assembler's state is untouched. Returns the seconds it took."""
         from exo_estimation.ingest.fake_mvn import builtin_motion, frame_from_model
+        from exo_estimation.kinematics.state_tracker import HumanStateTracker
 
         t0 = time.perf_counter()
         args = getattr(self, "_tracker_args", None)
