@@ -42,6 +42,7 @@ import yaml
 
 TOPICS = ("/xsens/imu_frame", "/human_state", "/joint_torques")
 CHAIN = ("xsens_ingest", "insole_ingest", "human_state", "torque_estimator")
+SHOES_LEAD_S = 1.0
 
 
 def _free_port() -> int:
@@ -162,12 +163,20 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
     cpu0 = _cpu(kids)
+    # the shoes first: their sender takes ~3 s to start (its imports) against ~1 s for the suit's,
+    # and until the first shoe sample every state waits for the shoes (startup_timeout_s) and is then
+    # rejected (feet and LeftHand unmeasured): a sender artefact, not the graph's start-up transient.
+    # The suit starts once the shoe stream has flowed for SHOES_LEAD_S.
+    shoes = subprocess.Popen(["fake_shoe_sender", "--port", str(shoe_port), "--rate", "1000",
+                              "--duration", str(seconds + SHOES_LEAD_S + 2.0)], env=env,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    first = shoes.stdout.readline()
+    if "streaming" not in first:
+        raise RuntimeError(f"fake_shoe_sender did not start: {first}")
+    time.sleep(SHOES_LEAD_S)
     senders = [subprocess.Popen(["fake_mvn_sender", "--port", str(mvn_port), "--rate", str(rate),
                                  "--duration", str(seconds)], env=env,
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True),
-               subprocess.Popen(["fake_shoe_sender", "--port", str(shoe_port), "--rate", "1000",
-                                 "--duration", str(seconds + 1.0)], env=env,
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)]
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True), shoes]
     for s in senders:
         s.wait(timeout=seconds + 60)
     time.sleep(1.5)

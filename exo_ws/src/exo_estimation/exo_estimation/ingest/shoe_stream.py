@@ -68,13 +68,17 @@ def _reading(seq: str, t: str, foot: str, sensor: str, values: list[str], where:
         raise ParseError(f"{where}: foot {foot!r} is not one of {FEET}")
     if sensor not in SENSORS:
         raise ParseError(f"{where}: sensor {sensor!r} is not one of {SENSORS}")
-    w = np.empty(6)
-    for k, (name, v) in enumerate(zip(CSV_HEADER[4:], values)):
-        try:
-            w[k] = float(v)
-        except ValueError:
-            raise ParseError(f"{where}: {name} {v!r} is not a number") from None
-    if not (math.isfinite(tt) and np.all(np.isfinite(w))):
+    try:
+        vals = [float(v) for v in values]
+    except ValueError:
+        for name, v in zip(CSV_HEADER[4:], values):  # name the field
+            try:
+                float(v)
+            except ValueError:
+                raise ParseError(f"{where}: {name} {v!r} is not a number") from None
+        raise
+    w = np.array(vals)
+    if not (math.isfinite(tt) and all(map(math.isfinite, vals))):
         raise ParseError(f"{where}: t or wrench not finite")
     return ShoeReading(n, tt, foot, sensor, w)
 
@@ -257,6 +261,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--mass", type=float, default=75.0, help="kg")
     args = ap.parse_args(argv)
     sender = FakeShoeSender(args.host, args.port)
+    print(f"fake_shoe_sender: streaming to {args.host}:{args.port} at {args.rate:g} Hz for {args.duration:g} s",
+          flush=True)
     try:
         n = sender.stream_standing(args.rate, args.duration, args.mass)
     except KeyboardInterrupt:

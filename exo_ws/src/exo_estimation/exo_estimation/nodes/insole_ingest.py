@@ -193,14 +193,20 @@ class InsoleIngest(ExoNode):
             feet = {f: self.filters[f].update(w) for f, w in feet.items()}
         if not self.decimator.keep():
             return
-        keys = list(s.raw)  # (foot, sensor): the sensor wrench in its own frame, about its origin
-        raw = ([k[0] for k in keys], np.array([s.raw[k] for k in keys]))
-        self.pub_raw.publish(convert.link_wrenches_to_msg(
-            raw, "shoe_sensors", t, frame=[f"{k[0]}_{k[1]}_ft" for k in keys],
-            application_points=np.array([self.geometry.pose(*k).p for k in keys])))
+        # the raw sensors and the per-foot WrenchStamped are built only while someone listens
+        # (250 Hz: ~0.26 ms of message building per sample for the three, measured; the
+        # estimator's shoes/wrenches always)
+        if self.pub_raw.get_subscription_count():
+            keys = list(s.raw)  # (foot, sensor): the sensor wrench in its own frame, about its origin
+            raw = ([k[0] for k in keys], np.array([s.raw[k] for k in keys]))
+            self.pub_raw.publish(convert.link_wrenches_to_msg(
+                raw, "shoe_sensors", t, frame=[f"{k[0]}_{k[1]}_ft" for k in keys],
+                application_points=np.array([self.geometry.pose(*k).p for k in keys])))
         self.pub_w.publish(convert.link_wrenches_to_msg(feet, "shoes", t))
-        self.pub_l.publish(convert.wrench_stamped_to_msg(feet["LeftFoot"], "LeftFoot", t))
-        self.pub_r.publish(convert.wrench_stamped_to_msg(feet["RightFoot"], "RightFoot", t))
+        if self.pub_l.get_subscription_count():
+            self.pub_l.publish(convert.wrench_stamped_to_msg(feet["LeftFoot"], "LeftFoot", t))
+        if self.pub_r.get_subscription_count():
+            self.pub_r.publish(convert.wrench_stamped_to_msg(feet["RightFoot"], "RightFoot", t))
         self.published += 1
 
     def publish_diagnostics(self) -> None:

@@ -69,6 +69,7 @@ class TorqueEstimatorNode(ExoNode):
         if p.diagnostic_period_s > 0:
             self.create_timer(p.diagnostic_period_s, self.publish_diagnostics)
         self.stamps: deque = deque(maxlen=200)
+        self.rejected_logged_at, self.rejected_unlogged = -1e9, 0
         self.missing_groups: set[str] = set()
         self.get_logger().info(f"torque_estimator: {p.urdf_path} ({self.model.n_joints} joints), mode {p.mode}, "
                                f"session {p.session}, warmed up in {warm * 1e3:.0f} ms")
@@ -86,7 +87,14 @@ class TorqueEstimatorNode(ExoNode):
         for r in self.core.ready(time.monotonic()):
             est = self.core.estimate(r)
             if est is None:
-                self.get_logger().warning(f"rejected frame: {self.core.last_error}")
+                # at most one line a second (rclpy's logger costs ~0.1 ms a call, its throttle
+                # included: a burst of rejected frames must not slow the ones that follow)
+                self.rejected_unlogged += 1
+                now = time.monotonic()
+                if now - self.rejected_logged_at >= 1.0:
+                    more = f" ({self.rejected_unlogged - 1} more since the last line)" if self.rejected_unlogged > 1 else ""
+                    self.get_logger().warning(f"rejected frame: {self.core.last_error}{more}")
+                    self.rejected_logged_at, self.rejected_unlogged = now, 0
                 self.publish_diagnostics(error=(self.core.last_field, self.core.last_error))
                 continue
             self.stamps.append(time.monotonic())
