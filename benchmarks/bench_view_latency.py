@@ -56,6 +56,23 @@ def _profile(tmp: Path, with_view: bool) -> Path:
     return out
 
 
+BROWSER_NICE = 10  # docs/visualization.md: a browser on the acquisition machine runs niced (renice)
+
+
+def _renice_browser(inc: int) -> None:
+    """The Chromium processes started under this process at `inc` lower priority (as `exo view`
+    and human_viz take by default), so that the three parts of the view yield to the graph alike."""
+    import psutil
+
+    me = os.getpid()
+    for p in psutil.process_iter(["name", "cmdline"]):
+        try:
+            if "chromium" in " ".join(p.info["cmdline"] or [])[:200] and me in [a.pid for a in p.parents()]:
+                p.nice(min(19, p.nice() + inc))
+        except (psutil.NoSuchProcess, psutil.AccessDenied):
+            pass
+
+
 class CpuSampler:
     """CPU seconds of this worktree's node processes, of `exo view` and of the browser, sampled
     every 0.5 s while the session runs (a process's last sample counts once it has ended)."""
@@ -128,6 +145,8 @@ class View:
         self.pw = sync_playwright().start()
         self.browser = self.pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
         self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
+        if BROWSER_NICE:
+            _renice_browser(BROWSER_NICE)
         self.page.goto(f"http://127.0.0.1:{self.port}/")
         self.page.wait_for_selector("#exo-stale", timeout=60000)
 

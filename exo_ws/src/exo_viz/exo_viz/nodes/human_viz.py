@@ -24,6 +24,7 @@ callbacks only store the latest message or compute one frame's transforms (~1 ms
 """
 from __future__ import annotations
 
+import os
 import sys
 import time
 
@@ -65,6 +66,8 @@ class HumanViz(ExoNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         self.p = p = declare(self, HumanVizParams)
+        if p.nice > 0:
+            os.nice(p.nice)  # the graph first (bench_view_latency: the view must not slow it)
         self.scene = build_scene(p)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -53,6 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--effort-full-scale", type=float, default=30.0, help="N m shown fully red (default 30)")
     p.add_argument("--change-full-scale", type=float, default=10.0, help="N m of change shown fully red/green")
     p.add_argument("--rate", type=float, default=20.0, help="drawing rate, Hz (default 20, at most 30)")
+    p.add_argument("--nice", type=int, default=10, choices=range(0, 20), metavar="N",
+                   help="priority increment taken at start (default 10: the estimation graph on the same machine "
+                        "gets the CPU first; 0: none)")
     p.add_argument("--stale-after", type=float, default=1.0, help="s without data before a stream is stale")
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the live graph")
     p.add_argument("--duration", type=float, default=0.0, help=argparse.SUPPRESS)  # tests: stop after S s
@@ -71,6 +74,8 @@ def _wait_description(source, seconds: float) -> str | None:
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    if args.nice > 0:
+        os.nice(args.nice)
     if not 0 < args.rate <= MAX_RATE_HZ:
         print(f"exo view: error: --rate must be in (0, {MAX_RATE_HZ:g}] Hz, got {args.rate:g}", file=sys.stderr)
         return 2
