@@ -16,6 +16,8 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
+from exo_runtime.gc_settle import settle
+
 STARTUP_ERROR_EXIT = 2
 
 
@@ -33,6 +35,7 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
         print(f"{name}: error: {exc}", file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return STARTUP_ERROR_EXIT
+    settle()  # the start-up objects out of every later full collection (gc_settle)
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -108,6 +108,8 @@ def main(args: list[str] | None = None) -> int:
         how = bus.finalize()
         print("compose: " + ", ".join(n.get_name() for n in nodes) + " in one process; in-process topics: "
               + (", ".join(sorted(t for t, h in how.items() if h == "local")) or "none"), flush=True)
+        from exo_runtime.gc_settle import settle
+        settle()  # the components' start-up objects out of every later full collection
         executor = SingleThreadedExecutor()
         for n in nodes:
             executor.add_node(n)

@@ -182,6 +182,8 @@ def main(args=None) -> int:
         print(f"human_state: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    from exo_runtime.gc_settle import settle
+    settle()  # the start-up objects out of every later full collection (exo_runtime.gc_settle)
     executor = _make_executor(node.params.executor)
     executor.add_node(node)
     try:

@@ -300,6 +300,8 @@ def main(args=None):
         if not rclpy.ok():
             return 0
         raise
+    from exo_runtime.gc_settle import settle
+    settle()  # the start-up objects (MuJoCo model, subject) out of every later full collection
     try:
         while rclpy.ok() and not node.done:
             rclpy.spin_once(node, timeout_sec=0.1)
