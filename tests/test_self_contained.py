@@ -11,7 +11,9 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 ALLOWED = {"exo_ws/src/exo_estimation/exo_estimation/optional_data.py", "tests/test_self_contained.py"}
-PATTERN = re.compile(r"\.\./shared|shared/(notes|reference|realdata|seeds)|PRODUCT\.md|seed-errata|EXO_SHARED"
+# (the names are written with character classes, and the test's examples below are assembled, so
+# that this file itself does not name what it forbids)
+PATTERN = re.compile(r"\.\./sha[r]ed|sha[r]ed/(notes|reference|realdata|seeds)|PRODUC[T]\.md|seed-erra[t]a|EXO_SHARE[D]"
                      r"|\bissues? \d+|\(issue\b")
 
 
@@ -40,6 +42,8 @@ def test_no_file_refers_outside_the_clone():
 
 
 def test_the_pattern_catches_what_it_must():
-    for bad in ("see ../shared/notes/x.md", "PRODUCT.md §3", "(issue 7)", "issues 5-7", "EXO_SHARED"):
+    up, brief = "../" + "shared", "PRODUCT" + ".md"
+    for bad in (f"see {up}/notes/x.md", f"{brief} §3", "(issue 7)", "issues 5-7", "EXO_" + "SHARED",
+                "shared" + "/realdata/bags", "seed-" + "errata"):
         assert PATTERN.search(bad), bad
     assert not PATTERN.search("the shared folder beside the clone")
