@@ -18,11 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import ExoParameterError
 from ..exo_model.arm import UPPER_ARM, arm_frame
-from ..exo_model.balance import Anchor, check_anchors
-from ..exo_model.base import ExoModel
-from ..exo_model.params import choice, finite, points3, sides, vec3
+from ..exo_model.strapped import StrappedArmModel, check_strapped_frame
+from ..exo_model.params import choice, finite
 from .cam_law import CamDesign
 from .rhythm import cgh_position
 
@@ -65,18 +63,7 @@ class CamParams:
         finite("device_mass", self.device_mass, 0.0)
         finite("force_variance", self.force_variance, 0.0)
         finite("moment_variance", self.moment_variance, 0.0)
-        object.__setattr__(self, "sides", sides("sides", self.sides))
-        object.__setattr__(self, "com_point", vec3("com_point", self.com_point))
-        object.__setattr__(self, "anchor_links", tuple(self.anchor_links))
-        object.__setattr__(self, "anchor_points", points3("anchor_points", self.anchor_points))
-        object.__setattr__(self, "anchor_shares", tuple(float(s) for s in self.anchor_shares))
-        if not (len(self.anchor_links) == len(self.anchor_points) == len(self.anchor_shares)):
-            raise ExoParameterError("anchor_links", "anchor_links, anchor_points, anchor_shares differ in length")
-        self.anchors()
-
-    def anchors(self) -> tuple:
-        return check_anchors(tuple(Anchor(l, p, s) for l, p, s in
-                                   zip(self.anchor_links, self.anchor_points, self.anchor_shares)), "anchor_links")
+        check_strapped_frame(self)
 
     def design(self) -> CamDesign:
         return CamDesign(self.range_max_deg, self.pressure_angle_max_deg, self.friction, mean_diameter=self.mean_diameter,
@@ -84,22 +71,11 @@ class CamParams:
                          deflection_start_mm=self.deflection_start_mm, deflection_end_mm=self.deflection_end_mm)
 
 
-class CamModel(ExoModel):
+class CamModel(StrappedArmModel):
     """Cam support on the upper arms, reactions on the anchors (module docstring)."""
 
     name = "cam"
     Params = CamParams
-
-    def _setup(self) -> None:
-        self.design = self.params.design()
-        self.anchors = self.params.anchors()
-
-    @property
-    def links(self) -> tuple:
-        return tuple(UPPER_ARM[s] for s in self.params.sides) + tuple(a.link for a in self.anchors)
-
-    def kinematic_links(self) -> tuple:
-        return tuple(dict.fromkeys(self.links + (self.params.com_link,)))
 
     def _loads(self, kin):
         P = self.params

@@ -22,11 +22,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..actuators.mckibben import law
-from ..errors import ExoParameterError
 from ..exo_model.arm import UPPER_ARM, arm_frame
-from ..exo_model.balance import Anchor, check_anchors
-from ..exo_model.base import ExoModel
-from ..exo_model.params import finite, points3, sides, vec3
+from ..exo_model.strapped import StrappedArmModel, check_strapped_frame
+from ..exo_model.params import finite
 from .pressure import PamDesign
 from .pulley import PulleyGeometry
 
@@ -63,19 +61,8 @@ class PamParams:
         finite("device_mass", self.device_mass, 0.0)
         finite("force_variance", self.force_variance, 0.0)
         finite("moment_variance", self.moment_variance, 0.0)
-        object.__setattr__(self, "sides", sides("sides", self.sides))
-        object.__setattr__(self, "com_point", vec3("com_point", self.com_point))
-        object.__setattr__(self, "anchor_links", tuple(self.anchor_links))
-        object.__setattr__(self, "anchor_points", points3("anchor_points", self.anchor_points))
-        object.__setattr__(self, "anchor_shares", tuple(float(s) for s in self.anchor_shares))
-        if not (len(self.anchor_links) == len(self.anchor_points) == len(self.anchor_shares)):
-            raise ExoParameterError("anchor_links", "anchor_links, anchor_points, anchor_shares differ in length")
-        self.anchors()
+        check_strapped_frame(self)
         self.design()
-
-    def anchors(self) -> tuple:
-        return check_anchors(tuple(Anchor(l, p, s) for l, p, s in
-                                   zip(self.anchor_links, self.anchor_points, self.anchor_shares)), "anchor_links")
 
     def design(self) -> PamDesign:
         geometry = PulleyGeometry(self.pulley_distance, np.deg2rad(self.pulley_angle_deg), self.bracelet_distance,
@@ -84,22 +71,11 @@ class PamParams:
                          np.deg2rad(self.reference_flexion_deg))
 
 
-class PamModel(ExoModel):
+class PamModel(StrappedArmModel):
     """PAM Config. A support on the upper arms, reactions on the anchors (module docstring)."""
 
     name = "pam"
     Params = PamParams
-
-    def _setup(self) -> None:
-        self.design = self.params.design()
-        self.anchors = self.params.anchors()
-
-    @property
-    def links(self) -> tuple:
-        return tuple(UPPER_ARM[s] for s in self.params.sides) + tuple(a.link for a in self.anchors)
-
-    def kinematic_links(self) -> tuple:
-        return tuple(dict.fromkeys(self.links + (self.params.com_link,)))
 
     def _loads(self, kin):
         P_ = self.params
