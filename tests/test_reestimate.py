@@ -265,11 +265,11 @@ def test_bag_of_the_former_nested_messages_reestimates_the_same(sim_bag, tmp_pat
     from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
     from exo_estimation import convert
-    import legacy_msg_defs as old
+    from exo_estimation.former_messages import FORMER_DEFINITIONS
 
     d, n, out, _ = sim_bag
     store = get_typestore(Stores.ROS2_JAZZY)
-    for name, text in old.OLD_DEFS.items():
+    for name, text in FORMER_DEFINITIONS.items():
         store.register(get_types_from_msg(text, name))
     T = store.types
     V3, P, Q = T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Point"], T["geometry_msgs/msg/Quaternion"]

@@ -112,28 +112,13 @@ def test_state_round_trip(rosbags_store):
     assert list(js.name) == names and np.array_equal(js.position, st.position) and list(js.effort) == []
 
 
-# The former nested definitions, as older bags store them (their message_definition text).
-OLD_DEFS = {
-    "exo_msgs/msg/ImuFrame": "std_msgs/Header header\nuint32 sample_counter\nstring[] sensor_names\n"
-                             "string[] link_names\nsensor_msgs/Imu[] imus\n",
-    "exo_msgs/msg/SegmentKinematics": "std_msgs/Header header\nuint32 sample_counter\nstring[] segment_names\n"
-                                      "geometry_msgs/Pose[] poses\ngeometry_msgs/Twist[] twists\n"
-                                      "geometry_msgs/Accel[] accelerations\ngeometry_msgs/Point center_of_mass\n",
-    "exo_msgs/msg/LinkWrench": "string link_name\nstring frame\ngeometry_msgs/Point application_point\n"
-                               "geometry_msgs/Wrench wrench\nfloat64[36] covariance\n",
-    "exo_msgs/msg/LinkWrenches": "std_msgs/Header header\nstring source\nexo_msgs/LinkWrench[] wrenches\n",
-    "exo_msgs/msg/HumanState": "std_msgs/Header header\nstring base_link\ngeometry_msgs/Pose base_pose\n"
-                               "geometry_msgs/Twist base_twist\ngeometry_msgs/Accel base_acceleration\n"
-                               "string[] joint_names\nfloat64[] position\nfloat64[] velocity\nfloat64[] acceleration\n"
-                               "float64 filter_delay\n",
-}
-
-
 def test_messages_of_the_former_nested_definitions_still_read(frame):
     """A bag recorded before the flat messages holds nested ImuFrame / SegmentKinematics /
     LinkWrenches: decoded by rosbags with those definitions, they read through convert."""
     store = get_typestore(Stores.ROS2_JAZZY)
-    for name, text in OLD_DEFS.items():
+    from exo_estimation.former_messages import FORMER_DEFINITIONS
+
+    for name, text in FORMER_DEFINITIONS.items():
         store.register(get_types_from_msg(text, name))
     T = store.types
     header = T["std_msgs/msg/Header"](stamp=T["builtin_interfaces/msg/Time"](sec=5, nanosec=250_000_000), frame_id="")

@@ -1,7 +1,9 @@
 """The former nested definitions of the hot messages, as bags recorded before the flat messages
-store them (their message_definition text): shared by the tests that read such bags."""
+store them (their ``message_definition`` text): the layouts `convert` still reads (its
+``*_from_msg`` readers of ImuFrame.imus, SegmentKinematics.poses/twists/accelerations,
+LinkWrenches.wrenches and HumanState.base_pose). Tests build such bags from them."""
 
-OLD_DEFS = {
+FORMER_DEFINITIONS = {
     "exo_msgs/msg/ImuFrame": "std_msgs/Header header\nuint32 sample_counter\nstring[] sensor_names\n"
                              "string[] link_names\nsensor_msgs/Imu[] imus\n",
     "exo_msgs/msg/SegmentKinematics": "std_msgs/Header header\nuint32 sample_counter\nstring[] segment_names\n"
