@@ -90,46 +90,6 @@ def _cpu(procs) -> dict:
     return out
 
 
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic", "--enable-unsafe-swiftshader",
-                 "--use-angle=swiftshader"]
-
-
-class View:
-    """`exo view` on a free port and a headless Chromium showing its page (the view "open")."""
-
-    def __init__(self, env: dict):
-        from playwright.sync_api import sync_playwright
-
-        with socket.socket() as s:
-            s.bind(("127.0.0.1", 0))
-            self.port = s.getsockname()[1]
-        self.proc = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "view", "--port", str(self.port)],
-                                     env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     start_new_session=True)
-        for line in self.proc.stdout:
-            if "open http://" in line:
-                break
-        else:
-            raise RuntimeError("exo view did not start")
-        threading.Thread(target=lambda: [None for _ in self.proc.stdout], daemon=True).start()
-        self.pw = sync_playwright().start()
-        self.browser = self.pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
-        self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
-        self.page.goto(f"http://127.0.0.1:{self.port}/")
-        self.page.wait_for_selector("#exo-stale", timeout=60000)
-
-    def seen(self) -> str:
-        return self.page.inner_text("#exo-effort-whole_body")
-
-    def close(self) -> None:
-        import signal
-        self.browser.close()
-        self.pw.stop()
-        os.killpg(self.proc.pid, signal.SIGINT)
-        self.proc.wait(timeout=30)
-
-
 def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False) -> dict:
     import psutil
 
@@ -158,6 +118,8 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
         if launch.poll() is not None:
             raise RuntimeError("graph failed:\n" + "\n".join(log[-30:]))
         time.sleep(0.2)
+    from view_session import View
+
     view = View(env) if with_view else None
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import socket
 import sys
 import time
 from pathlib import Path
@@ -33,7 +32,8 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_latency import CHROMIUM_ARGS, analyse  # noqa: E402
+from bench_latency import analyse  # noqa: E402
+from view_session import View  # noqa: E402
 
 RATE = 60.0
 
@@ -54,23 +54,6 @@ def _profile(tmp: Path, with_view: bool) -> Path:
     out = tmp / f"overhead_ne_{'view' if with_view else 'noview'}.yaml"
     out.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     return out
-
-
-BROWSER_NICE = 10  # docs/visualization.md: a browser on the acquisition machine runs niced (renice)
-
-
-def _renice_browser(inc: int) -> None:
-    """The Chromium processes started under this process at `inc` lower priority (as `exo view`
-    and human_viz take by default), so that the three parts of the view yield to the graph alike."""
-    import psutil
-
-    me = os.getpid()
-    for p in psutil.process_iter(["name", "cmdline"]):
-        try:
-            if "chromium" in " ".join(p.info["cmdline"] or [])[:200] and me in [a.pid for a in p.parents()]:
-                p.nice(min(19, p.nice() + inc))
-        except (psutil.NoSuchProcess, psutil.AccessDenied):
-            pass
 
 
 class CpuSampler:
@@ -118,48 +101,6 @@ class CpuSampler:
         for g, t in self.seen.values():
             out[g] += t
         return out
-
-
-class View:
-    """`exo view` on a free port and (optionally) a headless Chromium showing the page."""
-
-    def __init__(self, env: dict, browser: bool = True):
-        import subprocess
-        import threading
-
-        from playwright.sync_api import sync_playwright
-
-        with socket.socket() as s:
-            s.bind(("127.0.0.1", 0))
-            self.port = s.getsockname()[1]
-        self.proc = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "view", "--port", str(self.port)],
-                                     env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     start_new_session=True)
-        for line in self.proc.stdout:
-            if "open http://" in line:
-                break
-        threading.Thread(target=lambda: [None for _ in self.proc.stdout], daemon=True).start()
-        self.pw = None
-        if not browser:
-            return
-        self.pw = sync_playwright().start()
-        self.browser = self.pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
-        self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
-        if BROWSER_NICE:
-            _renice_browser(BROWSER_NICE)
-        self.page.goto(f"http://127.0.0.1:{self.port}/")
-        self.page.wait_for_selector("#exo-stale", timeout=60000)
-
-    def close(self) -> str:
-        import signal
-        seen = ""
-        if self.pw is not None:
-            seen = self.page.inner_text("#exo-effort-whole_body")
-            self.browser.close()
-            self.pw.stop()
-        os.killpg(self.proc.pid, signal.SIGINT)
-        self.proc.wait(timeout=30)
-        return seen
 
 
 VARIANTS = ("without", "server", "browser")

@@ -23,7 +23,6 @@ from __future__ import annotations
 import io
 import os
 import re
-import shutil
 import socket
 import threading
 import time
@@ -35,10 +34,6 @@ import pytest
 from graph_helpers import GraphProcess, exo_command
 
 pytestmark = pytest.mark.graph
-CHROMIUM = os.environ.get("EXO_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-                 "--disable-sync", "--no-first-run", "--disable-quic", "--enable-unsafe-swiftshader",
-                 "--use-angle=swiftshader"]
 DURATION = 8.0
 ARTIFACTS = Path(os.environ.get("EXO_TEST_ARTIFACTS", Path(__file__).resolve().parents[1] / "out" / "test-artifacts"))
 
@@ -50,13 +45,13 @@ def _free_port() -> int:
 
 
 def _browser(tmp_path):
-    if not (os.path.exists(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
+    from exo_viz.view.headless import CHROMIUM, chromium_available, launch_chromium
+
+    if not chromium_available():
         pytest.skip(f"{CHROMIUM} not installed (tools/ensure_chromium.sh installs Debian's chromium)")
     from playwright.sync_api import sync_playwright
     pw = sync_playwright().start()
-    # playwright gives every launch a fresh, empty profile (user data dir) of its own
-    browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
-    return pw, browser
+    return pw, launch_chromium(pw)
 
 
 def _canvas_png(page) -> np.ndarray:
