@@ -1,9 +1,7 @@
 """Seed 002 cam exoskeleton: shoulder rhythm (eq. 2.2-2.6, Table 2.1), the spatial cam law
 (Ch. 4, Table 4.1), the pulley-cable variant (§6.3, Table 6.9, Fig. 6.28), the device on the human."""
-import math
 
 import numpy as np
-import pinocchio as pin
 import pytest
 
 from exo_control.cam.arm_gravity import gravity_torque
@@ -13,6 +11,7 @@ from exo_control.cam.rhythm import cgh_position, rhythm_angles
 from exo_control.exo_model import create_exo_model
 from exo_control.exo_model.arm import arm_frame
 from exo_estimation.model.human_model import HumanModel
+from arm_postures import arms_flexed
 
 THETA = (0.0, 30.0, 80.0, 140.0, 180.0)
 
@@ -107,19 +106,11 @@ def human():
     return HumanModel.from_urdf("exoSubject01")
 
 
-def _flexed(h, deg):
-    q = pin.neutral(h.model)
-    for side, s in (("Right", 1.0), ("Left", -1.0)):
-        q[7 + h.joint_indices([f"j{side}Shoulder_rotx"])[0]] = s * math.pi / 2
-        q[7 + h.joint_indices([f"j{side}Shoulder_rotz"])[0]] = s * math.radians(deg)
-    return q
-
-
 def test_device_applies_the_cam_torque_about_the_shoulder(human):
     model = create_exo_model("cam", human)
     design = CamDesign()
     for deg in (30.0, 90.0, 115.0, 150.0):
-        out = model.loads_at(_flexed(human, deg))
+        out = model.loads_at(arms_flexed(human, deg))
         arm = arm_frame(model.kin, "right")
         w = out.wrench("RightUpperArm")
         moment = np.cross(w.point_world - arm.gh, w.force_world) @ arm.axis

@@ -13,6 +13,7 @@ from exo_control.pam.pressure import WORKING_RANGE, PamDesign, optimal_pressure,
 from exo_control.pam.pulley import PulleyGeometry
 from exo_estimation.model.anthropometric import generate_human_model
 from exo_estimation.model.human_model import HumanModel
+from arm_postures import arms_flexed
 
 
 @pytest.mark.parametrize("load,seed", [(0.0, 10.01), (1.0, 16.45), (2.0, 22.90)])
@@ -86,22 +87,13 @@ def human():
     return HumanModel.from_urdf("exoSubject01")
 
 
-def _flexed(h, deg):
-    """Both arms hanging, then flexed forward by ``deg`` (rotz about the lateral axis)."""
-    q = pin.neutral(h.model)
-    for side, s in (("Right", 1.0), ("Left", -1.0)):
-        q[7 + h.joint_indices([f"j{side}Shoulder_rotx"])[0]] = s * math.pi / 2
-        q[7 + h.joint_indices([f"j{side}Shoulder_rotz"])[0]] = s * math.radians(deg)
-    return q
-
-
 def test_device_on_the_human_gives_the_seed_torque_about_the_shoulder(human):
     """At flexion theta1 the bracelet force's moment about the shoulder centre, about the elevation
     axis, is F(p, k) r (eq. 1.9 x eq. 2.3), computed here from the published wrench."""
     model = create_exo_model("pam", human)
     design = PamDesign()
     for deg in (90.0, 110.0, 135.0):
-        q = _flexed(human, deg)
+        q = arms_flexed(human, deg)
         out = model.loads_at(q)
         arm = arm_frame(model.kin, "right")
         assert arm.beta == pytest.approx(math.radians(deg), abs=1e-9)
