@@ -48,6 +48,24 @@ def executable(package: str, name: str) -> str:
     return str(find_executable(package, name, search_prefixes()))
 
 
+def human_state_msg(model, q, stamp_sec: int):
+    """An exo_msgs/HumanState of the Pinocchio configuration `q` of `model` (free-flyer base),
+    at rest, stamped `stamp_sec`: the input of the exoskeleton nodes' tests."""
+    from exo_msgs.msg import HumanState
+
+    msg = HumanState()
+    msg.header.stamp.sec = stamp_sec
+    msg.header.frame_id = "world"
+    msg.base_link = "Pelvis"
+    msg.base_position = [float(v) for v in q[:3]]
+    msg.base_orientation = [float(v) for v in q[3:7]]
+    msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
+    msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
+    msg.velocity = [0.0] * len(msg.position)
+    msg.acceleration = [0.0] * len(msg.position)
+    return msg
+
+
 def exo_command(*args: str) -> list[str]:
     """argv running `exo ARGS...` (the installed console script, else `python -m ...cli`)."""
     try:

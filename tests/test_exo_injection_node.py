@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 import pytest
-from graph_helpers import stop_process
+from graph_helpers import executable, human_state_msg, stop_process
 
 from exo_estimation import convert
 from exo_estimation.model.resolve import project_urdf
@@ -16,25 +16,6 @@ from exo_estimation.model.resolve import project_urdf
 URDF = str(project_urdf("exoSubject02"))
 
 pytestmark = pytest.mark.graph
-
-
-def _executable(name):
-    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
-
-    return str(find_executable("exo_control", name, search_prefixes()))
-
-
-def _state(model, q, stamp_sec):
-    from exo_msgs.msg import HumanState
-
-    msg = HumanState()
-    msg.header.stamp.sec = stamp_sec
-    msg.base_link = "Pelvis"
-    msg.base_position = [float(v) for v in q[:3]]
-    msg.base_orientation = [float(v) for v in q[3:7]]
-    msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
-    msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
-    return msg
 
 
 def _posture(model):
@@ -65,7 +46,8 @@ def test_exo_injection_node_publishes_the_model(exo_model, n_links, pressure):
     overrides = {"pressure_kpa": pressure} if pressure else {}
     core = ExoInjectionCore(exo_model, human, overrides)
     q = _posture(model)
-    args = [_executable("exo_injection"), "--ros-args", "-p", f"exo_model:={exo_model}", "-p", f"urdf_path:={URDF}",
+    args = [executable("exo_control", "exo_injection"), "--ros-args", "-p", f"exo_model:={exo_model}",
+            "-p", f"urdf_path:={URDF}",
             "-p", "diagnostic_period_s:=0.0"]
     if pressure:
         args += ["-p", f"pressure_kpa:={pressure}"]
@@ -77,7 +59,7 @@ def test_exo_injection_node_publishes_the_model(exo_model, n_links, pressure):
         node.create_subscription(LinkWrenches, "exo/wrenches", got.append, 10)
         node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
         pub = node.create_publisher(HumanState, "human_state", QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
-        good, bad = _state(model, q, 7), _state(model, q, 8)
+        good, bad = human_state_msg(model, q, 7), human_state_msg(model, q, 8)
         bad.position[bad.joint_names.index("jRightShoulder_roty")] = float("nan")
         deadline = time.monotonic() + 30.0
         while time.monotonic() < deadline and not (got and diags):
@@ -119,7 +101,7 @@ def test_exo_injection_node_publishes_the_model(exo_model, n_links, pressure):
 
 
 def test_exo_injection_unknown_model_stops_naming_the_parameter():
-    out = subprocess.run([_executable("exo_injection"), "--ros-args", "-p", "exo_model:=hal", "-p",
+    out = subprocess.run([executable("exo_control", "exo_injection"), "--ros-args", "-p", "exo_model:=hal", "-p",
                           f"urdf_path:={URDF}"], env=os.environ.copy(), capture_output=True, text=True, timeout=60)
     assert out.returncode == 2
     assert "exo_model" in out.stderr and "pam" in out.stderr

@@ -6,35 +6,12 @@ import time
 import numpy as np
 from exo_estimation import convert
 import pytest
-from graph_helpers import stop_process
+from graph_helpers import executable, human_state_msg, stop_process
 from exo_estimation.model.resolve import project_urdf
 
 URDF = str(project_urdf("exoSubject02"))
 
 pytestmark = pytest.mark.graph
-
-
-def _executable(name):
-    """The installed console script (install/exo_control/lib/exo_control/<name>), as `ros2 run`."""
-    from exo_bringup.graph_tools.executables import find_executable, search_prefixes
-
-    return str(find_executable("exo_control", name, search_prefixes()))
-
-
-def _state(model, q, stamp_sec):
-    from exo_msgs.msg import HumanState
-
-    msg = HumanState()
-    msg.header.stamp.sec = stamp_sec
-    msg.header.frame_id = "world"
-    msg.base_link = "Pelvis"
-    msg.base_position = [float(v) for v in q[:3]]
-    msg.base_orientation = [float(v) for v in q[3:7]]
-    msg.joint_names = [model.names[i] for i in range(2, model.njoints)]
-    msg.position = [float(q[model.joints[i].idx_q]) for i in range(2, model.njoints)]
-    msg.velocity = [0.0] * len(msg.position)
-    msg.acceleration = [0.0] * len(msg.position)
-    return msg
 
 
 def test_paexo_injection_node_matches_core():
@@ -56,8 +33,8 @@ def test_paexo_injection_node_matches_core():
     q[model.joints[model.getJointId("jRightShoulder_rotz")].idx_q] = 1.4
 
     proc = subprocess.Popen(
-        [_executable("paexo_injection"), "--ros-args", "-p", f"urdf_path:={URDF}", "-p", "support_level:=0.8",
-         "-p", "force_variance:=9.0", "-p", "diagnostic_period_s:=0.0"],
+        [executable("exo_control", "paexo_injection"), "--ros-args", "-p", f"urdf_path:={URDF}",
+         "-p", "support_level:=0.8", "-p", "force_variance:=9.0", "-p", "diagnostic_period_s:=0.0"],
         env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rclpy.init()
     node = rclpy.create_node("test_paexo_node")
@@ -68,8 +45,8 @@ def test_paexo_injection_node_matches_core():
         # the node subscribes reliable (deep queue, as human_state publishes): a reliable publisher
         pub = node.create_publisher(HumanState, "human_state",
                                     QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
-        good = _state(model, q, 7)
-        bad = _state(model, q, 8)
+        good = human_state_msg(model, q, 7)
+        bad = human_state_msg(model, q, 8)
         bad.position[bad.joint_names.index("jLeftShoulder_roty")] = float("nan")
         deadline = time.monotonic() + 20.0
         while time.monotonic() < deadline and not (got and any(
