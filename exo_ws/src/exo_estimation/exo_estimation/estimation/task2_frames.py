@@ -47,7 +47,7 @@ def available() -> bool:
 
 
 if _k.available():
-    from numba import njit
+    from exo_estimation.numba_jit import njit
 
     _FAST = _k._FAST
 

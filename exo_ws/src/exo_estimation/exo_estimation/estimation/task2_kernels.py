@@ -15,17 +15,10 @@ so that no node pays the compilation at start-up.
 """
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-try:  # pragma: no cover - exercised through available()
-    if os.environ.get("EXO_NO_NUMBA", "") not in ("", "0"):
-        raise ImportError("disabled by EXO_NO_NUMBA")
-    from numba import njit
-    _NUMBA = True
-except ImportError:  # pragma: no cover - numba is pinned in requirements.lock
-    _NUMBA = False
+from exo_estimation.numba_jit import NUMBA as _NUMBA, njit
 
 
 def available() -> bool:

@@ -28,22 +28,10 @@ when the warm start's optimum is on a bound, not converged or costs more than `r
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
-try:  # pragma: no cover - exercised through available()
-    if os.environ.get("EXO_NO_NUMBA", "") not in ("", "0"):
-        raise ImportError("disabled by EXO_NO_NUMBA")
-    from numba import njit
-    _NUMBA = True
-except ImportError:  # pragma: no cover - numba is pinned in requirements.lock
-    _NUMBA = False
-
-    def njit(*args, **kwargs):  # the same functions as plain Python
-        if len(args) == 1 and callable(args[0]):
-            return args[0]
-        return lambda f: f
+from exo_estimation.numba_jit import NUMBA as _NUMBA, njit
 
 
 def available() -> bool:
