@@ -65,10 +65,20 @@ def test_torque_estimator_node_matches_core():
         pubs = [node.create_publisher(t, n, qos) for t, n in (
             (HumanState, "human_state"), (ImuFrame, "xsens/imu_frame"), (LinkWrenches, "shoes/wrenches"),
             (PaexoForces, "paexo/forces"))]
-        sec = 100
+        # publish only once the node subscribes to all four topics: a message sent before its
+        # topic is matched is lost (volatile), and a frame whose shoes were lost that way is
+        # rightly rejected as not identifiable (both feet and the left hand unmeasured)
         deadline = time.monotonic() + 25.0
-        while time.monotonic() < deadline and not (got and efforts and wrenches and states and any(
-                s.level == s.ERROR for d in diags for s in d.status)):
+        while time.monotonic() < deadline and not all(p.get_subscription_count() for p in pubs):
+            rclpy.spin_once(node, timeout_sec=0.1)
+            assert proc.poll() is None, proc.stdout.read()
+        assert all(p.get_subscription_count() for p in pubs), "torque_estimator never subscribed"
+
+        def nan_error():
+            return [s for d in diags for s in d.status if s.level == s.ERROR and "imu_acc" in s.message]
+
+        sec = 100
+        while time.monotonic() < deadline and not (got and efforts and wrenches and states and nan_error()):
             good = case_frame_to_msgs(hm, case, f, float(sec))
             bad = case_frame_to_msgs(hm, case, f, float(sec) + 0.5)
             acc = np.array(bad[1].linear_acceleration)
@@ -94,8 +104,7 @@ def test_torque_estimator_node_matches_core():
         np.testing.assert_allclose(W[names.index("LeftHand")][:3], expected.ext_wrenches[expected.ext_wrench_links.index("LeftHand")][:3],
                                    atol=1e-9)
         assert efforts[0].whole_body == pytest.approx(expected.effort_whole_body, rel=1e-12)
-        errors = [s for d in diags for s in d.status if s.level == s.ERROR]
-        assert "imu_acc" in errors[0].message
+        assert nan_error(), [s.message for d in diags for s in d.status]
         assert proc.poll() is None  # still running after the bad frame
     finally:
         node.destroy_node()

@@ -11,6 +11,10 @@ from exo_bringup.graph_tools.supervisor import Supervisor, describe_exit
 
 SLEEPER = "import time\nprint('up', flush=True)\nwhile True: time.sleep(0.05)"
 STUBBORN = "import signal, time\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nprint('up', flush=True)\ntime.sleep(60)"
+# the same, with the stack dump on SIGUSR1 that every node run by exo_runtime.run_node has
+STUCK_NODE = ("import signal, sys, time\nfrom exo_runtime.node_runner import enable_stack_dumps\nenable_stack_dumps()\n"
+              "signal.signal(signal.SIGINT, signal.SIG_IGN)\nprint('up', flush=True)\n\ndef stuck_here():\n"
+              "    time.sleep(60)\n\nstuck_here()")
 
 
 def plan(name, code, **kw):
@@ -73,8 +77,15 @@ def test_required_node_ending_with_zero_is_a_failure():
 def test_node_ignoring_sigint_is_killed_after_the_timeout():
     result, lines = run([plan("stubborn", STUBBORN)], stop_on=[("stubborn", "up", 1)], duration=30, stop_timeout=0.5)
     assert result.failures == ["node 'stubborn' did not stop within 0.5 s (killed)"]
-    assert result.return_codes["stubborn"] == -signal.SIGKILL
-    assert 0.5 <= result.stop_seconds < 1.5
+    assert result.return_codes["stubborn"] == -signal.SIGUSR1  # a plain process dies of the stack request
+    assert 0.5 <= result.stop_seconds < 2.0
+
+
+def test_a_stuck_node_prints_where_it_is_before_it_is_killed():
+    result, lines = run([plan("stuck", STUCK_NODE)], stop_on=[("stuck", "up", 1)], duration=30, stop_timeout=0.5)
+    assert result.failures == ["node 'stuck' did not stop within 0.5 s (killed)"]
+    assert result.return_codes["stuck"] == -signal.SIGKILL
+    assert any(line.startswith("[stuck]") and "in stuck_here" in line for line in lines), lines
 
 
 def test_respawn_restarts_a_node():

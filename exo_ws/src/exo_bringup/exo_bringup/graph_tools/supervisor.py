@@ -13,8 +13,10 @@ Lifecycle rules:
 - if the supervisor itself is killed (SIGKILL), Linux sends each node SIGTERM
   (``PR_SET_PDEATHSIG``), so no node outlives its launcher;
 - on stop (SIGINT/SIGTERM to the supervisor, or the end of ``duration``) the signal is sent to
-  every running node's process group; nodes still alive after ``stop_timeout`` s are SIGKILLed
-  (and reported). A node ending with 0, or killed by the forwarded signal, stopped cleanly.
+  every running node's process group; nodes still alive after ``stop_timeout`` s are sent
+  SIGUSR1 first (a node run by ``exo_runtime.run_node`` then prints where it is stuck: every
+  thread's stack), then SIGKILLed ``STACK_DUMP_WAIT_S`` later (and reported). A node ending with 0,
+  or killed by the forwarded signal, stopped cleanly.
 """
 from __future__ import annotations
 
@@ -32,6 +34,7 @@ from typing import TextIO
 from .launch_plan import ProcessPlan
 
 LineCallback = Callable[[str, str], None]
+STACK_DUMP_WAIT_S = 0.5  # between SIGUSR1 (print your stacks) and SIGKILL to a node that did not stop
 
 
 def describe_exit(code: int) -> str:
@@ -243,6 +246,10 @@ class Supervisor:
                     if not clean_stop_code(code, sig):
                         failures.append(f"node '{child.plan.name}' failed while stopping ({describe_exit(code)})")
             time.sleep(0.02)
+        if stopping:  # ask them where they are stuck (run_node: every thread's stack on stderr)
+            for child in stopping:
+                _signal_group(child.proc, signal.SIGUSR1)
+            time.sleep(STACK_DUMP_WAIT_S)
         for child in stopping:
             _signal_group(child.proc, signal.SIGKILL)
             child.proc.wait()

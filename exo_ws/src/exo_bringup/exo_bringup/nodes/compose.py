@@ -80,6 +80,9 @@ def main(args: list[str] | None = None) -> int:
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
     from exo_runtime.composition import LocalBus
+    from exo_runtime.node_runner import enable_stack_dumps
+
+    enable_stack_dumps()  # `kill -USR1`: where the process is (exo launch asks before it kills)
 
     argv = list(sys.argv[1:] if args is None else args)
     split = argv.index("--ros-args") if "--ros-args" in argv else len(argv)

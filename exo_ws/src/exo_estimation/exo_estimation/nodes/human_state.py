@@ -47,6 +47,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
 from exo_runtime.parameters import ParameterError, declare
 from exo_runtime.composition import ExoNode
+from exo_runtime.node_runner import run_node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
@@ -175,31 +176,9 @@ def _make_executor(kind: str):
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = HumanStateNode()
-    except (ExoEstimationError, ParameterError) as exc:
-        print(f"human_state: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    from exo_runtime.gc_settle import settle
-    settle()  # the start-up objects out of every later full collection (exo_runtime.gc_settle)
-    executor = _make_executor(node.params.executor)
-    executor.add_node(node)
-    try:
-        while rclpy.ok():  # (EventsExecutor.spin() does not return on SIGINT)
-            executor.spin_once(timeout_sec=0.2)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    except Exception:
-        if rclpy.ok():
-            raise  # a real crash while running
-        # a stop signal shut the context down while a callback was publishing: a clean stop
-    finally:
-        _report(node)
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    # a loop of spin_once, not executor.spin(): EventsExecutor.spin() does not return on SIGINT
+    return run_node(HumanStateNode, "human_state", args, startup_errors=(ExoEstimationError, ParameterError),
+                    on_close=_report, executor=lambda node: _make_executor(node.params.executor))
 
 
 if __name__ == "__main__":

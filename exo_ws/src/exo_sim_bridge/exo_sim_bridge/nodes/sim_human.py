@@ -40,6 +40,7 @@ import rclpy.exceptions
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
 from exo_runtime.composition import ExoNode
+from exo_runtime.node_runner import run_node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from exo_sim_bridge.errors import SimError, SimParameterError, TargetOutOfReach
@@ -281,40 +282,18 @@ class SimHuman(ExoNode):
         self.diag.publish(arr)
 
 
+def _publish_final_diagnostics(node: SimHuman) -> None:
+    if node.done:
+        node.publish_diagnostics()
+
+
 def main(args=None):
-    """Runs until stopped (Ctrl-C / SIGTERM) or, with ``duration`` > 0, until the duration is done."""
-    rclpy.init(args=args)
-    try:
-        node = SimHuman()
-    except (SimParameterError, rclpy.exceptions.InvalidParameterTypeException) as exc:
-        print(f"sim_human: bad parameter: {exc}", file=sys.stderr)
-        if rclpy.ok():
-            rclpy.shutdown()
-        return 2
-    except SimError as exc:
-        print(f"sim_human: cannot start: {exc}", file=sys.stderr)
-        if rclpy.ok():
-            rclpy.shutdown()
-        return 2
-    except Exception:  # noqa: BLE001 - stopped (SIGINT/SIGTERM) while starting: not an error
-        if not rclpy.ok():
-            return 0
-        raise
-    from exo_runtime.gc_settle import settle
-    settle()  # the start-up objects (MuJoCo model, subject) out of every later full collection
-    try:
-        while rclpy.ok() and not node.done:
-            rclpy.spin_once(node, timeout_sec=0.1)
-        if node.done:
-            node.publish_diagnostics()
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        failed = node.failed
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 1 if failed else 0
+    """Runs until stopped (Ctrl-C / SIGTERM) or, with ``duration`` > 0, until the duration is done
+    (exit code 1 if the simulation failed)."""
+    return run_node(SimHuman, "sim_human", args,
+                    startup_errors=(SimParameterError, SimError, rclpy.exceptions.InvalidParameterTypeException),
+                    on_close=_publish_final_diagnostics, finished=lambda node: node.done,
+                    exit_code=lambda node: 1 if node.failed else 0)
 
 
 if __name__ == "__main__":
