@@ -25,7 +25,7 @@ class HumanVizParams(ParamsBase):
     external_scale_m_per_n: float = param(0.001, "external-force arrow length per newton (feet carry ~300 N)",
                                           unit="m/N", low=0.0)
     min_force_n: float = param(0.5, "forces below this are not drawn", unit="N", low=0.0)
-    tf_rate_hz: float = param(60.0, "highest /tf rate (0 = every human_state)", unit="Hz", low=0.0, high=2000.0)
+    tf_rate_hz: float = param(30.0, "highest /tf rate (0 = every human_state)", unit="Hz", low=0.0, high=2000.0)
     markers_rate_hz: float = param(20.0, "marker array rate", unit="Hz", low=0.1, high=120.0)
     nice: int = param(10, "process priority increment (os.nice) taken at start: on the acquisition machine the "
                       "drawing gets the CPU the estimation graph leaves (0: same priority)", low=0, high=19)

@@ -52,7 +52,7 @@ bag_recorder:
 human_viz:
   ros__parameters:
     urdf_path: exoSubject01        # the estimator's model: /tf is its forward kinematics
-    tf_rate_hz: 0.0                # every human_state (60 Hz simulated suit): smooth in Foxglove
+    tf_rate_hz: 30.0               # half the 60 Hz suit: smooth in Foxglove, half the decoding and kinematics
     markers_rate_hz: 20.0
 game_targets:
   ros__parameters:

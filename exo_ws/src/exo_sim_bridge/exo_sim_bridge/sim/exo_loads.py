@@ -47,10 +47,16 @@ class ModelSource:
         self.model = model
         self.name = model.name
         self.links = tuple(model.links)
+        self._last = (None, None)  # (q bytes, ExoLoads): sim_human asks twice per sample (truth, published truth)
 
     def loads(self, q):
-        """The model's ``ExoLoads`` at the Pinocchio configuration ``q``."""
-        return self.model.loads_at(np.asarray(q, dtype=float))
+        """The model's ``ExoLoads`` at the Pinocchio configuration ``q`` (the last one remembered:
+        1.4 ms per PAEXO evaluation, 2026-12-17)."""
+        q = np.asarray(q, dtype=float)
+        key = q.tobytes()
+        if self._last[0] != key:
+            self._last = (key, self.model.loads_at(q))
+        return self._last[1]
 
     def __call__(self, t: float, q: np.ndarray):
         out = self.loads(q)

@@ -54,7 +54,11 @@ class SessionConfig:
     start_angle_deg: float = 45.0
     noise: NoiseParams | None = field(default_factory=NoiseParams)
     exo: Callable | None = None  # exo(t, q) -> (forces_world, points[, moments_world]) (e,3); see exo_loads
-    substep_rate: float = 240.0  # Hz, RK4 steps of the motion
+    # Hz, RK4 steps of the motion. 120 (was 240): measured 2026-12-17 over 1200 samples of the
+    # default session, q differs by 9e-8 rad, v by 3e-6 rad/s, a by 8e-5 rad/s^2 from 240 Hz (far
+    # below any sensor noise; the truth is computed from the same q, v, a) and a sample costs
+    # 3.3 ms instead of 6.4: the live sim_human keeps 60 Hz on 2 cores beside the graph
+    substep_rate: float = 120.0
 
     def validate(self) -> None:
         for name in ("rate", "shoe_rate", "substep_rate"):

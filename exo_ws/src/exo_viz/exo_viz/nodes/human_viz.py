@@ -18,9 +18,14 @@ Publishes
 - ``/diagnostics``.
 
 The inputs are subscribed best effort with a small queue (``queue_depth``, 5): the node keeps the
-latest sample of each and never holds back a publisher of the graph. Composable
-(exo_bringup ``compose``): in one process it takes the messages from the local bus; its
-callbacks only store the latest message or compute one frame's transforms (~1 ms).
+latest sample of each and never holds back a publisher of the graph. It decodes only what it
+draws: the messages arrive serialized (rclpy ``raw``) and a callback only stores the newest one
+(`LatestMessage`); a human state is decoded when its /tf is due (``tf_rate_hz``, 30), the other
+inputs when the markers are built (``markers_rate_hz``, 20). Measured in the simulated WE
+session (`exo demo --sessions WE`, py-spy, 2026-12-17): the node took 40 % of a core decoding
+every 60 Hz message of five topics and computing /tf for each state; see docs/visualization.md
+for the figures after. Composable (exo_bringup ``compose``): in one process the local bus hands
+over message objects, which `LatestMessage` stores the same way.
 """
 from __future__ import annotations
 
@@ -30,10 +35,11 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import GameStatus, GameTarget, HumanState, JointTorques, LinkWrenches, PaexoForces
-from exo_runtime.composition import ExoNode
+from exo_runtime.composition import ExoNode, current_bus
 from exo_runtime.node_runner import run_node
 from exo_runtime.parameters import ParameterError, declare
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
@@ -60,6 +66,29 @@ def build_scene(p: HumanVizParams) -> SubjectScene:
     return scene
 
 
+class LatestMessage:
+    """The newest sample of one topic, decoded only when it is read (`take`), at most once.
+
+    `put` takes what the subscription delivers: the serialized bytes of a raw subscription, or a
+    message object (the local bus of the one-process deployment)."""
+
+    def __init__(self, msg_type) -> None:
+        self.msg_type = msg_type
+        self._data = None
+        self.received = 0
+
+    def put(self, data) -> None:
+        self._data = data
+        self.received += 1
+
+    def take(self):
+        """The newest message not taken yet, decoded (None if nothing new)."""
+        data, self._data = self._data, None
+        if isinstance(data, (bytes, bytearray, memoryview)):
+            return deserialize_message(bytes(data), self.msg_type)
+        return data
+
+
 class HumanViz(ExoNode):
     """Thin adapter: messages -> SubjectScene -> TFMessage / MarkerArray."""
 
@@ -80,24 +109,29 @@ class HumanViz(ExoNode):
         s = self.scene
         self.states = self.tf_sent = self.markers_sent = self.errors = 0
         self.last_error = ""
-        self._last_tf = -1e9
+        self._next_tf = -1e9
         self._tf_period = 1.0 / p.tf_rate_hz if p.tf_rate_hz > 0 else 0.0
         self._dirty = False
         self._stamp = None
         self._tf_encoder = V.TfEncoder(s.tree.edges)   # /tf as CDR bytes: ~0.1 ms per state
-        self.create_subscription(HumanState, p.state_topic, self._on_state, small)
+        raw = current_bus() is None  # serialized bytes from DDS; objects from the local bus
+        self._state = LatestMessage(HumanState)
+        self.create_subscription(HumanState, p.state_topic, self._on_state, small, raw=raw)
         self._torques_stamp = None
 
         def on_torques(msg):
             s.on_torques(msg)
             self._torques_stamp = msg.header.stamp
+        self._inputs = []  # (LatestMessage, what the scene does with it), read when markers are built
         for msg_type, topic, fn in (
                 (JointTorques, p.torques_topic, on_torques),
                 (PaexoForces, p.paexo_topic, lambda m: s.on_support("paexo", m)),
                 (LinkWrenches, p.exo_wrenches_topic, lambda m: s.on_support("exo", m)),
-                (LinkWrenches, p.external_topic, s.on_external),
-                (GameStatus, p.status_topic, s.on_status)):
-            self.create_subscription(msg_type, topic, self._guard(fn), small)
+                (LinkWrenches, p.external_topic, s.on_external)):
+            latest = LatestMessage(msg_type)
+            self._inputs.append((latest, self._guard(fn)))
+            self.create_subscription(msg_type, topic, self._store(latest), small, raw=raw)
+        self.create_subscription(GameStatus, p.status_topic, self._guard(s.on_status), small)
         target_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(GameTarget, p.target_topic, self._guard(s.on_target), target_qos)
@@ -119,27 +153,41 @@ class HumanViz(ExoNode):
                 self.last_error = str(exc)
         return run
 
-    def _on_state(self, msg: HumanState) -> None:
-        try:
-            self.scene.on_state(msg)
-            self.states += 1
-            self._stamp = msg.header.stamp
+    def _store(self, latest: LatestMessage):
+        def run(data):
+            latest.put(data)
             self._dirty = True
-            now = time.monotonic()
-            if self._tf_period and now - self._last_tf < self._tf_period:
-                return
+        return run
+
+    def _on_state(self, data) -> None:
+        self._state.put(data)
+        self.states += 1
+        self._dirty = True
+        now = time.monotonic()
+        if self._tf_period:
+            if now < self._next_tf:
+                return  # not decoded: the next one due is
+            # on a fixed schedule (30 Hz of a jittery 60 Hz stream stays 30 Hz), never a burst after a gap
+            self._next_tf = max(self._next_tf + self._tf_period, now)
+        try:
+            msg = self._state.take()
+            self.scene.on_state(msg)
+            self._stamp = msg.header.stamp
             poses = self.scene.poses()
         except (VizError, ValueError) as exc:
             self.errors += 1
             self.last_error = str(exc)
             return
-        self._last_tf = now
         self.pub_tf.publish(self._tf_encoder.encode(poses, msg.header.stamp.sec, msg.header.stamp.nanosec))
         self.tf_sent += 1
 
     def _publish_markers(self) -> None:
         if not self._dirty or self._stamp is None:
             return
+        for latest, apply in self._inputs:
+            msg = latest.take()
+            if msg is not None:
+                apply(msg)
         self._dirty = False
         s = self.scene
         try:
