@@ -52,12 +52,38 @@ def test_imu_frame_matches_the_model_sensor_truth(model, frames):
 def test_stamps_follow_the_sample_counter_through_the_wrap():
     sm = StampMapper(240.0)
     assert sm.stamp(0xFFFFFFFE, 0, 100.0) == 100.0
-    assert sm.stamp(0xFFFFFFFF, 0, 555.0) == pytest.approx(100.0 + 1 / 240)
-    assert sm.stamp(3, 0, 555.0) == pytest.approx(100.0 + 5 / 240)
+    # received late (a backlog): the stamps still follow the counter
+    assert sm.stamp(0xFFFFFFFF, 0, 100.5) == pytest.approx(100.0 + 1 / 240)
+    assert sm.stamp(3, 0, 101.0) == pytest.approx(100.0 + 5 / 240)
     assert sm.stamp(1, 0, 200.0) == 200.0  # backwards: re-latched on the receive time
     tc = StampMapper(240.0, mode="time_code")
     tc.stamp(0, 1000, 10.0)
-    assert tc.stamp(1, 1250, 99.0) == pytest.approx(10.25)
+    assert tc.stamp(1, 1250, 12.0) == pytest.approx(10.25)
+
+
+def _drifting_stream(rate, ppm, seconds, rng):
+    """(send times on the receiver's clock, device times, receive times) of a stream whose device
+    clock runs `ppm` off: delays 0.2 ms + exponential 0.5 ms, and a 3 s backlog of +40 ms a minute."""
+    n = int(seconds * rate)
+    send = np.arange(n) / rate * (1.0 + ppm * 1e-6) + 1000.0  # the device's ticks on the PC's clock
+    delay = 2e-4 + rng.exponential(5e-4, n)
+    delay[(send % 60.0) < 3.0] += 0.04
+    return send, np.arange(n), send + delay
+
+
+@pytest.mark.parametrize("ppm", [-100.0, 100.0])
+def test_stamps_follow_a_drifting_device_clock(ppm):
+    """An hour of 60 Hz suit samples from a device clock `ppm` off the PC's: each stamp stays
+    within 1.5 ms of the sample's true send time (anchored at the first sample, they would end
+    360 ms off at 100 ppm, 72 times the estimator's 5 ms sync tolerance)."""
+    send, counter, recv = _drifting_stream(60.0, ppm, 3600.0, np.random.default_rng(1))
+    sm = StampMapper(60.0)
+    stamps = np.array([sm.stamp(int(c) & 0xFFFFFFFF, 0, float(r)) for c, r in zip(counter, recv)])
+    err = stamps - send
+    assert np.max(np.abs(err[600:])) < 1.5e-3, np.max(np.abs(err[600:]))
+    assert np.all(np.diff(stamps) > 0)  # never out of order
+    anchored = recv[0] + counter / 60.0  # the former rule
+    assert np.max(np.abs(anchored - send)) > 0.3
 
 
 def test_mvnx_round_trip(tmp_path, frames):

@@ -89,3 +89,19 @@ def test_arrival_clock_takes_the_smallest_delay_and_restarts():
     assert c.offset == pytest.approx(900.0005)
     # the sender restarts (its clock back to 0): a new origin, counted
     assert c.stamp(0.0, 2000.0) == 2000.0 and c.restarts == 1
+
+
+@pytest.mark.parametrize("ppm", [-100.0, 100.0])
+def test_arrival_clock_follows_a_drifting_sender_clock(ppm):
+    """An hour of 100 Hz shoe samples whose sender clock runs `ppm` off the PC's (a slow clock
+    raises the delay, which a minimum over all time never follows): within 1.5 ms throughout."""
+    from exo_estimation.ingest.arrival_clock import ArrivalClock
+
+    rng = np.random.default_rng(2)
+    n = 360_000
+    t = np.arange(n) / 100.0                      # the sender's clock
+    send = 1000.0 + t * (1.0 + ppm * 1e-6)        # the same instants on the receiver's clock
+    recv = send + 2e-4 + rng.exponential(5e-4, n)
+    c = ArrivalClock()
+    stamps = np.array([c.stamp(float(a), float(b)) for a, b in zip(t, recv)])
+    assert np.max(np.abs(stamps - send)[100:]) < 1.5e-3

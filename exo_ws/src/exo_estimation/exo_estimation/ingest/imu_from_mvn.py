@@ -17,9 +17,11 @@ Sensor names are `<segment>_imu` (the model's IMU names); arrays follow the MVNX
 
 Stamps (`StampMapper`): MVN has no absolute clock on the wire (the time code is ms since the
 recording start, type 25 a time of day without date). ROS time of sample n:
-`t(n) = t0 + (n - n0) / rate` with `n` the unwrapped sample counter, `(n0, t0)` = (counter,
-ROS receive time) of the first sample, `rate` the MVN output rate (Hz, parameter). With
-`mode="time_code"` the header time code is used instead: `t = t0 + (tc - tc0) / 1000`. The
+`t(n) = (n - n0) / rate + offset` with `n` the unwrapped sample counter, `n0` the counter of the
+stream's first sample, `rate` the MVN output rate (Hz, parameter) and `offset` the receiver -
+device clock offset, the smallest delay over the last 10 s (`arrival_clock.ClockOffset`: it
+follows the drift of the device's clock; the first sample's stamp is its receive time). With
+`mode="time_code"` the header time code is used instead of the counter: `(tc - tc0) / 1000`. The
 origin is re-latched when the counter or time code jumps backwards (MVN restarted/recording
 started, note §1.2) or moves forward by more than `resync_s` seconds.
 """
@@ -30,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.ingest.arrival_clock import ClockOffset
 from exo_estimation.ingest.mvn_frame import MvnFrame
 from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES, TRACKER_SEGMENTS
 
@@ -125,22 +128,22 @@ class StampMapper:
         if not rate_hz > 0:
             raise ValueError(f"rate_hz {rate_hz} must be > 0")
         self.rate, self.mode, self.resync = float(rate_hz), mode, float(resync_s)
-        self._origin: tuple[int, float] | None = None
+        self._started = False
         self._last = 0
-        self._ticks = 0  # unwrapped sample counter offset
+        self._ticks = 0  # unwrapped counter (or time code) since the stream's first sample
+        self._offset = ClockOffset()
 
     def stamp(self, sample_counter: int, time_code_ms: int, now_s: float) -> float:
         raw = sample_counter if self.mode == "sample_counter" else time_code_ms
-        if self._origin is None:
-            self._origin, self._last, self._ticks = (raw, now_s), raw, 0
-            return now_s
+        scale = 1.0 / self.rate if self.mode == "sample_counter" else 1e-3
         d = (raw - self._last) % (1 << 32)
         if d >= (1 << 31):
             d -= 1 << 32
-        scale = 1.0 / self.rate if self.mode == "sample_counter" else 1e-3
-        if d < 0 or d * scale > self.resync:
-            self._origin, self._last, self._ticks = (raw, now_s), raw, 0
-            return now_s
-        self._ticks += d
+        if not self._started or d < 0 or d * scale > self.resync:  # a (new) stream: a new origin
+            self._started, self._ticks = True, 0
+            self._offset.reset()
+        else:
+            self._ticks += d
         self._last = raw
-        return self._origin[1] + self._ticks * scale
+        device_t = self._ticks * scale
+        return device_t + self._offset.update(device_t, now_s)

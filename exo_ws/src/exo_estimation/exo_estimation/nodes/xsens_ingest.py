@@ -7,8 +7,9 @@ R^T (a_free - g) and gyro in the sensor frame) and then `xsens/segments`
 counts of datagrams, frames, parse errors, truncated, unknown types, other characters,
 incomplete frames, wrong segment counts, gaps / missing samples, out-of-order, duplicates.
 
-Stamps (ingest/imu_from_mvn.py `StampMapper`): t = t0 + (n - n0) / `mvn_rate_hz` with n the
-unwrapped MVN sample counter and (n0, t0) the first sample and its ROS receive time
+Stamps (ingest/imu_from_mvn.py `StampMapper`): t = (n - n0) / `mvn_rate_hz` + offset with n the
+unwrapped MVN sample counter, n0 the first sample's and offset the smallest receive delay over
+the last 10 s (ingest/arrival_clock.py: it follows the drift of the suit's clock)
 (`stamp_mode: time_code` uses the header's ms time code instead). MVNX replay stamps the
 frames with the replay start time + the file's `time` (ms).
 
