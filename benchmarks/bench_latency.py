@@ -12,7 +12,13 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
 (imu_frame -> human_state -> joint_torques) and end to end (imu_frame -> joint_torques),
-median / p99 / max, in the first 3 s and after; drops (frames sent by the suit that miss a
+median / p99 / max, in the first 3 s and after; and **sensor -> torques**: the recorder's
+arrival of /joint_torques minus its stamp. The stamp is the MVN sample's send time on this
+machine's clock (xsens_ingest's `StampMapper`: sender time + the smallest receive delay), so
+this one also counts the time a datagram waits in the ingestion's socket. The imu_frame-based
+figures cannot: a saturated ingestion publishes /xsens/imu_frame late, and the late part is
+invisible to them (2026-12-17, one_process at 60 Hz on a slow day: end to end p99 27 ms, while
+the torques arrived up to 2.4 s after their sample was sent); drops (frames sent by the suit that miss a
 state or an estimate); CPU per process (psutil, user + system over the run). The baseline is the
 separate deployment at the same rate: the one-process p99 is printed as a ratio against it.
 Targets: end-to-end p99 <= 5 ms at 60 Hz, 240 Hz sustained with 0 drops, first 3 s no worse
@@ -178,11 +184,12 @@ def analyse(bag: Path, rate: float, sent: int) -> dict:
     if not stamps:
         raise RuntimeError(f"{bag}: no joint_torques matching an imu_frame stamp")
     t0 = stamps[0]
-    lat = {"imu->state": [], "state->torques": [], "end to end": []}
+    lat = {"imu->state": [], "state->torques": [], "end to end": [], "sensor->torques": []}
     early = []
     for s in stamps:
         e = (tau[s] - imu[s]) * 1e-6
         lat["end to end"].append(e)
+        lat["sensor->torques"].append((tau[s] - s) * 1e-6)
         early.append(s - t0 < 3e9)
         if s in hs:
             lat["imu->state"].append((hs[s] - imu[s]) * 1e-6)
@@ -236,7 +243,7 @@ def main(argv=None) -> int:
                 print(f"   CPU {pct:5.1f} %  {name}")
     print(f"\nload average at end: {os.getloadavg()}")
     print(f"{'rate':>5} {'deployment':<12} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} "
-          f"{'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21}")
+          f"{'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} {'sensor->torques p99':>20}")
     for r in results:
         base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"
                      and not b["view"]), None)
@@ -246,7 +253,8 @@ def main(argv=None) -> int:
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
         print(f"{r['rate']:>5g} {r['deployment']:<12} {'yes' if r['view'] else 'no':<5} {med:>10.2f} {p99:>7.2f} "
-              f"{mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} {ratio_v:>21.3f}")
+              f"{mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} {ratio_v:>21.3f} "
+              f"{r['stats']['sensor->torques'][1]:>20.2f}")
     if args.with_view:
         for rate in rates:
             for dep in deps:
