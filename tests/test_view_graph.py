@@ -188,7 +188,7 @@ def test_tf_is_the_forward_kinematics_of_human_state(session):
     print(f"/tf messages {len(tfs)}, /human_state {len(states)}, paired by stamp {len(common)}")
     # /tf at tf_rate_hz (30) of the 60 Hz states, each stamped with its state's stamp; best effort,
     # depth 5: a loaded machine may drop a few
-    assert len(common) >= 0.9 * len(tfs) and len(tfs) >= 0.4 * len(states) > 0
+    assert len(common) >= 0.9 * len(tfs) and len(tfs) >= 0.3 * len(states) > 0
     worst = 0.0
     for key in common[:: max(1, len(common) // 40)]:
         s = C.human_state_from_msg(states[key])

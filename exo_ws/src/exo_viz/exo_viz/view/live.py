@@ -3,10 +3,11 @@
 Every stream of `model.STREAMS` is subscribed BEST EFFORT with depth 1 (the game target and the
 robot description reliable and transient local, depth 1: they are published once): a best-effort
 reader is never waited for by a reliable writer, so the view cannot slow the graph however slow
-it is. A callback only stores the message object and its arrival time under a lock (no
-decoding); `drain(model)`, called by the drawing loop (<= 30 Hz), hands the model the latest
-message of each stream and the arrival times (for the rates), so a frame is decoded at most once
-per drawing, whatever the stream's rate.
+it is. The subscriptions are raw: a callback only stores the serialized message and its arrival
+time under a lock; `drain(model)`, called by the drawing loop (<= 30 Hz), decodes the latest
+message of each stream and hands it to the model with the arrival times (for the rates), so a
+message is decoded at most once per drawing, whatever the stream's rate (the 60 Hz streams the
+others replace before a drawing are never decoded).
 """
 from __future__ import annotations
 
@@ -34,6 +35,7 @@ class LiveSource:
         self.node = Node(node_name)
         self.lock = threading.Lock()
         self.latest: dict[str, deque] = {}
+        self.types: dict[str, type] = {}
         self.arrivals: dict[str, list] = {}
         self.description: str | None = None
         quick = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -44,7 +46,8 @@ class LiveSource:
             qos = latched if key == "target" else quick
             if key == "diagnostics":
                 qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT)
-            self.node.create_subscription(_cls(msgtype), topic, lambda m, k=key: self._on(k, m), qos)
+            self.types[key] = _cls(msgtype)
+            self.node.create_subscription(self.types[key], topic, lambda m, k=key: self._on(k, m), qos, raw=True)
         from std_msgs.msg import String
         self.node.create_subscription(String, "/robot_description", self._on_description, latched)
         self.executor = SingleThreadedExecutor()
@@ -86,8 +89,15 @@ class LiveSource:
             self.arrivals = {k: [] for k in self.arrivals}
         for k, ts in times.items():
             model.arrived(k, ts)
+        from rclpy.serialization import deserialize_message
         for k, items in taken.items():
-            for msg, t in items:
+            for data, t in items:
+                try:
+                    msg = deserialize_message(data, self.types[k]) if isinstance(data, bytes) else data
+                except Exception as exc:  # noqa: BLE001 - an undecodable message: counted, never raised
+                    model.errors += 1
+                    model.last_error = f"{k}: cannot decode: {exc}"
+                    continue
                 model.ingest(k, msg, t, count=False)
 
     def close(self) -> None:
