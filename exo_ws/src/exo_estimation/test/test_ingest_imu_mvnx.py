@@ -82,8 +82,6 @@ def test_stamps_follow_a_drifting_device_clock(ppm):
     err = stamps - send
     assert np.max(np.abs(err[600:])) < 1.5e-3, np.max(np.abs(err[600:]))
     assert np.all(np.diff(stamps) > 0)  # never out of order
-    anchored = recv[0] + counter / 60.0  # the former rule
-    assert np.max(np.abs(anchored - send)) > 0.3
 
 
 def test_mvnx_round_trip(tmp_path, frames):

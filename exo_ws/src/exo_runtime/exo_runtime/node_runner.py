@@ -8,7 +8,8 @@ settle the garbage collector (`gc_settle`), spin until Ctrl-C / SIGTERM / an ext
   code 2, so `exo launch` names it.
 - An exception while spinning is a crash: it propagates (traceback, exit code 1), unless the
   context was already shut down by a stop signal (a callback publishing during the shutdown).
-- Stopping is bounded. `on_close` (the node's report, its files flushed) always runs. The rclpy
+- Stopping is bounded (`bounded_teardown`, also used by exo_bringup's `compose`). `on_close` (the
+  node's report, its files flushed) always runs. The rclpy
   and middleware teardown that follows gets `TEARDOWN_LIMIT_S`; if it has not returned by then,
   the process prints where it is blocked (every thread's stack) and exits 0, since nothing is
   left to save. If even that cannot run (a call blocking while it holds the interpreter lock),
@@ -86,12 +87,13 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
     finally:
         if on_close is not None:
             on_close(node)
-        _bounded_teardown(name, node, ex)
+        bounded_teardown(name, _teardown_one(node, ex))
     return exit_code(node) if exit_code is not None else 0
 
 
-def _bounded_teardown(name: str, node: Node, ex: Executor) -> None:
-    """Destroy the node and shut rclpy down, within TEARDOWN_LIMIT_S (see the module docstring)."""
+def bounded_teardown(name: str, teardown: Callable[[], None]) -> None:
+    """Run `teardown` (destroy the nodes, shut rclpy down) within TEARDOWN_LIMIT_S (see the module
+    docstring); used by `run_node` and by exo_bringup's `compose`."""
     def give_up() -> None:
         print(f"{name}: rclpy teardown blocked for {TEARDOWN_LIMIT_S:g} s after the node closed; "
               "exiting without it. Where it is blocked:", file=sys.stderr, flush=True)
@@ -105,9 +107,15 @@ def _bounded_teardown(name: str, node: Node, ex: Executor) -> None:
     watchdog.start()
     faulthandler.dump_traceback_later(TEARDOWN_LIMIT_S + 1.0, exit=True, file=sys.stderr)
     try:
-        ex.shutdown(timeout_sec=1.0)
-        node.destroy_node()
-        rclpy.try_shutdown()
+        teardown()
     finally:
         faulthandler.cancel_dump_traceback_later()
         watchdog.cancel()
+
+
+def _teardown_one(node: Node, ex: Executor) -> Callable[[], None]:
+    def run() -> None:
+        ex.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return run

@@ -80,7 +80,7 @@ def main(args: list[str] | None = None) -> int:
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
     from exo_runtime.composition import LocalBus
-    from exo_runtime.node_runner import enable_stack_dumps
+    from exo_runtime.node_runner import bounded_teardown, enable_stack_dumps
 
     enable_stack_dumps()  # `kill -USR1`: where the process is (exo launch asks before it kills)
 
@@ -135,11 +135,14 @@ def main(args: list[str] | None = None) -> int:
                     close(n)
                 except Exception as exc:  # noqa: BLE001 - one node's report must not hide the others'
                     print(f"{n.get_name()}: error while closing: {exc}", file=sys.stderr, flush=True)
-        for n in nodes:
-            n.destroy_node()
-        bus.deactivate()
-        rclpy.try_shutdown()
         print(f"compose: {bus.delivered} messages handed over in process", flush=True)
+
+        def teardown() -> None:
+            for n in nodes:
+                n.destroy_node()
+            bus.deactivate()
+            rclpy.try_shutdown()
+        bounded_teardown("compose", teardown)
 
 
 if __name__ == "__main__":

@@ -20,12 +20,12 @@ Publishes
 The inputs are subscribed best effort with a small queue (``queue_depth``, 5): the node keeps the
 latest sample of each and never holds back a publisher of the graph. It decodes only what it
 draws: the messages arrive serialized (rclpy ``raw``) and a callback only stores the newest one
-(`LatestMessage`); a human state is decoded when its /tf is due (``tf_rate_hz``, 30), the other
-inputs when the markers are built (``markers_rate_hz``, 20). Measured in the simulated WE
-session (`exo demo --sessions WE`, py-spy, 2026-12-17): the node took 40 % of a core decoding
-every 60 Hz message of five topics and computing /tf for each state; see docs/visualization.md
-for the figures after. Composable (exo_bringup ``compose``): in one process the local bus hands
-over message objects, which `LatestMessage` stores the same way.
+(`exo_viz.latest.LatestMessage`); a human state is decoded when its /tf is due (``tf_rate_hz``,
+30), the other inputs when the markers are built (``markers_rate_hz``, 20). Measured in the
+simulated WE session (`exo demo --sessions WE`, py-spy, 2026-12-17): the node took 40 % of a core
+decoding every 60 Hz message of five topics and computing /tf for each state, 30 % after.
+Composable (exo_bringup ``compose``): in one process the local bus hands over message objects,
+which `LatestMessage` passes through.
 """
 from __future__ import annotations
 
@@ -39,13 +39,13 @@ from exo_runtime.composition import ExoNode, current_bus
 from exo_runtime.node_runner import run_node
 from exo_runtime.parameters import ParameterError, declare
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from exo_viz import convert as V
 from exo_viz.errors import VizError
+from exo_viz.latest import LatestMessage
 from exo_viz.params import HumanVizParams
 from exo_viz.scene.subject import SubjectScene
 
@@ -64,29 +64,6 @@ def build_scene(p: HumanVizParams) -> SubjectScene:
     if p.reference_bag:
         scene.reference = reference_from_bag(scene.effort_map, p.reference_bag)
     return scene
-
-
-class LatestMessage:
-    """The newest sample of one topic, decoded only when it is read (`take`), at most once.
-
-    `put` takes what the subscription delivers: the serialized bytes of a raw subscription, or a
-    message object (the local bus of the one-process deployment)."""
-
-    def __init__(self, msg_type) -> None:
-        self.msg_type = msg_type
-        self._data = None
-        self.received = 0
-
-    def put(self, data) -> None:
-        self._data = data
-        self.received += 1
-
-    def take(self):
-        """The newest message not taken yet, decoded (None if nothing new)."""
-        data, self._data = self._data, None
-        if isinstance(data, (bytes, bytearray, memoryview)):
-            return deserialize_message(bytes(data), self.msg_type)
-        return data
 
 
 class HumanViz(ExoNode):

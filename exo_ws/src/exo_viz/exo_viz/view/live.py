@@ -89,11 +89,11 @@ class LiveSource:
             self.arrivals = {k: [] for k in self.arrivals}
         for k, ts in times.items():
             model.arrived(k, ts)
-        from rclpy.serialization import deserialize_message
+        from exo_viz.latest import decoded
         for k, items in taken.items():
             for data, t in items:
                 try:
-                    msg = deserialize_message(data, self.types[k]) if isinstance(data, bytes) else data
+                    msg = decoded(data, self.types[k])
                 except Exception as exc:  # noqa: BLE001 - an undecodable message: counted, never raised
                     model.errors += 1
                     model.last_error = f"{k}: cannot decode: {exc}"
