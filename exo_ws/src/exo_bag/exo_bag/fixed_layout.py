@@ -138,8 +138,12 @@ class FixedLayout:
             v = rng.normal(size=count) * 1e3 if np.dtype(dt).kind == "f" else rng.integers(0, 1 << 15, size=count)
             v = v.astype(dt)
             values.append(v if len(group) > 1 or isinstance(_get(template, group[0]), np.ndarray) else v[0].item())
-            for k, p in enumerate(group):
-                _set(other, p, v.copy() if isinstance(_get(template, p), np.ndarray) else v[k].item())
+            k = 0
+            for p in group:  # a group's paths are numbers or fixed arrays, in byte order
+                t = _get(template, p)
+                size = t.size if isinstance(t, np.ndarray) else 1
+                _set(other, p, v[k:k + size].copy() if isinstance(t, np.ndarray) else v[k].item())
+                k += size
         if self.encode(values) != self._serialize(other):
             raise LayoutError(f"{self.msgtype}: filled slots differ from rosbags' serialization")
 
@@ -147,7 +151,7 @@ class FixedLayout:
     def _values_of(msg, group):
         if len(group) == 1:
             return _get(msg, group[0])
-        return np.array([_get(msg, p) for p in group])
+        return np.concatenate([np.atleast_1d(_get(msg, p)) for p in group])
 
     def encode(self, values) -> bytes:
         """The message's CDR bytes (`values` as described in the class docstring; an array must

@@ -24,16 +24,17 @@ from .fixed_layout import FixedLayout, LayoutError
 from .typestore import bag_kit, serialize
 
 _STAMP = ("header.stamp.sec", "header.stamp.nanosec")
-_BASE = (tuple(f"base_pose.position.{c}" for c in "xyz") + tuple(f"base_pose.orientation.{c}" for c in "xyzw")
-         + tuple(f"base_twist.{a}.{c}" for a in ("linear", "angular") for c in "xyz")
-         + tuple(f"base_acceleration.{a}.{c}" for a in ("linear", "angular") for c in "xyz"))
+# the flat HumanState's fixed-size base arrays: adjacent float64s, one slot of 19 numbers
+_BASE = ("base_position", "base_orientation", "base_twist", "base_acceleration")
 
 
-def _layouts(msgs, fields) -> tuple | None:
+def _layouts(msgs, fields) -> tuple[tuple | None, str]:
+    """The templates, or None and why not (kept as `fallback`: a silent fallback once hid a
+    renamed field and cost 0.5 ms a frame)."""
     try:
-        return tuple(FixedLayout(m, f) for m, f in zip(msgs, fields))
-    except LayoutError:
-        return None
+        return tuple(FixedLayout(m, f) for m, f in zip(msgs, fields)), ""
+    except LayoutError as exc:
+        return None, str(exc)
 
 
 class StateMessages:
@@ -45,6 +46,7 @@ class StateMessages:
         self.kit = bag_kit()
         self._key = None
         self._lay = None
+        self.fallback = ""  # why the last structure is serialized message by message ("": templates)
 
     def messages(self, state, t: float) -> tuple:
         """The two rosbags messages (the nodes' builders)."""
@@ -56,7 +58,7 @@ class StateMessages:
         n = len(state.position)
         if n != self._key:
             self._key = n
-            self._lay = _layouts(self.messages(state, t), (
+            self._lay, self.fallback = _layouts(self.messages(state, t), (
                 _STAMP + (_BASE, "position", "velocity", "acceleration", "filter_delay"), _STAMP + ("position", "velocity")))
         if self._lay is None or n == 0:
             return tuple(serialize(m) for m in self.messages(state, t))
@@ -81,6 +83,7 @@ class EstimateMessages:
                        topics["effort_topic"])
         self._key = None
         self._lay = None
+        self.fallback = ""  # why the last structure is serialized message by message ("": templates)
         self._idx: dict = {}
 
     def messages(self, est, sec: int, nsec: int, joint_names, position, velocity) -> tuple:
@@ -103,7 +106,7 @@ class EstimateMessages:
                tuple(est.relative_error), est.ext_wrench_links, est.tau_var is not None)
         if key != self._key:
             self._key = key
-            self._lay = _layouts(self.messages(est, sec, nsec, joint_names, position, velocity), (
+            self._lay, self.fallback = _layouts(self.messages(est, sec, nsec, joint_names, position, velocity), (
                 _STAMP + ("torque", "variance"), _STAMP + ("position", "velocity", "effort"), _STAMP + ("wrenches",),
                 _STAMP + ("whole_body", "area_effort", "relative_error")))
         if self._lay is None:

@@ -50,6 +50,7 @@ def test_state_messages_equal_the_builders(hm):
         st = _state(rng, hm.n_joints)
         t = 1000.0 + k / 60.0 + (0.9999999999 if k == 7 else 0.0)  # a stamp that rounds up to the next second
         assert sm.encode(st, t) == tuple(serialize(m) for m in sm.messages(st, t))
+        assert sm.fallback == "", sm.fallback  # the templates are used, not the slow path
 
 
 def test_estimate_messages_equal_the_builders(hm):
@@ -68,6 +69,7 @@ def test_estimate_messages_equal_the_builders(hm):
         got = em.encode(est, sec, nsec, jn, pos, vel)
         ref = dict(zip(em.topics, (serialize(m) for m in em.messages(est, sec, nsec, jn, pos, vel))))
         assert got == ref, k
+        assert em.fallback == "", (k, em.fallback)
 
 
 def test_fixed_layout_refuses_fields_that_move_bytes():

@@ -37,7 +37,7 @@ import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
 from exo_estimation.linalg import solve1
-from exo_estimation.kinematics.link_frames import LinkFrames
+from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
 
 class SegmentAccelerationSolver:
@@ -60,8 +60,7 @@ class SegmentAccelerationSolver:
         self.others = [k for k in range(len(self.segments)) if k != self.base_index]
         self.frames = LinkFrames(model, [self.segments[k] for k in self.others])
         w = np.array([float((weights or {}).get(self.segments[k], 1.0)) for k in self.others])
-        self.sw = np.sqrt(w)[:, None]
-        self._damping_eye = self.damping * np.eye(self.pm.nv - 6)
+        self._normal = MaskedNormalEquations(self.frames, range(len(self.others)), w, self.damping)
 
     def solve(self, q: np.ndarray, nu: np.ndarray, base_acceleration_w: np.ndarray,
               alphas_w: np.ndarray) -> np.ndarray:
@@ -70,9 +69,9 @@ class SegmentAccelerationSolver:
         origin (3,) m/s^2, world; `alphas_w`: (S, 3) angular accelerations of `segments`, world."""
         ab = np.asarray(base_acceleration_w, dtype=float)
         al = np.asarray(alphas_w, dtype=float)
-        if ab.shape != (3,) or not np.all(np.isfinite(ab)):
+        if ab.shape != (3,) or not np.isfinite(ab).all():
             raise MeasurementError("acceleration", f"base link acceleration: expected 3 finite values, got {ab}")
-        if al.shape != (len(self.segments), 3) or not np.all(np.isfinite(al)):
+        if al.shape != (len(self.segments), 3) or not np.isfinite(al).all():
             raise MeasurementError("angular_acceleration",
                                    f"expected {len(self.segments)} finite 3-vectors, got shape {al.shape}")
         pm, d = self.pm, self.data
@@ -81,14 +80,14 @@ class SegmentAccelerationSolver:
         R = d.oMi[1].rotation
         vb, wb = nu[:3], nu[3:6]
         a = np.zeros(pm.nv)
-        a[:3] = R.T @ ab - np.cross(wb, vb)
+        a[:3] = R.T @ ab - (wb[1] * vb[2] - wb[2] * vb[1], wb[2] * vb[0] - wb[0] * vb[2],
+                            wb[0] * vb[1] - wb[1] * vb[0])  # w_b x v_b (np.cross: 0.13 ms)
         a[3:6] = R.T @ al[self.base_index]
-        mask = self.frames.mask                                  # (k, nv)
-        J = d.J[3:6, :][None, :, :] * mask[:, None, :]           # (k, 3, nv)
-        bias = np.einsum("ij,kj->ki", d.dJ[3:6, :], mask * nu[None, :])  # (k, 3) Jdot_i nu: WORLD columns are
-        # the same for every link a joint supports, so the link's Jacobian is data.J masked
-        rhs = al[self.others] - J[:, :, :6] @ a[:6] - bias
-        A = (J[:, :, 6:] * self.sw[:, :, None]).reshape(-1, pm.nv - 6)
-        b = (rhs * self.sw).ravel()
-        a[6:] = solve1(A.T @ A + self._damping_eye, A.T @ b)  # SPD: damped normal equations
+        Jw = d.J[3:6, :]
+        # Jdot_i nu (k, 3): WORLD columns are the same for every link a joint supports, so the
+        # link's Jacobian (and its variation) is data.J (data.dJ) masked
+        bias = (self.frames.mask * nu[None, :]) @ d.dJ[3:6, :].T
+        rhs = al[self.others] - (Jw[:, :6] @ a[:6])[None, :] - bias   # every link is carried by the base
+        G, g = self._normal.normal_equations(Jw, rhs)
+        a[6:] = solve1(G, g)  # SPD: damped normal equations
         return a

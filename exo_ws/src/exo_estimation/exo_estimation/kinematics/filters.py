@@ -46,10 +46,9 @@ class CausalDifferentiator:
         self._x.append(x.copy())
         if len(self._t) < 2:
             return np.zeros_like(x)
-        T = np.asarray(self._t)
-        X = np.asarray(self._x)
-        dt = T - T.mean()
-        return (dt @ (X - X.mean(axis=0))) / (dt @ dt)
+        T = np.array(self._t)
+        dt = T - T.sum() / len(T)
+        return (dt @ np.array(self._x)) / (dt @ dt)  # sum(dt) = 0: x_bar drops out (np.mean: 2 x 8 us)
 
 
 def zero_phase_derivative(t: np.ndarray, x: np.ndarray, cutoff_hz: float = 10.0, order: int = 4) -> np.ndarray:

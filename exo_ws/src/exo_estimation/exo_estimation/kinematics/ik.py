@@ -133,7 +133,7 @@ class SegmentIK:
                 w[a, UNREPRESENTED_TWIST[s]] = float(twist_weight)
             if weights and s in weights:
                 w[a] = np.broadcast_to(np.asarray(weights[s], dtype=float), 3)
-        if np.any(w < 0) or not np.all(np.isfinite(w)) or np.any(w.sum(axis=1) <= 0):
+        if np.any(w < 0) or not np.isfinite(w).all() or np.any(w.sum(axis=1) <= 0):
             raise MeasurementError("weights", "IK weights must be finite, >= 0, not all 0 for a segment")
         self.w = w
         self.set_calibration(segment_R_link)
@@ -217,7 +217,7 @@ class SegmentIK:
     def link_rotations(self, orientations_xyzw: np.ndarray) -> np.ndarray:
         """Measured link orientations `W_R_seg @ seg_R_link` (MeasurementError on bad quaternions)."""
         q = np.asarray(orientations_xyzw, dtype=float)
-        if q.shape != (len(self.segments), 4) or not np.all(np.isfinite(q)):
+        if q.shape != (len(self.segments), 4) or not np.isfinite(q).all():
             raise MeasurementError("orientations", f"expected {len(self.segments)} finite quaternions, got shape {q.shape}")
         n = np.linalg.norm(q, axis=1)
         if np.any(n < 0.5):
@@ -238,11 +238,11 @@ class SegmentIK:
         if quats.shape != (S, 4):
             raise MeasurementError("orientations", f"expected {S} finite quaternions, got shape {quats.shape}")
         p = np.asarray(pelvis_position, dtype=float)
-        if p.shape != (3,) or not np.all(np.isfinite(p)):
+        if p.shape != (3,) or not np.isfinite(p).all():
             raise MeasurementError("pelvis_position", f"expected 3 finite values, got {p}")
         if positions is not None:
             P = np.ascontiguousarray(positions, dtype=float)
-            if P.shape != (S, 3) or not np.all(np.isfinite(P)):
+            if P.shape != (S, 3) or not np.isfinite(P).all():
                 raise MeasurementError("positions", f"expected {S} finite positions, got shape {P.shape}")
             P = P.copy()
         else:

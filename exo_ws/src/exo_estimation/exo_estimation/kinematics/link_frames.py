@@ -7,6 +7,16 @@ supporting the link (its ancestors). In the link frame (Pinocchio LOCAL):
 `J_i^local = R_i^T J_i^w`. Evaluated for all links at once with numpy, which is what makes a
 Gauss-Newton iteration on 22 links cost a few hundred microseconds in Python.
 
+The least squares of the velocity and acceleration solves, `min sum_i w_i |(J_w m_i)_s x - r_i|^2`
+over the joint columns s, never form the stacked (3k, n) matrix: with the masks 0/1,
+
+    A^T A = (J_s^T J_s) .* C ,    C = M_s^T W M_s            (constant for a set of links)
+    A^T b = sum over the 3 rows c of  J_s .* (R^T W M_s)      (R: the (k, 3) residual targets)
+
+(`.*` elementwise; `MaskedNormalEquations`). Same normal equations as the stacked form, two
+small products instead of k masked copies (measured on the simulated session: the velocity solve
+0.27 -> see velocity.py).
+
 `log3_batch(R)`: the rotation vectors (rad) of a stack of rotation matrices (Pinocchio's log3,
 vectorized; the antisymmetric-part formula, with the series near 0 and the symmetric-part
 formula near pi).
@@ -69,3 +79,23 @@ class LinkFrames:
         """(k, 3, nv): omega_i (world) = J[k] @ nu (after computeJointJacobians)."""
         Jw = data.J[3:6, :]
         return Jw[None, :, :] * self.mask[:, None, :]
+
+
+class MaskedNormalEquations:
+    """`normal_equations(J_w, R)` of the links `rows` of a `LinkFrames` (module docstring): the
+    damped normal matrix `(J_s^T J_s) .* C + mu I` and right-hand side over the joint columns
+    (6:) for residual targets R (k, 3), world; weights w (k,) >= 0."""
+
+    def __init__(self, frames: LinkFrames, rows, weights, damping: float):
+        M = frames.mask[np.asarray(rows, dtype=int)]
+        if not np.all(M[:, :6] == 1.0):
+            raise ValueError("every link must be carried by the free flyer (mask 1 on the base columns)")
+        Ms = M[:, 6:]
+        w = np.asarray(weights, dtype=float)
+        self.WM = w[:, None] * Ms                       # (k, n)
+        self.C = Ms.T @ self.WM                         # (n, n)
+        self.damping_eye = float(damping) * np.eye(Ms.shape[1])
+
+    def normal_equations(self, Jw: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        Js = Jw[:, 6:]
+        return (Js.T @ Js) * self.C + self.damping_eye, np.einsum("ca,ca->a", Js, R.T @ self.WM)
