@@ -80,6 +80,8 @@ def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: i
     data = {"env": {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}, "nodes": nodes}
     if deployment == "one_process":
         data["one_process"] = list(CHAIN)
+    elif deployment == "suit_process":
+        data["one_process"] = [n for n in CHAIN if n != "insole_ingest"]
     path = tmp / f"latency_{deployment}_{rate:g}{'_view' if with_view else ''}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path

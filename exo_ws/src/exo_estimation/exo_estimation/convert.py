@@ -422,20 +422,28 @@ def estimate_to_msgs(model, est, state, kit: MessageKit = RCLPY) -> tuple:
     """The torque_estimator's four outputs of one estimate, stamped like the human state it came
     from: (JointTorques, JointState of the torques with the state's joint positions/velocities in
     the model's order, LinkWrenches "estimate", EffortSummary)."""
+    return tuple(iter_estimate_msgs(model, est, state, kit))
+
+
+def iter_estimate_msgs(model, est, state, kit: MessageKit = RCLPY):
+    """`estimate_to_msgs` one message at a time, the torques first: the node publishes each as it
+    is built, so /joint_torques does not wait for the three others (~0.3 ms)."""
     t = stamp_from_msg(state.header.stamp)
-    tau = joint_torques_to_msg(est, t, kit)
+    stamp = state.header.stamp  # exactly the state's (no float round trip)
+    T = kit.T("builtin_interfaces/msg/Time")
+
+    def stamped(m):
+        m.header.stamp = T(sec=int(stamp.sec), nanosec=int(stamp.nanosec))
+        return m
+    yield stamped(joint_torques_to_msg(est, t, kit))
     names = tuple(state.joint_names)
     n = model.n_joints
     idx = model.joint_indices(names) if names else np.arange(n)
     pos, vel = np.zeros(n), np.zeros(n)
     pos[idx], vel[idx] = arr(state.position), arr(state.velocity)
-    js = joint_state_to_msg(est.joint_names, pos, vel, t, effort=est.tau, kit=kit)
-    w = link_wrenches_to_msg((est.ext_wrench_links, est.ext_wrenches), "estimate", t, kit=kit)
-    eff = effort_to_msg(est, t, kit)
-    stamp = state.header.stamp  # exactly the state's (no float round trip)
-    for m in (tau, js, w, eff):
-        m.header.stamp = kit.T("builtin_interfaces/msg/Time")(sec=int(stamp.sec), nanosec=int(stamp.nanosec))
-    return tau, js, w, eff
+    yield stamped(joint_state_to_msg(est.joint_names, pos, vel, t, effort=est.tau, kit=kit))
+    yield stamped(link_wrenches_to_msg((est.ext_wrench_links, est.ext_wrenches), "estimate", t, kit=kit))
+    yield stamped(effort_to_msg(est, t, kit))
 
 
 # ------------------------------------------------------------------ estimator cases

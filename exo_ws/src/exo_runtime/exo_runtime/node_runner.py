@@ -45,6 +45,30 @@ def enable_stack_dumps() -> None:
         pass
 
 
+#: measured 2026-12-17 (bench_latency, separate deployment at 60 Hz, same hour, slow machine):
+#: torque_estimator 64 % of a core with the SingleThreadedExecutor, 42 % with the EventsExecutor.
+#: The Python executor rebuilds its wait set (every subscription, timer, service and QoS event
+#: handler of the node) on each wake-up: ~1 ms a wake-up for the estimator (py-spy: half its CPU).
+EXECUTORS = ("events", "single")
+
+
+def default_executor(kind: str | None = None) -> Executor:
+    """A node process's executor: ``"events"``, rclpy's EventsExecutor (C++, one event queue: no
+    wait set rebuilt per callback), or ``"single"``, the SingleThreadedExecutor. `kind` None: the
+    environment's ``EXO_EXECUTOR`` (default events). Both are spun by `run_node`'s loop of
+    `spin_once` (EventsExecutor.spin() does not return on SIGINT)."""
+    kind = kind or os.environ.get("EXO_EXECUTOR", "events")
+    if kind not in EXECUTORS:
+        raise ValueError(f"EXO_EXECUTOR / executor: expected one of {EXECUTORS}, got {kind!r}")
+    if kind == "events":
+        try:
+            from rclpy.experimental import EventsExecutor
+        except ImportError:  # pragma: no cover - an rclpy without it (before 7.1)
+            return SingleThreadedExecutor()
+        return EventsExecutor()
+    return SingleThreadedExecutor()
+
+
 def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = None,
              startup_errors: tuple[type[BaseException], ...] = (),
              on_close: Callable[[Node], None] | None = None,
@@ -53,7 +77,7 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
              exit_code: Callable[[Node], int] | None = None) -> int:
     """Run the node built by `factory` until stopped; returns the process exit code.
 
-    `executor(node)`: the executor to spin with (default SingleThreadedExecutor); `finished(node)`:
+    `executor(node)`: the executor to spin with (default `default_executor()`); `finished(node)`:
     True when the node is done by itself (e.g. a simulation of fixed duration); `exit_code(node)`:
     the code of a run that ended (default 0)."""
     enable_stack_dumps()
@@ -72,7 +96,7 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
             return 0
         raise
     settle()  # the start-up objects out of every later full collection (gc_settle)
-    ex = executor(node) if executor is not None else SingleThreadedExecutor()
+    ex = executor(node) if executor is not None else default_executor()
     ex.add_node(node)
     try:
         while rclpy.ok() and not (finished is not None and finished(node)):

@@ -113,7 +113,8 @@ def main(args: list[str] | None = None) -> int:
               + (", ".join(sorted(t for t, h in how.items() if h == "local")) or "none"), flush=True)
         from exo_runtime.gc_settle import settle
         settle()  # the components' start-up objects out of every later full collection
-        executor = SingleThreadedExecutor()
+        from exo_runtime.node_runner import default_executor
+        executor = default_executor()
         for n in nodes:
             executor.add_node(n)
         try:

@@ -207,9 +207,10 @@ class TorqueEstimatorCore:
                 self.missing_counts[g] = self.missing_counts.get(g, 0) + 1
         return flags
 
-    def outputs(self, est: TorqueEstimate, state) -> tuple:
-        """(JointTorques, JointState, LinkWrenches, EffortSummary) of an estimate (rclpy messages)."""
-        return convert.estimate_to_msgs(self.model, est, state)
+    def outputs(self, est: TorqueEstimate, state):
+        """(JointTorques, JointState, LinkWrenches, EffortSummary) of an estimate (rclpy messages),
+        built one at a time as they are taken (`convert.iter_estimate_msgs`: torques first)."""
+        return convert.iter_estimate_msgs(self.model, est, state)
 
     def timing_ms(self) -> tuple[float, float]:
         st = np.asarray(self.solve_times) * 1e3

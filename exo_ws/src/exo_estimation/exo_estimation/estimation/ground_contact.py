@@ -31,6 +31,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from exo_estimation.estimation.kinematics_terms import cross
+
 FEET = ("LeftFoot", "RightFoot")
 
 
@@ -98,9 +100,9 @@ def split_ground_wrench(W_g: np.ndarray, com: np.ndarray, soles: np.ndarray, con
     F = W_g[:3]
     if cop is None:  # no clear support: CoM-projection shares, forces at the soles, moment shared
         w = foot_shares(com, soles, contact)
-        resid = W_g[3:] - sum(np.cross(soles[i] - com, w[i] * F) for i in range(len(soles)))
+        resid = W_g[3:] - sum(cross(soles[i] - com, w[i] * F) for i in range(len(soles)))
         for i in range(len(soles)):
-            out[i] = np.r_[w[i] * F, np.cross(soles[i] - com, w[i] * F) + w[i] * resid]
+            out[i] = np.r_[w[i] * F, cross(soles[i] - com, w[i] * F) + w[i] * resid]
         return out
     c_p, tau = cop
     w = foot_shares(c_p, soles, contact)
@@ -109,5 +111,5 @@ def split_ground_wrench(W_g: np.ndarray, com: np.ndarray, soles: np.ndarray, con
         if w[i] == 0.0:
             continue
         f = w[i] * F
-        out[i] = np.r_[f, np.cross(soles[i] + delta - com, f) + [0.0, 0.0, w[i] * tau]]
+        out[i] = np.r_[f, cross(soles[i] + delta - com, f) + [0.0, 0.0, w[i] * tau]]
     return out

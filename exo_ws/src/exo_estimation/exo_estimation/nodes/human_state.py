@@ -163,20 +163,12 @@ def _report(node: HumanStateNode) -> None:
 
 
 def _make_executor(kind: str):
-    """"single" (default): rclpy's SingleThreadedExecutor; "events": the experimental
-    EventsExecutor (less overhead per callback, but in a loaded 240 Hz run it paired fewer
-    segments frames with their ImuFrame: not the default)."""
-    if kind == "events":
-        try:
-            from rclpy.experimental import EventsExecutor
-            return EventsExecutor()
-        except ImportError:
-            pass
-    return rclpy.executors.SingleThreadedExecutor()
+    """The `executor` parameter: "events" (default) or "single" (node_runner.default_executor)."""
+    from exo_runtime.node_runner import default_executor
+    return default_executor(kind)
 
 
 def main(args=None) -> int:
-    # a loop of spin_once, not executor.spin(): EventsExecutor.spin() does not return on SIGINT
     return run_node(HumanStateNode, "human_state", args, startup_errors=(ExoEstimationError, ParameterError),
                     on_close=_report, executor=lambda node: _make_executor(node.params.executor))
 
