@@ -42,3 +42,52 @@ def test_a_finished_node_exits_with_its_code():
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=30)
     assert proc.returncode == 3, proc.stderr
     assert "teardown blocked" not in proc.stderr
+
+
+def test_the_default_executor_is_the_events_executor_and_the_environment_can_choose(monkeypatch):
+    import pytest
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from exo_runtime.node_runner import default_executor
+
+    rclpy.init()
+    try:
+        monkeypatch.delenv("EXO_EXECUTOR", raising=False)
+        assert type(default_executor()).__name__ == "EventsExecutor"
+        monkeypatch.setenv("EXO_EXECUTOR", "single")
+        assert isinstance(default_executor(), SingleThreadedExecutor)
+        assert type(default_executor("events")).__name__ == "EventsExecutor"  # the argument wins
+        monkeypatch.setenv("EXO_EXECUTOR", "multi")
+        with pytest.raises(ValueError, match="EXO_EXECUTOR"):
+            default_executor()
+    finally:
+        rclpy.try_shutdown()
+
+
+EVENTS_TIMER_NODE = textwrap.dedent("""
+    import sys
+    from rclpy.node import Node
+    from exo_runtime.node_runner import run_node
+
+    class Ticks(Node):
+        def __init__(self):
+            super().__init__("ticks")
+            self.n = 0
+            self.create_timer(0.01, self.tick)
+
+        def tick(self):
+            self.n += 1
+
+    def closed(node):
+        print(f"ticks {node.n}", flush=True)
+
+    sys.exit(run_node(Ticks, "ticks", [], on_close=closed, finished=lambda node: node.n >= 20))
+""")
+
+
+def test_a_node_under_the_events_executor_runs_its_timers_and_finishes():
+    proc = subprocess.run([sys.executable, "-c", EVENTS_TIMER_NODE], capture_output=True, text=True, timeout=30,
+                          env={**__import__("os").environ, "EXO_EXECUTOR": "events"})
+    assert proc.returncode == 0, proc.stderr
+    assert int(proc.stdout.split("ticks ")[1]) >= 20
