@@ -8,6 +8,10 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
   taking /xsens/imu_frame, /human_state, /joint_torques;
 - deployments: `separate` (one process per node, the default) and `one_process` (the profile's
   `one_process:` list: ingestion, human_state and torque_estimator in one process, direct hand-off);
+  `suit_process` (on request): the suit's chain in one process, insole_ingest a process of its own;
+- executors (`--executors`, default `events`): every node process's rclpy executor
+  (``EXO_EXECUTOR``: `events`, rclpy's EventsExecutor, the default; `single`, the
+  SingleThreadedExecutor), so that both can be compared in the same run;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
@@ -217,6 +221,7 @@ def main(argv=None) -> int:
     ap.add_argument("--with-view", action="store_true",
                     help="run every configuration without and with the view (human_viz + exo view + a browser)")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
+    ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     args = ap.parse_args(argv)
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
@@ -226,11 +231,15 @@ def main(argv=None) -> int:
     results = []
     print(f"load average at start: {os.getloadavg()}", flush=True)
     variants = (False, True) if args.with_view else (False,)
-    runs = [(rate, dep, v) for rate in rates for dep in deps for _ in range(args.repeats) for v in variants]
-    for rate, dep, v in runs:
+    executors = [e.strip() for e in args.executors.split(",")]
+    runs = [(rate, dep, v, ex) for rate in rates for dep in deps for _ in range(args.repeats) for v in variants
+            for ex in executors]
+    for rate, dep, v, ex in runs:
         if True:
-            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s{' WITH the view' if v else ''} ...", flush=True)
-            r = run_one(rate, dep, args.seconds, env, with_view=v)
+            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''} ...",
+                  flush=True)
+            r = run_one(rate, dep, args.seconds, dict(env, EXO_EXECUTOR=ex), with_view=v)
+            r["executor"] = ex
             results.append(r)
             if v:
                 print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
@@ -244,27 +253,29 @@ def main(argv=None) -> int:
             for name, pct in sorted(r["cpu"].items(), key=lambda kv: -kv[1]):
                 print(f"   CPU {pct:5.1f} %  {name}")
     print(f"\nload average at end: {os.getloadavg()}")
-    print(f"{'rate':>5} {'deployment':<12} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} "
+    print(f"{'rate':>5} {'deployment':<12} {'exec':<6} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} "
           f"{'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} {'sensor->torques p99':>20}")
     for r in results:
         base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"
-                     and not b["view"]), None)
-        nov = [b for b in results if b["rate"] == r["rate"] and b["deployment"] == r["deployment"] and not b["view"]]
+                     and not b["view"] and b["executor"] == r["executor"]), None)
+        nov = [b for b in results if b["rate"] == r["rate"] and b["deployment"] == r["deployment"] and not b["view"]
+               and b["executor"] == r["executor"]]
         ratio = r["stats"]["end to end"][1] / base["stats"]["end to end"][1] if base else float("nan")
         ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {'yes' if r['view'] else 'no':<5} {med:>10.2f} {p99:>7.2f} "
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<6} {'yes' if r['view'] else 'no':<5} {med:>10.2f} {p99:>7.2f} "
               f"{mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} {ratio_v:>21.3f} "
               f"{r['stats']['sensor->torques'][1]:>20.2f}")
-    if args.with_view:
+    if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
-                for v in variants:
-                    rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v]
+                for v, ex in ((v, ex) for v in variants for ex in executors):
+                    rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v
+                          and r["executor"] == ex]
                     med = [r["stats"]["end to end"][0] for r in rs]
                     p99 = [r["stats"]["end to end"][1] for r in rs]
-                    print(f"{rate:g} Hz {dep} {'with' if v else 'without'} view: e2e median "
+                    print(f"{rate:g} Hz {dep} {ex} {'with' if v else 'without'} view: e2e median "
                           f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
                           f"ms (runs {', '.join(f'{x:.2f}' for x in p99)})")
     return 0
