@@ -76,7 +76,7 @@ _WORKER_ERROR = ""
 
 
 def _worker_init(spec: Mapping) -> None:
-    """Pool initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
+    """Worker initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
     A failure is kept and raised by the first task (an initializer that raises would make the
     pool restart workers forever)."""
     import signal
@@ -112,7 +112,14 @@ class EstimatorDispatcher:
         self.workers = int(jobs) if int(jobs) > 1 else 0
         self.pool = None
         if self.workers:
-            self.pool = start_forkserver(context).Pool(self.workers, _worker_init, (pipeline.worker_spec(),))
+            # concurrent.futures, not multiprocessing.Pool: a worker killed from outside (a SIGTERM
+            # to the process group, the OOM killer) breaks the executor (BrokenProcessPool, named
+            # below) where a Pool loses the task and waits for it forever, and where its
+            # terminate() blocks on a queue lock the dead worker held (2026-12-17: `kill -TERM
+            # -<pgid>` left `exo reestimate --jobs 2` hanging, its partial bag never closed)
+            from concurrent.futures import ProcessPoolExecutor
+            self.pool = ProcessPoolExecutor(self.workers, mp_context=start_forkserver(context),
+                                            initializer=_worker_init, initargs=(pipeline.worker_spec(),))
         else:
             self.local = EstimatorWorker(core.model, core.est, core.want_var, pipeline.topics)
         self.items: list = []  # (None, job, ts) or (topic, ts, data), in the sequential order
@@ -145,7 +152,7 @@ class EstimatorDispatcher:
         if not jobs:
             res: object = []
         elif self.pool is not None:
-            res = self.pool.apply_async(_worker_run, (jobs,))
+            res = self.pool.submit(_worker_run, jobs)
             self.in_pool += 1
             self.pool_chunks += 1
         else:
@@ -160,7 +167,7 @@ class EstimatorDispatcher:
         """Emit the finished chunks at the head of the queue (all of them with ``block``)."""
         while self.queue:
             res = self.queue[0][1]
-            if not (block or isinstance(res, list) or res.ready()):
+            if not (block or isinstance(res, list) or res.done()):
                 return
             self._drain_one()
 
@@ -168,7 +175,13 @@ class EstimatorDispatcher:
         """Emit the oldest chunk, waiting for its worker if needed."""
         items, res = self.queue.popleft()
         if not isinstance(res, list):
-            res = res.get()
+            from concurrent.futures.process import BrokenProcessPool
+            try:
+                res = res.result()
+            except BrokenProcessPool:
+                from .estimation_pipeline import ReestimateError
+                raise ReestimateError("an estimator worker process ended abruptly (killed?): the re-estimation "
+                                      "stops; the bag written so far is kept") from None
             self.in_pool -= 1
         results = iter(res)
         for it in items:
@@ -186,10 +199,42 @@ class EstimatorDispatcher:
         self.close()
 
     def close(self, terminate: bool = False) -> None:
-        if self.pool is not None:
-            if terminate:
-                self.pool.terminate()
-            else:
-                self.pool.close()
-            self.pool.join()
-            self.pool = None
+        """Stop the workers: after `finish`, or (``terminate``) at once, the queued chunks
+        cancelled and the running ones killed."""
+        if self.pool is None:
+            return
+        pool, self.pool = self.pool, None
+        if not terminate:
+            pool.shutdown(wait=True)
+            return
+        _kill_pool(pool)
+
+
+def _kill_pool(pool, limit_s: float = 5.0) -> None:
+    """Stop a ProcessPoolExecutor whose results are not wanted, even when its workers were killed
+    from outside mid-message. Its manager thread may then wait forever for the rest of a result, and
+    its feeder thread may wait forever to write a task to the dead workers: this process holds the
+    other end of both pipes, so they never see EOF. With the workers killed, those ends are closed
+    here, so both threads fail and end (private attributes: Python 3.12 has no public way; 3.14's
+    terminate_workers() kills but does not unblock). The shutdown gets `limit_s`, then is left to
+    the daemon thread."""
+    import threading
+
+    for proc in list((getattr(pool, "_processes", None) or {}).values()):
+        try:
+            proc.kill()
+        except Exception:  # noqa: BLE001 - already gone
+            pass
+    for queue, end in ((getattr(pool, "_result_queue", None), "_writer"), (getattr(pool, "_call_queue", None), "_reader")):
+        conn = getattr(queue, end, None)
+        if conn is not None:
+            try:
+                conn.close()
+            except OSError:
+                pass
+    call_queue = getattr(pool, "_call_queue", None)
+    if call_queue is not None:
+        call_queue.cancel_join_thread()  # its feeder must not be joined at exit
+    t = threading.Thread(target=pool.shutdown, kwargs={"wait": True, "cancel_futures": True}, daemon=True)
+    t.start()
+    t.join(limit_s)

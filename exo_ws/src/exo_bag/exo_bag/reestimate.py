@@ -27,9 +27,11 @@ process reads, synchronizes and writes; ``--jobs 1``: everything in this process
 messages are handled as events in storage order, each suit message's event waiting for its states,
 so the synchronization sees exactly the sequential run's sequence, and the results are written in
 stamp order: the output bag is byte-identical for every N (test_reestimate.py). The bag is written
-under a temporary name and renamed at the end; Ctrl-C / SIGTERM stops the workers and the
+under a temporary name and renamed at the end; Ctrl-C / SIGTERM (to this process or to its
+whole process group, as `timeout` or a job scheduler send it) stops the workers and the
 human_state process, closes the bag (readable) and leaves it as ``OUT.partial``, said on stderr
-(exit code 130).
+(exit code 130). A worker or the human_state process killed from outside (the OOM killer) is named
+and stops the run the same way (exit code 2; tests/test_reestimate_signals.py).
 
 Options: ``--params FILE`` (standard ROS 2 parameter YAML with ``human_state:`` and
 ``torque_estimator:`` sections, the nodes' parameter names: ``HumanStateParams``,
@@ -384,11 +386,11 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
         disp.finish()
         ok = True
     finally:
+        writer.close()  # first: whatever happens to the processes below, the bag is closed
         if stage is not None:
             stage.close(terminate=not ok)
         if disp is not None:
             disp.close(terminate=not ok)
-        writer.close()
         if ok:
             tmp.rename(out)
             shutil.rmtree(tmp_dir, ignore_errors=True)
