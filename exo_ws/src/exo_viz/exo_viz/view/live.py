@@ -25,7 +25,6 @@ def _cls(msgtype: str):
 class LiveSource:
     def __init__(self, topics: dict[str, tuple[str, str]], node_name: str = "exo_view"):
         import rclpy
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.node import Node
         from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -50,7 +49,8 @@ class LiveSource:
             self.node.create_subscription(self.types[key], topic, lambda m, k=key: self._on(k, m), qos, raw=True)
         from std_msgs.msg import String
         self.node.create_subscription(String, "/robot_description", self._on_description, latched)
-        self.executor = SingleThreadedExecutor()
+        from exo_runtime.node_runner import default_executor
+        self.executor = default_executor()  # the nodes' executor (EventsExecutor: less CPU a message)
         self.executor.add_node(self.node)
         self._thread = threading.Thread(target=self._spin, name="exo-view-ros", daemon=True)
         self._thread.start()
