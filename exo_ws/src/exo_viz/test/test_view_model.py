@@ -88,6 +88,9 @@ def test_page_panel_and_network_warning(hm):
         vm.ingest("human_state", _state(hm, 0.0, s), 0.0)
         vm.ingest("joint_torques", _torques(hm, 0.0, tau), 0.0)
         vm.ingest("effort", _effort(0.0, 42.5), 0.0)
+        page.draw(vm.snapshot(0.1), wall=0.0)  # no browser connected: nothing is drawn
+        assert "42.50" not in page.h_effort.content and "Session WE" not in page.h_session.content
+        server.get_clients = lambda: {1: object()}  # as if a browser watched the page
         page.draw(vm.snapshot(0.1), wall=0.0)
         assert 'id="exo-effort-whole_body">42.50<' in page.h_effort.content
         assert 'class="live"' in page.h_stale.content

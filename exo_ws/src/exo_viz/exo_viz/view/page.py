@@ -187,6 +187,12 @@ class Page:
 
     # ----------------------------------------------------------------- drawing
     def draw(self, snap: Snapshot, wall: float) -> None:
+        """Update the page (`Snapshot`: the model's state at `wall`). Nothing is drawn while no
+        browser is connected: a page served and not watched costs the graph's machine only the
+        subscriptions (measured: exo view 14 % of a core drawing for nobody); a browser that
+        connects gets the scene at the next call (the version is not marked drawn)."""
+        if not self.server.get_clients():
+            return
         if snap.version != self._drawn_version:
             self._drawn_version = snap.version
             self._draw_scene()
