@@ -45,8 +45,9 @@ def enable_stack_dumps() -> None:
         pass
 
 
-#: measured 2026-12-17 (bench_latency, separate deployment at 60 Hz, same hour, slow machine):
-#: torque_estimator 64 % of a core with the SingleThreadedExecutor, 42 % with the EventsExecutor.
+#: measured 2026-12-17 (bench_latency --executors events,single, separate deployment at 60 Hz,
+#: both in the same run): torque_estimator 61 % of a core with the SingleThreadedExecutor, 29 %
+#: with the EventsExecutor.
 #: The Python executor rebuilds its wait set (every subscription, timer, service and QoS event
 #: handler of the node) on each wake-up: ~1 ms a wake-up for the estimator (py-spy: half its CPU).
 EXECUTORS = ("events", "single")

@@ -6,7 +6,8 @@ Each component is a node of the graph named by its package and executable (what 
 lists); its class comes from `COMPONENTS`. They are built in the order given (the publishers of
 an upstream node exist before its downstream subscribers are decided), joined by an
 `exo_runtime.composition.LocalBus` (messages handed over as objects, no serialization; DDS only
-towards other processes), and spun by one SingleThreadedExecutor. The ROS arguments are the
+towards other processes), and spun by one executor (`exo_runtime.node_runner.default_executor`: rclpy's EventsExecutor unless
+``EXO_EXECUTOR=single``). The ROS arguments are the
 process's: parameter files are shared (each node reads its own section), node-specific
 remappings take the node's default name as prefix (`human_state:__node:=hs`), which is how
 `exo launch` writes them for a profile's `one_process:` list.
@@ -77,7 +78,7 @@ def _startup_errors():
 
 def main(args: list[str] | None = None) -> int:
     import rclpy
-    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    from rclpy.executors import ExternalShutdownException
 
     from exo_runtime.composition import LocalBus
     from exo_runtime.node_runner import bounded_teardown, enable_stack_dumps

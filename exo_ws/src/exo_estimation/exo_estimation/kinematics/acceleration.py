@@ -36,6 +36,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.estimation.kinematics_terms import cross
 from exo_estimation.linalg import solve1
 from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
@@ -80,8 +81,7 @@ class SegmentAccelerationSolver:
         R = d.oMi[1].rotation
         vb, wb = nu[:3], nu[3:6]
         a = np.zeros(pm.nv)
-        a[:3] = R.T @ ab - (wb[1] * vb[2] - wb[2] * vb[1], wb[2] * vb[0] - wb[0] * vb[2],
-                            wb[0] * vb[1] - wb[1] * vb[0])  # w_b x v_b (np.cross: 0.13 ms)
+        a[:3] = R.T @ ab - cross(wb, vb)
         a[3:6] = R.T @ al[self.base_index]
         Jw = d.J[3:6, :]
         # Jdot_i nu (k, 3): WORLD columns are the same for every link a joint supports, so the

@@ -82,7 +82,8 @@ class HumanStateParams(ParamsBase):
     imu_topic: str = param("xsens/imu_frame", "input: exo_msgs/ImuFrame (gyros)")
     state_topic: str = param("human_state", "output: exo_msgs/HumanState")
     joint_states_topic: str = param("joint_states", "output: sensor_msgs/JointState")
-    executor: str = param("events", "rclpy executor (exo_runtime.node_runner.default_executor)",
+    executor: str = param("events", "rclpy executor of the node's own process (exo_runtime.node_runner."
+                          "default_executor; in a one_process deployment, compose's EXO_EXECUTOR)",
                           choices=("events", "single"))
     diagnostic_period_s: float = param(1.0, "period of /diagnostics (0: none)", unit="s", low=0.0, high=3600.0)
     queue_depth: int = param(1000, "reliable QoS history (~4 s at 240 Hz)", low=1, high=100000)

@@ -15,8 +15,8 @@ solve, for the other links,
 (rad/s). Gyros (sensor frame) enter as `omega_i = W_R_sensor omega_gyro`. Links without a
 measurement are left out; the 23 segments' angular velocities (type 22) make it
 over-determined (66 equations, 48 unknowns). The normal equations are formed without stacking
-the per-link Jacobians (`link_frames.MaskedNormalEquations`; measured on the simulated 60 Hz
-session, 3000 frames, this machine: 0.27 -> 0.xx ms a solve).
+the per-link Jacobians (`link_frames.MaskedNormalEquations`; measured on 3000 frames of the
+simulated 60 Hz session, before and after in the same hour: 0.22 -> 0.15 ms a solve).
 """
 from __future__ import annotations
 

@@ -42,12 +42,11 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
 from exo_runtime.parameters import ParameterError, declare
 from exo_runtime.composition import ExoNode
-from exo_runtime.node_runner import run_node
+from exo_runtime.node_runner import default_executor, run_node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
@@ -162,15 +161,9 @@ def _report(node: HumanStateNode) -> None:
           f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
 
 
-def _make_executor(kind: str):
-    """The `executor` parameter: "events" (default) or "single" (node_runner.default_executor)."""
-    from exo_runtime.node_runner import default_executor
-    return default_executor(kind)
-
-
 def main(args=None) -> int:
     return run_node(HumanStateNode, "human_state", args, startup_errors=(ExoEstimationError, ParameterError),
-                    on_close=_report, executor=lambda node: _make_executor(node.params.executor))
+                    on_close=_report, executor=lambda node: default_executor(node.params.executor))
 
 
 if __name__ == "__main__":
