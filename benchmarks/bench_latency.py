@@ -12,6 +12,8 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
 - executors (`--executors`, default `events`): every node process's rclpy executor
   (``EXO_EXECUTOR``: `events`, rclpy's EventsExecutor, the default; `single`, the
   SingleThreadedExecutor), so that both can be compared in the same run;
+- the variants of one repeat run in turn (deployment, view, executor), repeats after
+  each other, so that a drift of the machine's speed during the run biases none of them;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
@@ -232,7 +234,9 @@ def main(argv=None) -> int:
     print(f"load average at start: {os.getloadavg()}", flush=True)
     variants = (False, True) if args.with_view else (False,)
     executors = [e.strip() for e in args.executors.split(",")]
-    runs = [(rate, dep, v, ex) for rate in rates for dep in deps for _ in range(args.repeats) for v in variants
+    # every variant once per repeat, in turn: a machine whose speed drifts during the run
+    # biases no variant
+    runs = [(rate, dep, v, ex) for rate in rates for _ in range(args.repeats) for dep in deps for v in variants
             for ex in executors]
     for rate, dep, v, ex in runs:
         if True:
@@ -253,20 +257,22 @@ def main(argv=None) -> int:
             for name, pct in sorted(r["cpu"].items(), key=lambda kv: -kv[1]):
                 print(f"   CPU {pct:5.1f} %  {name}")
     print(f"\nload average at end: {os.getloadavg()}")
-    print(f"{'rate':>5} {'deployment':<12} {'exec':<6} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} {'first3 p99':>10} "
-          f"{'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} {'sensor->torques p99':>20}")
+    print(f"{'rate':>5} {'deployment':<12} {'exec':<6} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} "
+          f"{'first3 p99':>10} {'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} "
+          f"{'sensor->torques p99':>20}")
+
+    def same(a, b, *keys):
+        return all(a[k] == b[k] for k in ("rate", "executor", *keys))
     for r in results:
-        base = next((b for b in results if b["rate"] == r["rate"] and b["deployment"] == "separate"
-                     and not b["view"] and b["executor"] == r["executor"]), None)
-        nov = [b for b in results if b["rate"] == r["rate"] and b["deployment"] == r["deployment"] and not b["view"]
-               and b["executor"] == r["executor"]]
+        base = next((b for b in results if same(r, b) and b["deployment"] == "separate" and not b["view"]), None)
+        nov = [b for b in results if same(r, b, "deployment") and not b["view"]]
         ratio = r["stats"]["end to end"][1] / base["stats"]["end to end"][1] if base else float("nan")
         ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<6} {'yes' if r['view'] else 'no':<5} {med:>10.2f} {p99:>7.2f} "
-              f"{mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} {ratio_v:>21.3f} "
-              f"{r['stats']['sensor->torques'][1]:>20.2f}")
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<6} {'yes' if r['view'] else 'no':<5} "
+              f"{med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} "
+              f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f}")
     if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
@@ -275,9 +281,11 @@ def main(argv=None) -> int:
                           and r["executor"] == ex]
                     med = [r["stats"]["end to end"][0] for r in rs]
                     p99 = [r["stats"]["end to end"][1] for r in rs]
+                    s2t = [r["stats"]["sensor->torques"][1] for r in rs]
                     print(f"{rate:g} Hz {dep} {ex} {'with' if v else 'without'} view: e2e median "
                           f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
-                          f"ms (runs {', '.join(f'{x:.2f}' for x in p99)})")
+                          f"ms (runs {', '.join(f'{x:.2f}' for x in p99)}), sensor->torques p99 runs "
+                          f"{', '.join(f'{x:.2f}' for x in s2t)} ms, drops {', '.join(str(r['drops']) for r in rs)}")
     return 0
 
 
