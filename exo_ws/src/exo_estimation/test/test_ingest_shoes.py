@@ -6,8 +6,8 @@ import pytest
 
 from exo_estimation.errors import ParseError
 from exo_estimation.ingest import shoe_stream as ss
-from exo_estimation.ingest.shoes import (Decimator, SensorPose, ShoeGeometry, WrenchLowPass, combine_foot_wrench,
-                                         split_foot_wrench)
+from exo_estimation.ingest.shoes import (Decimator, SensorPose, ShoeGeometry, WrenchLowPass, combine_feet,
+                                         combine_foot_wrench, split_foot_wrench)
 
 
 def test_combination_against_a_hand_computation():
@@ -21,6 +21,22 @@ def test_combination_against_a_hand_computation():
     # rear: p x f = (-0.05,0.02,-0.1) x (0,0,200) = (0.02*200, 0.05*200, 0) = (4, 10, 0); + tau (1,0,0)
     expected = np.array([0.0, 1.0, 300.0, 0.1 + 4 + 1, -10 + 10, 0.5 + 0.1])
     assert np.allclose(combine_foot_wrench(g, "LeftFoot", front, rear), expected, atol=1e-12)
+
+
+def test_both_feet_in_one_product_equal_each_foot_alone():
+    # combine_feet (the assembler's, one (12, 24) product) against combine_foot_wrench (checked by
+    # hand above), on a geometry whose four sensors all differ
+    g = ShoeGeometry({("LeftFoot", "front"): SensorPose.from_xyz_rpy((0.1, 0.0, -0.1), (0, 0, np.pi / 2)),
+                      ("LeftFoot", "rear"): SensorPose.from_xyz_rpy((-0.05, 0.02, -0.1)),
+                      ("RightFoot", "front"): SensorPose.from_xyz_rpy((0.12, -0.01, -0.09), (0.1, 0, -0.3)),
+                      ("RightFoot", "rear"): SensorPose.from_xyz_rpy((-0.06, -0.02, -0.1), (0, 0.2, 0))})
+    raw = {k: np.random.default_rng(i).normal(size=6) * [20, 20, 400, 5, 5, 2]
+           for i, k in enumerate(sorted(g.poses))}
+    feet = combine_feet(g, raw)
+    assert list(feet) == ["LeftFoot", "RightFoot"]
+    for foot in feet:
+        assert np.allclose(feet[foot], combine_foot_wrench(g, foot, raw[(foot, "front")], raw[(foot, "rear")]),
+                           rtol=1e-14, atol=1e-12)
 
 
 def test_split_then_combine_is_the_identity():

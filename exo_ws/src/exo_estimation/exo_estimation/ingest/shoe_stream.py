@@ -22,25 +22,30 @@ import csv
 import math
 import socket
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Iterator
 
 import numpy as np
 
 from exo_estimation.errors import ParseError
 from exo_estimation.ingest.mvn_assembler import counter_delta
-from exo_estimation.ingest.shoes import FEET, SENSORS, ShoeGeometry, combine_foot_wrench, split_foot_wrench
+from exo_estimation.ingest.shoes import FEET, SENSORS, ShoeGeometry, combine_feet, split_foot_wrench
 
 CSV_HEADER = ("seq", "t", "foot", "sensor", "fx", "fy", "fz", "tx", "ty", "tz")
 
 
-@dataclass(frozen=True)
 class ShoeReading:
-    seq: int
-    t: float
-    foot: str
-    sensor: str
-    wrench: np.ndarray  # [f; tau] sensor frame, N, N m
+    """One sensor's reading: `seq`, sender time `t` (s), `foot`, `sensor`, `wrench` ((6,) [f; tau]
+    sensor frame, N, N m). A plain slotted class: 4000 are made a second at 1 kHz (a frozen
+    dataclass's __init__ took 3 times as long)."""
+
+    __slots__ = ("seq", "t", "foot", "sensor", "wrench")
+
+    def __init__(self, seq: int, t: float, foot: str, sensor: str, wrench: np.ndarray):
+        self.seq, self.t, self.foot, self.sensor, self.wrench = seq, t, foot, sensor, wrench
+
+    def __repr__(self) -> str:
+        return f"ShoeReading(seq={self.seq}, t={self.t}, foot={self.foot!r}, sensor={self.sensor!r}, wrench={self.wrench})"
 
 
 @dataclass
@@ -185,8 +190,7 @@ class ShoeSampleAssembler:
                 st.gap_samples += d - 1
         self._last = seq
         st.samples += 1
-        feet = {f: combine_foot_wrench(self.geometry, f, raw[(f, "front")], raw[(f, "rear")]) for f in FEET}
-        return [ShoeSample(seq, r.t, raw, feet)]
+        return [ShoeSample(seq, r.t, raw, combine_feet(self.geometry, raw))]
 
 
 def readings_of_foot_wrenches(geometry: ShoeGeometry, seq: int, t: float, feet: dict,

@@ -73,6 +73,18 @@ class ShoeGeometry:
             M = self._combine[foot] = np.hstack(blocks)
         return M
 
+    def feet_matrix(self) -> np.ndarray:
+        """(12, 24) map of the four readings [LeftFoot front; LeftFoot rear; RightFoot front;
+        RightFoot rear] to [LeftFoot wrench; RightFoot wrench]: the two `combination_matrix` on the
+        diagonal (one product for a whole sample: `combine_feet`)."""
+        M = self._combine.get("feet")
+        if M is None:
+            M = np.zeros((6 * len(FEET), 12 * len(FEET)))
+            for k, foot in enumerate(FEET):
+                M[6 * k:6 * k + 6, 12 * k:12 * k + 12] = self.combination_matrix(foot)
+            self._combine["feet"] = M
+        return M
+
     def pose(self, foot: str, sensor: str) -> SensorPose:
         try:
             return self.poses[(foot, sensor)]
@@ -121,6 +133,16 @@ def combine_foot_wrench(geometry: ShoeGeometry, foot: str, front: np.ndarray, re
     if w.shape != (12,) or not np.isfinite(w).all():
         raise MeasurementError("wrench", f"expected two wrenches of 6 finite values [f; tau], got {front}, {rear}")
     return geometry.combination_matrix(foot) @ w
+
+
+def combine_feet(geometry: ShoeGeometry, raw: dict) -> dict:
+    """{foot: (6,) foot wrench} of one sample's four readings {(foot, sensor): (6,) finite wrench}
+    (`shoe_stream.ShoeSampleAssembler`, whose parser has checked them): `combine_foot_wrench` for
+    both feet as one (12, 24) product (`ShoeGeometry.feet_matrix`; 1 kHz in insole_ingest: one
+    product and no checks of its own, against two products with their checks)."""
+    w = np.concatenate([raw[(f, s)] for f in FEET for s in SENSORS])
+    y = geometry.feet_matrix() @ w
+    return {f: y[6 * k:6 * k + 6] for k, f in enumerate(FEET)}
 
 
 def split_foot_wrench(geometry: ShoeGeometry, foot: str, wrench_foot: np.ndarray,
