@@ -125,7 +125,8 @@ def test_sim_human_over_udp_through_the_real_ingest_nodes():
 def test_sim_human_clock_start_delay_and_catch_up(monkeypatch):
     """In process, on a fake wall clock: silent during start_delay_s; then one sample per timer call;
     after a late call (rcl skips the missed periods of a late timer) up to MAX_CATCH_UP samples at
-    once, so the stream keeps the wall-clock rate; still behind after that counts as late."""
+    once, so the stream keeps the wall-clock rate; a sample emitted more than LATE_PERIODS after its
+    due time counts as late, once (not once per timer call)."""
     import rclpy
 
     from exo_sim_bridge.nodes import sim_human as sh
@@ -155,9 +156,16 @@ def test_sim_human_clock_start_delay_and_catch_up(monkeypatch):
         assert sent == list(range(2 + sh.MAX_CATCH_UP)) and node.late == 0
         node.tick()                             # the next call catches up the rest
         assert sent == list(range(7))
-        clock["t"] = t0 + 30.5 * period         # far behind: catching up, counted late
+        clock["t"] = t0 + 30.5 * period         # far behind: catching up, each late sample counted once
         node.tick()
-        assert len(sent) == 7 + sh.MAX_CATCH_UP and node.late == 1
+        assert len(sent) == 7 + sh.MAX_CATCH_UP and node.late == sh.MAX_CATCH_UP  # samples 7-9, 21-24 periods late
+        node.tick()
+        assert len(sent) == 7 + 2 * sh.MAX_CATCH_UP and node.late == 2 * sh.MAX_CATCH_UP
+        clock["t"] = t0 + 40.2 * period         # samples 13..40 due: the first ones late, the last not
+        while len(sent) < 41:
+            node.tick()
+        # sample k is late when emitted more than LATE_PERIODS after its due time k: k < 40.2 - 5
+        assert node.late == 2 * sh.MAX_CATCH_UP + len([k for k in range(13, 41) if 40.2 - k > sh.LATE_PERIODS])
         node.destroy_node()
     finally:
         rclpy.try_shutdown()

@@ -52,6 +52,7 @@ OUTPUTS = ("direct", "udp")
 
 
 MAX_CATCH_UP = 3  # samples emitted at most per timer call when behind the wall clock
+LATE_PERIODS = 2 + MAX_CATCH_UP  # a sample emitted later than this (periods) is counted late
 
 
 class SimHuman(ExoNode):
@@ -176,19 +177,21 @@ class SimHuman(ExoNode):
     def tick(self) -> None:
         """Emit the samples due by now: normally one; after a late timer call (rcl skips the missed
         periods of a late timer) up to ``MAX_CATCH_UP``, so the stream keeps the wall-clock rate on
-        average. A sample still more than 2 periods behind after that is counted late."""
+        average. A sample emitted more than `LATE_PERIODS` periods after its due time (one late
+        timer call is caught up within that) is counted late, once."""
         if self.sent == 0 and time.monotonic() - self.t_created < self.start_delay:
             return
         if self.sent == 0:  # the clock starts with the first sample (not at construction)
             self.t0_wall = time.monotonic()
             self.t0_ros = self.get_clock().now().nanoseconds * 1e-9
-        due = int((time.monotonic() - self.t0_wall) * self.rate) + 1
+        elapsed = (time.monotonic() - self.t0_wall) * self.rate  # periods since sample 0 was due
+        due = int(elapsed) + 1
         for _ in range(min(max(due - self.sent, 1), MAX_CATCH_UP)):
             if self.done:
                 return
+            if elapsed - self.sent > LATE_PERIODS:
+                self.late += 1
             self._emit_sample()
-        if due - self.sent > 2:
-            self.late += 1
 
     def _emit_sample(self) -> None:
         k = self.sent
