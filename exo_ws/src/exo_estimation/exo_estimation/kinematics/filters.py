@@ -39,13 +39,24 @@ class CausalDifferentiator:
         self._x.clear()
 
     def update(self, t: float, x: np.ndarray) -> np.ndarray:
-        x = np.asarray(x, dtype=float)
+        """Take the sample (`push`) and return the derivative (`value`)."""
+        self.push(t, x)
+        return self.value()
+
+    def push(self, t: float, x: np.ndarray) -> None:
+        """Take the sample x at time t into the window, without computing the derivative (the
+        tracker keeps the window filled while the state's accelerations come from the segments,
+        so that a fall-back to the filter has its history: the slope costs ~40 us, the push ~3)."""
         if self._t and t <= self._t[-1]:
             raise MeasurementError("stamp", f"time {t} does not increase (last {self._t[-1]})")
         self._t.append(float(t))
-        self._x.append(x.copy())
+        self._x.append(np.array(x, dtype=float))
+
+    def value(self) -> np.ndarray:
+        """The derivative at the window's mean time, from the samples pushed so far (zeros with
+        one sample)."""
         if len(self._t) < 2:
-            return np.zeros_like(x)
+            return np.zeros_like(self._x[-1])
         T = np.array(self._t)
         dt = T - T.sum() / len(T)
         return (dt @ np.array(self._x)) / (dt @ dt)  # sum(dt) = 0: x_bar drops out (np.mean: 2 x 8 us)

@@ -154,12 +154,14 @@ class HumanStateTracker:
             nu = np.zeros(self.model.nv)
         self._prev = (t, q.copy())
         self._prev_nu = nu.copy()
-        acc = self.diff.update(t, nu)
-        source, delay = "filter", self.diff.delay
+        self.diff.push(t, nu)  # the filter's window stays filled for a frame that needs it
         if (self.acceleration_source == "segments" and base_acceleration_w is not None and alphas_w is not None
                 and omegas_w and base_velocity_w is not None):
             acc = self.acc.solve(q, nu, base_acceleration_w, alphas_w)
             source, delay = "segments", 0.0
+        else:
+            acc = self.diff.value()
+            source, delay = "filter", self.diff.delay
         return HumanStateData(t, q[:3].copy(), q[3:7].copy(), nu[:6], acc[:6], q[7:].copy(), nu[6:], acc[6:],
                               delay, r.iterations, r.residual_rad, source, r.converged, bool(reason), reason, kind,
                               r.weighted_segment_residual_rad, r.direction_error_rad)
