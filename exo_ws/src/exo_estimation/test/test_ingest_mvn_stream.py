@@ -1,5 +1,6 @@
 """MXTP parser/encoder, reassembly, frame assembly (docs/formats/mvn-stream.md)."""
 import struct
+import warnings
 
 import numpy as np
 import pytest
@@ -91,6 +92,25 @@ def test_bad_inputs_raise_named_parse_errors():
     nan[28:32] = struct.pack(">f", float("nan"))
     with pytest.raises(mx.BadValue):
         mx.decode_message(mx.parse_datagram(bytes(nan)))
+
+
+@pytest.mark.parametrize("bits", [0x7FC00000, 0x7F800001, 0xFFA00000, 0x7F800000, 0xFF800000])
+def test_every_nan_and_inf_is_rejected_by_name_without_a_numpy_warning(bits):
+    # quiet NaN, signalling NaNs (a cast would raise numpy's "invalid value" warning), +-Inf: in the
+    # 3rd float of item 5 of a type 02 (and in the centre of mass, type 24); the values are checked
+    # on their bits before any cast, and the error names the item
+    p, q = _pose()
+    dg = bytearray(mx.encode_pose_quaternion(3, 0, IDS, p, q)[0])
+    off = 24 + 5 * 32 + 4 + 2 * 4
+    dg[off:off + 4] = struct.pack(">I", bits)
+    com = bytearray(mx.encode_center_of_mass(3, 0, np.zeros(3), np.zeros(3), np.zeros(3))[0])
+    com[24 + 4:24 + 8] = struct.pack(">I", bits)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(mx.BadValue, match=r"item 5 \(segment id 6\)"):
+            mx.decode_message(mx.parse_datagram(bytes(dg)))
+        with pytest.raises(mx.BadValue, match="type 24"):
+            mx.decode_message(mx.parse_datagram(bytes(com)))
 
 
 def test_non_unit_quaternions_normalized_within_tolerance_else_rejected():

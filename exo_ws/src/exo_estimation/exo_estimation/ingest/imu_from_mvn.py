@@ -88,6 +88,28 @@ def proper_acceleration(orientation_xyzw: np.ndarray, free_acceleration: np.ndar
     return np.einsum("nji,nj->ni", R, np.asarray(free_acceleration, float) - gravity)
 
 
+_TRACKER_LAYOUTS: dict[bytes, tuple] = {}
+_ALL_SEGMENT_IDS = np.arange(1, len(SEGMENT_NAMES) + 1)
+
+
+def _tracker_layout(tracker_segment_ids: np.ndarray) -> tuple[tuple[str, ...], tuple[str, ...], np.ndarray]:
+    """(link names, sensor names, rows) of the streamed trackers in TRACKER_SEGMENTS order: the
+    same every frame of a stream, so built once per set of tracker ids (2026-12-17: the name
+    look-ups were a third of this function's time, at 240 Hz)."""
+    ids = np.asarray(tracker_segment_ids)
+    key = ids.astype(np.int64).tobytes()
+    hit = _TRACKER_LAYOUTS.get(key)
+    if hit is None:
+        by_id = {int(s): k for k, s in enumerate(ids)}
+        names = tuple(n for n in TRACKER_SEGMENTS if SEGMENT_NAMES.index(n) + 1 in by_id)
+        rows = np.array([by_id[SEGMENT_NAMES.index(n) + 1] for n in names], dtype=int)
+        rows.setflags(write=False)
+        hit = (names, tuple(f"{n}_imu" for n in names), rows)
+        if len(_TRACKER_LAYOUTS) < 64:  # a stream has one set; a bound against odd inputs
+            _TRACKER_LAYOUTS[key] = hit
+    return hit
+
+
 def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_source: str = "auto") -> ImuFrameData:
     """The IMU frame of one MVN frame. `gyro_source`: "tracker", "segment" or "auto" (tracker if streamed).
 
@@ -97,9 +119,7 @@ def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_sour
             frame.tracker_free_acceleration is None and frame.tracker_acceleration is None):
         raise MeasurementError("tracker_kinematics", "the MVN frame has no motion tracker accelerations "
                                                      "(type 23, MVNX sensorFreeAcceleration / sensorAcceleration)")
-    by_id = {int(s): k for k, s in enumerate(frame.tracker_segment_ids)}
-    names = [n for n in TRACKER_SEGMENTS if SEGMENT_NAMES.index(n) + 1 in by_id]
-    rows = np.array([by_id[SEGMENT_NAMES.index(n) + 1] for n in names], dtype=int)
+    names, sensors, rows = _tracker_layout(frame.tracker_segment_ids)
     q = frame.tracker_orientation_xyzw[rows]
     if frame.tracker_free_acceleration is not None:
         acc = proper_acceleration(q, frame.tracker_free_acceleration[rows], gravity)
@@ -113,10 +133,14 @@ def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_sour
     else:
         if frame.angular_velocity is None:
             raise MeasurementError("angular_velocity", "no tracker gyro and no segment angular velocity (type 22)")
-        seg_rows = [int(np.flatnonzero(frame.segment_ids == SEGMENT_NAMES.index(n) + 1)[0]) for n in names]
+        sid = frame.segment_ids
+        if len(sid) == len(SEGMENT_NAMES) and (sid == _ALL_SEGMENT_IDS).all():  # 1..23 in order (the stream's)
+            seg_rows = [SEGMENT_NAMES.index(n) for n in names]
+        else:
+            seg_rows = [int(np.flatnonzero(sid == SEGMENT_NAMES.index(n) + 1)[0]) for n in names]
         R = rotation_matrices(q)
         gyro = np.einsum("nji,nj->ni", R, frame.angular_velocity[seg_rows])
-    return ImuFrameData(frame.sample_counter, tuple(f"{n}_imu" for n in names), tuple(names), q, gyro, acc)
+    return ImuFrameData(frame.sample_counter, sensors, names, q, gyro, acc)
 
 
 class StampMapper:

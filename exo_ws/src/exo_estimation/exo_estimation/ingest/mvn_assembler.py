@@ -152,10 +152,30 @@ class ContinuityRule:
         return "ahead"
 
 
+_BODY_IDS = np.arange(1, N_SEGMENTS + 1)
+_BODY_IDS.setflags(write=False)
+_IDENTITY: dict[int, np.ndarray] = {}
+
+
+def _identity(n: int) -> np.ndarray:
+    rows = _IDENTITY.get(n)
+    if rows is None:
+        rows = _IDENTITY[n] = np.arange(n)
+        rows.setflags(write=False)
+    return rows
+
+
 def _order(ids: np.ndarray, what: str, body: bool = False) -> np.ndarray:
     """Indices of the items sorted by segment ID; BadItems on duplicate IDs. With `body`, only the
     body segments (IDs 1..23; props 24.. and fingers are left out, note §1.6), which must be
-    exactly 1..23 (else WrongSegmentCount)."""
+    exactly 1..23 (else WrongSegmentCount). Items already in order (MVN sends them so) are
+    recognized by one comparison instead of a sort (2026-12-17: 4 message types x 5 numpy calls a
+    frame); the indices are then 0..n-1, and indexing with them copies, as before."""
+    if body:
+        if len(ids) == N_SEGMENTS and (ids == _BODY_IDS).all():
+            return _identity(N_SEGMENTS)
+    elif len(ids) < 2 or (ids[1:] > ids[:-1]).all():
+        return _identity(len(ids))
     rows = np.flatnonzero(ids <= N_SEGMENTS) if body else np.arange(len(ids))
     order = rows[np.argsort(ids[rows], kind="stable")]
     sorted_ids = ids[order]
@@ -388,7 +408,8 @@ def _check_metres(position: np.ndarray, what: str) -> None:
     """Decision (docs/formats/mvn-stream.md): type 02/21 positions are metres (the spec's Z-up
     formats, MVNX, the SDK, which scales only 01/03 by 1/100); a frame whose segments lie more
     than `MAX_BODY_SPAN_M` from the pelvis is rejected rather than published in the wrong unit."""
-    span = float(np.max(np.linalg.norm(position - position[0], axis=1)))
+    d = position - position[0]
+    span = float(np.sqrt((d * d).sum(axis=1).max()))
     if span > MAX_BODY_SPAN_M:
         raise mx.BadValue(f"{what}: a segment lies {span:.1f} m from the pelvis (> {MAX_BODY_SPAN_M:g} m): "
                           "positions are not in metres")
@@ -396,8 +417,7 @@ def _check_metres(position: np.ndarray, what: str) -> None:
 
 def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: int = 0) -> MvnFrame:
     """Merge decoded messages of one sample into an MvnFrame; segment arrays sorted by ID 1..23."""
-    ids = np.arange(1, N_SEGMENTS + 1)
-    f = MvnFrame(sample_counter=sample, time_code_ms=time_code_ms, segment_ids=ids, character_id=character_id,
+    f = MvnFrame(sample_counter=sample, time_code_ms=time_code_ms, segment_ids=_BODY_IDS, character_id=character_id,
                  message_types=tuple(sorted(messages)))
     pose = messages.get("02") or messages.get("01")
     if pose is not None:
@@ -423,7 +443,7 @@ def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: in
     trk = messages.get("23")
     if trk is not None:
         o = _order(trk.segment_ids, "type 23")
-        if np.any(trk.segment_ids > N_SEGMENTS):
+        if trk.segment_ids.max(initial=0) > N_SEGMENTS:
             raise mx.BadItems(f"type 23: tracker segment ids {trk.segment_ids.tolist()} outside 1..{N_SEGMENTS}")
         f.tracker_segment_ids = trk.segment_ids[o]
         f.tracker_orientation_xyzw = trk.orientation_xyzw[o]

@@ -277,16 +277,34 @@ def item_size(header: MxtpHeader) -> int:
     return size
 
 
+# Speed (2026-12-17): a 240 Hz frame is 6 datagrams, decoded in the ingestion's receive thread
+# (in the one-process deployment, ahead of human_state and the estimator). Each numpy call costs
+# 2-5 us on this machine whatever the size of these (23, 10) arrays, so the checks below take
+# as few calls as they can: array methods (not the np.all / np.any wrappers), one dtype per item
+# size, and no np.errstate (5 us) around the cast (see _records).
+_RECORD_DTYPES: dict[int, np.dtype] = {}
+_WXYZ_TO_XYZW = np.array([1, 2, 3, 0])
+
+
+def _record_dtype(n_floats: int) -> np.dtype:
+    dt = _RECORD_DTYPES.get(n_floats)
+    if dt is None:
+        dt = _RECORD_DTYPES[n_floats] = np.dtype([("id", ">i4"), ("f", ">f4", (n_floats,))])
+    return dt
+
+
 def _records(payload: bytes, n_items: int, n_floats: int) -> tuple[np.ndarray, np.ndarray]:
-    dt = np.dtype([("id", ">i4"), ("f", ">f4", (n_floats,))])
-    rec = np.frombuffer(payload, dtype=dt, count=n_items)
+    rec = np.frombuffer(payload, dtype=_record_dtype(n_floats), count=n_items)
     ids = rec["id"].astype(np.int64)
-    with np.errstate(invalid="ignore", over="ignore"):  # NaN/Inf are rejected just below
-        vals = rec["f"].astype(np.float64)
-    if not np.all(np.isfinite(vals)):
-        bad = int(np.argwhere(~np.isfinite(vals))[0][0])
+    # NaN and Inf are rejected on their bits (exponent all ones) before the cast to float64, so the
+    # cast never meets one: a signalling NaN would raise numpy's "invalid value" warning
+    raw = rec["f"]
+    nonfinite = (raw.view(">u4") & 0x7F800000) == 0x7F800000
+    if nonfinite.any():
+        bad = int(np.argwhere(nonfinite)[0][0])
         raise BadValue(f"item {bad} (segment id {ids[bad]}) has a NaN or infinite value")
-    if np.any(ids < 1) or np.any(ids > 255):
+    vals = raw.astype(np.float64)
+    if len(ids) and (ids.min() < 1 or ids.max() > 255):
         bad = int(np.argwhere((ids < 1) | (ids > 255))[0][0])
         raise BadItems(f"item {bad}: segment id {ids[bad]} outside 1..255")
     return ids, vals
@@ -294,13 +312,12 @@ def _records(payload: bytes, n_items: int, n_floats: int) -> tuple[np.ndarray, n
 
 def normalize_quaternions_wxyz(q_wxyz: np.ndarray, tolerance: float, what: str) -> np.ndarray:
     """Unit quaternions in **xyzw** order from w-first ones; |norm - 1| > tolerance -> BadQuaternion."""
-    norms = np.linalg.norm(q_wxyz, axis=1)
+    norms = np.sqrt((q_wxyz * q_wxyz).sum(axis=1))
     bad = np.abs(norms - 1.0) > tolerance
-    if np.any(bad):
+    if bad.any():
         k = int(np.argmax(bad))
         raise BadQuaternion(f"{what} item {k}: quaternion norm {norms[k]:.6g} differs from 1 by more than {tolerance}")
-    q = q_wxyz / norms[:, None]
-    return q[:, [1, 2, 3, 0]]
+    return (q_wxyz / norms[:, None])[:, _WXYZ_TO_XYZW]
 
 
 def decode_message(dgram: Datagram, quat_tolerance: float = 1e-3) -> Message:
@@ -335,10 +352,10 @@ def decode_message(dgram: Datagram, quat_tolerance: float = 1e-3) -> Message:
             return TrackerMessage(ids, q, v[:, 4:7], v[:, 7:10], v[:, 10:13], v[:, 13:16])
         return TrackerMessage(ids, q, v[:, 4:7], None, None, v[:, 7:10])
     if t == "24":
-        with np.errstate(invalid="ignore", over="ignore"):
-            v = np.frombuffer(p, dtype=">f4").astype(np.float64)
-        if not np.all(np.isfinite(v)):
+        raw = np.frombuffer(p, dtype=">f4")
+        if ((raw.view(">u4") & 0x7F800000) == 0x7F800000).any():  # NaN / Inf, on the bits (_records)
             raise BadValue("type 24: centre of mass has a NaN or infinite value")
+        v = raw.astype(np.float64)
         if len(v) == 9:
             return CenterOfMassMessage(v[0:3], v[3:6], v[6:9])
         return CenterOfMassMessage(v[0:3], None, None)
