@@ -12,7 +12,10 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
 - executors (`--executors`, default `events`): every node process's rclpy executor
   (``EXO_EXECUTOR``: `events`, rclpy's EventsExecutor, the default; `single`, the
   SingleThreadedExecutor), so that both can be compared in the same run;
-- the variants of one repeat run in turn (deployment, view, executor), repeats after
+- `--before COMMIT`: every variant also runs with the node code of that commit (its Python
+  packages extracted with `git archive` and put first on the nodes' PYTHONPATH; the interfaces are
+  this build's), so that a change is measured against its baseline in the same run;
+- the variants of one repeat run in turn (deployment, view, executor, code), repeats after
   each other, so that a drift of the machine's speed during the run biases none of them;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
 
@@ -54,6 +57,26 @@ import yaml
 
 TOPICS = ("/xsens/imu_frame", "/human_state", "/joint_torques")
 CHAIN = ("xsens_ingest", "insole_ingest", "human_state", "torque_estimator")
+TOP = Path(__file__).resolve().parents[1]
+NODE_PACKAGES = ("exo_estimation", "exo_runtime", "exo_bringup", "exo_bag", "exo_viz")  # what the graph runs
+
+
+def before_env(env: dict, commit: str, root: Path) -> dict:
+    """`env` with the Python packages of `commit` first on PYTHONPATH (extracted under `root`);
+    checks that a child process imports them."""
+    src = root / f"before_{commit}"
+    if not (src / "exo_ws").exists():
+        src.mkdir(parents=True, exist_ok=True)
+        arch = subprocess.run(["git", "-C", str(TOP), "archive", commit, "exo_ws/src"], capture_output=True,
+                              check=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(src)], input=arch, check=True)
+    paths = [str(src / "exo_ws" / "src" / p) for p in NODE_PACKAGES]
+    out = dict(env, PYTHONPATH=os.pathsep.join(paths + [env.get("PYTHONPATH", "")]))
+    got = subprocess.run([sys.executable, "-c", "import exo_estimation; print(exo_estimation.__file__)"], env=out,
+                         capture_output=True, text=True).stdout.strip()
+    if not got.startswith(str(src)):
+        raise RuntimeError(f"the before code of {commit} is not what the nodes import ({got})")
+    return out
 SHOES_LEAD_S = 1.0
 
 
@@ -224,6 +247,7 @@ def main(argv=None) -> int:
                     help="run every configuration without and with the view (human_viz + exo view + a browser)")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
+    ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
     args = ap.parse_args(argv)
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
@@ -236,14 +260,18 @@ def main(argv=None) -> int:
     executors = [e.strip() for e in args.executors.split(",")]
     # every variant once per repeat, in turn: a machine whose speed drifts during the run
     # biases no variant
-    runs = [(rate, dep, v, ex) for rate in rates for _ in range(args.repeats) for dep in deps for v in variants
-            for ex in executors]
-    for rate, dep, v, ex in runs:
+    codes = {"": env}
+    if args.before:
+        codes = {f"before {args.before}": before_env(env, args.before, Path(tempfile.gettempdir()) / "bench-latency"),
+                 "": env}
+    runs = [(rate, dep, v, ex, code) for rate in rates for _ in range(args.repeats) for dep in deps for v in variants
+            for ex in executors for code in codes]
+    for rate, dep, v, ex, code in runs:
         if True:
-            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''} ...",
-                  flush=True)
-            r = run_one(rate, dep, args.seconds, dict(env, EXO_EXECUTOR=ex), with_view=v)
-            r["executor"] = ex
+            print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"
+                  f"{f', code {code}' if code else ''} ...", flush=True)
+            r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v)
+            r["executor"] = ex + (f" ({code})" if code else "")
             results.append(r)
             if v:
                 print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
@@ -257,7 +285,7 @@ def main(argv=None) -> int:
             for name, pct in sorted(r["cpu"].items(), key=lambda kv: -kv[1]):
                 print(f"   CPU {pct:5.1f} %  {name}")
     print(f"\nload average at end: {os.getloadavg()}")
-    print(f"{'rate':>5} {'deployment':<12} {'exec':<6} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} "
+    print(f"{'rate':>5} {'deployment':<12} {'exec':<22} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} "
           f"{'first3 p99':>10} {'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} "
           f"{'sensor->torques p99':>20}")
 
@@ -270,13 +298,13 @@ def main(argv=None) -> int:
         ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<6} {'yes' if r['view'] else 'no':<5} "
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {'yes' if r['view'] else 'no':<5} "
               f"{med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} "
               f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f}")
     if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
-                for v, ex in ((v, ex) for v in variants for ex in executors):
+                for v, ex in ((v, ex + (f" ({c})" if c else "")) for v in variants for ex in executors for c in codes):
                     rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v
                           and r["executor"] == ex]
                     med = [r["stats"]["end to end"][0] for r in rs]
