@@ -57,21 +57,15 @@ import yaml
 
 TOPICS = ("/xsens/imu_frame", "/human_state", "/joint_torques")
 CHAIN = ("xsens_ingest", "insole_ingest", "human_state", "torque_estimator")
-TOP = Path(__file__).resolve().parents[1]
 NODE_PACKAGES = ("exo_estimation", "exo_runtime", "exo_bringup", "exo_bag", "exo_viz")  # what the graph runs
 
 
 def before_env(env: dict, commit: str, root: Path) -> dict:
     """`env` with the Python packages of `commit` first on PYTHONPATH (extracted under `root`);
     checks that a child process imports them."""
-    src = root / f"before_{commit}"
-    if not (src / "exo_ws").exists():
-        src.mkdir(parents=True, exist_ok=True)
-        arch = subprocess.run(["git", "-C", str(TOP), "archive", commit, "exo_ws/src"], capture_output=True,
-                              check=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(src)], input=arch, check=True)
-    paths = [str(src / "exo_ws" / "src" / p) for p in NODE_PACKAGES]
-    out = dict(env, PYTHONPATH=os.pathsep.join(paths + [env.get("PYTHONPATH", "")]))
+    from baseline_code import extract, pythonpath_env
+    src = extract(commit, root)
+    out = pythonpath_env(env, src, NODE_PACKAGES)
     got = subprocess.run([sys.executable, "-c", "import exo_estimation; print(exo_estimation.__file__)"], env=out,
                          capture_output=True, text=True).stdout.strip()
     if not got.startswith(str(src)):

@@ -47,7 +47,6 @@ from pathlib import Path  # noqa: E402
 
 PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
 BEFORE = "8960408"  # main when the batched / multi-process re-estimation started
-TOP = Path(__file__).resolve().parents[1]
 PURE_PACKAGES = ("exo_bag", "exo_estimation", "exo_runtime")  # the code `exo reestimate` runs
 STAGES = ("read", "decode", "human_state", "sync+frame", "estimator", "output")
 
@@ -182,14 +181,9 @@ class Before:
     """The code of a commit, extracted under `root`, run as subprocesses of this script."""
 
     def __init__(self, root: Path, commit: str):
-        self.src = root / f"before_{commit}"
-        if not (self.src / "exo_ws").exists():
-            self.src.mkdir(parents=True, exist_ok=True)
-            arch = subprocess.run(["git", "-C", str(TOP), "archive", commit, "exo_ws/src"], capture_output=True,
-                                  check=True).stdout
-            subprocess.run(["tar", "-x", "-C", str(self.src)], input=arch, check=True)
-        paths = [str(self.src / "exo_ws" / "src" / p) for p in PURE_PACKAGES]
-        self.env = dict(os.environ, PYTHONPATH=os.pathsep.join(paths + [os.environ.get("PYTHONPATH", "")]))
+        from baseline_code import extract, pythonpath_env
+        self.src = extract(commit, root)
+        self.env = pythonpath_env(dict(os.environ), self.src, PURE_PACKAGES)
         self.commit = commit
 
     def __call__(self, what: str, **kw) -> dict:

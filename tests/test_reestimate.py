@@ -8,18 +8,16 @@ import pytest
 
 from exo_bag.reader import BagReader
 from exo_bag.reestimate import main, reestimate
-from exo_sim_bridge.sim.bag_export import write_simulated_bag
 from exo_bag.errors import BagExistsError
+from reestimate_inputs import PARAMS, simulated_input
 
 SECONDS = 2.0
-PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
 
 
 @pytest.fixture(scope="module")
 def sim_bag(tmp_path_factory):
     d = tmp_path_factory.mktemp("reest")
-    (d / "p.yaml").write_text(PARAMS)
-    n = write_simulated_bag(d / "in", SECONDS, seed=3, session="NE")
+    n = simulated_input(d, SECONDS, seed=3)
     out = d / "out"
     summary = reestimate(d / "in", out, params_file=str(d / "p.yaml"), copy_inputs=True, progress_stream=None)
     return d, n, out, summary

@@ -19,17 +19,15 @@ import psutil
 import pytest
 
 from exo_bag.reader import BagReader
-from exo_sim_bridge.sim.bag_export import write_simulated_bag
+from reestimate_inputs import simulated_input
 
 SECONDS = 30.0
-PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
 
 
 @pytest.fixture(scope="module")
 def long_bag(tmp_path_factory):
     d = tmp_path_factory.mktemp("reest_signals")
-    (d / "p.yaml").write_text(PARAMS)
-    write_simulated_bag(d / "in", SECONDS, seed=5, session="NE")
+    simulated_input(d, SECONDS, seed=5)
     return d
 
 

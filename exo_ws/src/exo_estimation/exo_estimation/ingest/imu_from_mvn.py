@@ -34,7 +34,7 @@ import numpy as np
 from exo_estimation.errors import MeasurementError
 from exo_estimation.ingest.arrival_clock import ClockOffset
 from exo_estimation.ingest.mvn_frame import MvnFrame
-from exo_estimation.ingest.mvn_segments import SEGMENT_NAMES, TRACKER_SEGMENTS
+from exo_estimation.ingest.mvn_segments import BODY_SEGMENT_IDS, SEGMENT_NAMES, TRACKER_SEGMENTS
 
 GRAVITY = np.array([0.0, 0.0, -9.81])
 
@@ -89,7 +89,6 @@ def proper_acceleration(orientation_xyzw: np.ndarray, free_acceleration: np.ndar
 
 
 _TRACKER_LAYOUTS: dict[bytes, tuple] = {}
-_ALL_SEGMENT_IDS = np.arange(1, len(SEGMENT_NAMES) + 1)
 
 
 def _tracker_layout(tracker_segment_ids: np.ndarray) -> tuple[tuple[str, ...], tuple[str, ...], np.ndarray]:
@@ -134,7 +133,7 @@ def imu_frame_from_mvn(frame: MvnFrame, gravity: np.ndarray = GRAVITY, gyro_sour
         if frame.angular_velocity is None:
             raise MeasurementError("angular_velocity", "no tracker gyro and no segment angular velocity (type 22)")
         sid = frame.segment_ids
-        if len(sid) == len(SEGMENT_NAMES) and (sid == _ALL_SEGMENT_IDS).all():  # 1..23 in order (the stream's)
+        if len(sid) == len(SEGMENT_NAMES) and (sid == BODY_SEGMENT_IDS).all():  # 1..23 in order (the stream's)
             seg_rows = [SEGMENT_NAMES.index(n) for n in names]
         else:
             seg_rows = [int(np.flatnonzero(sid == SEGMENT_NAMES.index(n) + 1)[0]) for n in names]

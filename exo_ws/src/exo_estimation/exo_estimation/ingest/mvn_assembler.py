@@ -47,7 +47,7 @@ import numpy as np
 from exo_estimation.errors import ParseError
 from exo_estimation.ingest import mvn_stream as mx
 from exo_estimation.ingest.mvn_frame import MvnFrame
-from exo_estimation.ingest.mvn_segments import N_SEGMENTS
+from exo_estimation.ingest.mvn_segments import BODY_SEGMENT_IDS, N_SEGMENTS
 
 WRAP = 1 << 32
 #: samples a counter may be behind the stream's newest and still be a late datagram of it
@@ -152,8 +152,6 @@ class ContinuityRule:
         return "ahead"
 
 
-_BODY_IDS = np.arange(1, N_SEGMENTS + 1)
-_BODY_IDS.setflags(write=False)
 _IDENTITY: dict[int, np.ndarray] = {}
 
 
@@ -172,7 +170,7 @@ def _order(ids: np.ndarray, what: str, body: bool = False) -> np.ndarray:
     recognized by one comparison instead of a sort (2026-12-17: 4 message types x 5 numpy calls a
     frame); the indices are then 0..n-1, and indexing with them copies, as before."""
     if body:
-        if len(ids) == N_SEGMENTS and (ids == _BODY_IDS).all():
+        if len(ids) == N_SEGMENTS and (ids == BODY_SEGMENT_IDS).all():
             return _identity(N_SEGMENTS)
     elif len(ids) < 2 or (ids[1:] > ids[:-1]).all():
         return _identity(len(ids))
@@ -417,7 +415,7 @@ def _check_metres(position: np.ndarray, what: str) -> None:
 
 def build_frame(sample: int, time_code_ms: int, messages: dict, character_id: int = 0) -> MvnFrame:
     """Merge decoded messages of one sample into an MvnFrame; segment arrays sorted by ID 1..23."""
-    f = MvnFrame(sample_counter=sample, time_code_ms=time_code_ms, segment_ids=_BODY_IDS, character_id=character_id,
+    f = MvnFrame(sample_counter=sample, time_code_ms=time_code_ms, segment_ids=BODY_SEGMENT_IDS, character_id=character_id,
                  message_types=tuple(sorted(messages)))
     pose = messages.get("02") or messages.get("01")
     if pose is not None:

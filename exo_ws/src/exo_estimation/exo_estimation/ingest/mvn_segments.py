@@ -10,6 +10,8 @@ frames; see `kinematics/ik.py`.
 """
 from __future__ import annotations
 
+import numpy as np
+
 SEGMENT_NAMES: tuple[str, ...] = (
     "Pelvis", "L5", "L3", "T12", "T8", "Neck", "Head",
     "RightShoulder", "RightUpperArm", "RightForeArm", "RightHand",
@@ -18,6 +20,9 @@ SEGMENT_NAMES: tuple[str, ...] = (
     "LeftUpperLeg", "LeftLowerLeg", "LeftFoot", "LeftToe",
 )
 N_SEGMENTS = len(SEGMENT_NAMES)  # 23
+#: the body segment IDs 1..23 in MVN's order (read-only: shared by every frame that has them all)
+BODY_SEGMENT_IDS = np.arange(1, N_SEGMENTS + 1)
+BODY_SEGMENT_IDS.setflags(write=False)
 
 #: segment IDs carrying a tracker (note §1.5 type 23: 1,5,7,8,...,22), in ID order
 TRACKER_SEGMENT_IDS: tuple[int, ...] = (1, 5, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 20, 21, 22)

@@ -293,13 +293,18 @@ def _record_dtype(n_floats: int) -> np.dtype:
     return dt
 
 
+def _nonfinite(raw: np.ndarray) -> np.ndarray:
+    """NaN / Inf of big-endian float32 values, on their bits (exponent all ones): checked before
+    the cast to float64, so that the cast never meets one (a signalling NaN would raise numpy's
+    "invalid value" warning)."""
+    return (raw.view(">u4") & 0x7F800000) == 0x7F800000
+
+
 def _records(payload: bytes, n_items: int, n_floats: int) -> tuple[np.ndarray, np.ndarray]:
     rec = np.frombuffer(payload, dtype=_record_dtype(n_floats), count=n_items)
     ids = rec["id"].astype(np.int64)
-    # NaN and Inf are rejected on their bits (exponent all ones) before the cast to float64, so the
-    # cast never meets one: a signalling NaN would raise numpy's "invalid value" warning
     raw = rec["f"]
-    nonfinite = (raw.view(">u4") & 0x7F800000) == 0x7F800000
+    nonfinite = _nonfinite(raw)
     if nonfinite.any():
         bad = int(np.argwhere(nonfinite)[0][0])
         raise BadValue(f"item {bad} (segment id {ids[bad]}) has a NaN or infinite value")
@@ -353,7 +358,7 @@ def decode_message(dgram: Datagram, quat_tolerance: float = 1e-3) -> Message:
         return TrackerMessage(ids, q, v[:, 4:7], None, None, v[:, 7:10])
     if t == "24":
         raw = np.frombuffer(p, dtype=">f4")
-        if ((raw.view(">u4") & 0x7F800000) == 0x7F800000).any():  # NaN / Inf, on the bits (_records)
+        if _nonfinite(raw).any():
             raise BadValue("type 24: centre of mass has a NaN or infinite value")
         v = raw.astype(np.float64)
         if len(v) == 9:
