@@ -5,12 +5,16 @@ The simulated overhead session (the `overhead_ne` profile as `exo demo` runs it:
 run, alternating (`--repeats` times each):
 
 - **without** the view: the profile without human_viz, no `exo view`;
-- **server**: human_viz in the graph (/tf every state, markers at 20 Hz, recorded too) and
-  `exo view` serving the page (its ROS subscriptions and drawing loop running) but no browser:
-  what the graph's machine pays when the page is watched from another computer;
+- **server**: human_viz in the graph (/tf at 30 Hz and markers at 20 Hz, both drawn right after a
+  frame's torques, recorded too) and `exo view` serving the page (its ROS subscriptions and
+  drawing loop running) but no browser: what the graph's machine pays when the page is watched
+  from another computer;
 - **browser**: the same with a headless Chromium (Debian's /usr/bin/chromium driven by
   playwright, software WebGL: this machine has no GPU) showing the page on the same 2 cores for
-  the whole session: the worst case, a lab PC without a graphics card.
+  the whole session: the worst case, a lab PC without a graphics card;
+- **server_on_state** (on request, ``--variants without,server,server_on_state``): as server, but
+  human_viz draws /tf on each state's arrival (``draw_after: state``, what it did before it waited
+  for the torques).
 
 From each bag (the recorder's arrival times of messages with the same header stamp, as
 bench_latency.py): imu_frame -> human_state, human_state -> joint_torques and end to end
@@ -38,8 +42,9 @@ from view_session import View  # noqa: E402
 RATE = 60.0
 
 
-def _profile(tmp: Path, with_view: bool) -> Path:
-    """overhead_ne with absolute params paths; without human_viz for the baseline."""
+def _profile(tmp: Path, with_view: bool, viz_overrides: dict | None = None) -> Path:
+    """overhead_ne with absolute params paths; without human_viz for the baseline; `viz_overrides`:
+    human_viz parameters of the variant."""
     from exo_bringup.graph_tools.profile import find_profile
 
     src = find_profile("overhead_ne")
@@ -49,9 +54,13 @@ def _profile(tmp: Path, with_view: bool) -> Path:
         if n["name"] == "human_viz" and not with_view:
             continue
         n["parameters"] = [str((src.parent / p).resolve()) if isinstance(p, str) else p for p in n.get("parameters", [])]
+        if n["name"] == "human_viz" and viz_overrides:
+            n["parameters"].append(dict(viz_overrides))
         nodes.append(n)
     data["nodes"] = nodes
-    out = tmp / f"overhead_ne_{'view' if with_view else 'noview'}.yaml"
+    tag = "view" if with_view else "noview"
+    tag += "".join(f"_{k}-{v}" for k, v in (viz_overrides or {}).items())
+    out = tmp / f"overhead_ne_{tag}.yaml"
     out.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     return out
 
@@ -103,7 +112,10 @@ class CpuSampler:
         return out
 
 
-VARIANTS = ("without", "server", "browser")
+VARIANTS = ("without", "server", "browser", "server_on_state")
+# human_viz parameters of a variant: server_on_state draws /tf on each state's arrival (draw_after:
+# state), as before human_viz waited for the torques (the A/B of that change, in one run)
+VIZ_OVERRIDES = {"server_on_state": {"draw_after": "state"}}
 
 
 def run_one(tmp: Path, k: int, variant: str, duration: float, env: dict) -> dict:
@@ -115,12 +127,13 @@ def run_one(tmp: Path, k: int, variant: str, duration: float, env: dict) -> dict
     d.mkdir(parents=True)
     with_view = variant != "without"
     view = View(env, browser=variant == "browser") if with_view else None
+    profile = _profile(tmp, with_view, VIZ_OVERRIDES.get(variant))
     sampler = CpuSampler()
     t0 = time.monotonic()
     load0 = os.getloadavg()[0]
     cpu0 = psutil.cpu_times()
     try:
-        bag = demo.run_session("NE", _profile(tmp, with_view), d, duration, env, progress=lambda *_: None,
+        bag = demo.run_session("NE", profile, d, duration, env, progress=lambda *_: None,
                                wall_limit=60.0 + 4 * duration)
     finally:
         cpu1 = psutil.cpu_times()
@@ -139,7 +152,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=20.0, help="simulated s per session (default 20)")
     ap.add_argument("--repeats", type=int, default=2, help="runs of each variant, alternated (default 2)")
-    ap.add_argument("--variants", default=",".join(VARIANTS), help=f"among {', '.join(VARIANTS)}")
+    ap.add_argument("--variants", default="without,server,browser", help=f"among {', '.join(VARIANTS)}")
     args = ap.parse_args(argv)
     variants = [v.strip() for v in args.variants.split(",") if v.strip()]
     if "without" not in variants or set(variants) - set(VARIANTS):

@@ -27,6 +27,11 @@ class LatestMessage:
     def put(self, data) -> None:
         self._data = data
 
+    @property
+    def pending(self) -> bool:
+        """A message not taken yet."""
+        return self._data is not None
+
     def take(self):
         """The newest message not taken yet, decoded (None if nothing new)."""
         data, self._data = self._data, None

@@ -27,6 +27,9 @@ class HumanVizParams(ParamsBase):
     min_force_n: float = param(0.5, "forces below this are not drawn", unit="N", low=0.0)
     tf_rate_hz: float = param(30.0, "highest /tf rate (0 = every human_state)", unit="Hz", low=0.0, high=2000.0)
     markers_rate_hz: float = param(20.0, "marker array rate", unit="Hz", low=0.1, high=120.0)
+    draw_after: str = param("torques", "when /tf and the markers are computed: right after the estimator's torques "
+                            "arrive (out of the estimator's way; on the state / the markers timer while no torques "
+                            "come) or on each state's arrival", choices=("torques", "state"))
     nice: int = param(10, "process priority increment (os.nice) taken at start: on the acquisition machine the "
                       "drawing gets the CPU the estimation graph leaves (0: same priority)", low=0, high=19)
     queue_depth: int = param(5, "subscription depth of the inputs (best effort: never slows the graph)",

@@ -24,8 +24,17 @@ draws: the messages arrive serialized (rclpy ``raw``) and a callback only stores
 30), the other inputs when the markers are built (``markers_rate_hz``, 20). Measured in the
 simulated WE session (`exo demo --sessions WE`, py-spy, 2026-12-17): the node took 40 % of a core
 decoding every 60 Hz message of five topics and computing /tf for each state, 30 % after.
+When it draws (``draw_after``): by default /tf and the markers are computed right after a frame's
+joint torques arrive, the newest state's /tf (if due at ``tf_rate_hz``) and the markers (if due at
+``markers_rate_hz``). On 2 cores, drawing on the state's arrival ran while the estimator solved
+that same state, on the other core: human_viz's decoding, forward kinematics and publishing, and
+the recorder's and `exo view`'s receiving of /tf, all fell in the estimator's time
+(bench_view_latency, docs/graph.md). While no torques come (none for ``TORQUES_FLOWING_S``: no
+estimator, a replay of states only), /tf is computed on the state's arrival and the markers on
+their timer, as with ``draw_after: state``.
 Composable (exo_bringup ``compose``): in one process the local bus hands over message objects,
-which `LatestMessage` passes through.
+which `LatestMessage` passes through (there, the torques' local delivery runs before their DDS
+hand-off: compose human_viz with ``draw_after: state``).
 """
 from __future__ import annotations
 
@@ -50,6 +59,24 @@ from exo_viz.params import HumanVizParams
 from exo_viz.scene.subject import SubjectScene
 
 NODE_NAME = "human_viz"
+TORQUES_FLOWING_S = 0.5  # torques within this long: the drawing waits for them (draw_after: torques)
+
+
+class Schedule:
+    """A fixed-rate schedule of a jittery stream: 30 Hz of a 60 Hz stream stays 30 Hz, and a gap is
+    never followed by a burst. `period` 0: always due."""
+
+    def __init__(self, period: float) -> None:
+        self.period, self.next = period, -1e9
+
+    def due(self, now: float) -> bool:
+        if not self.period:
+            return True
+        if now < self.next:
+            return False
+        # on schedule (a late sample keeps the phase); after a gap the schedule restarts from now
+        self.next = self.next + self.period if now - self.next < self.period else now + self.period
+        return True
 
 
 def build_scene(p: HumanVizParams) -> SubjectScene:
@@ -86,8 +113,10 @@ class HumanViz(ExoNode):
         s = self.scene
         self.states = self.tf_sent = self.markers_sent = self.errors = 0
         self.last_error = ""
-        self._next_tf = -1e9
-        self._tf_period = 1.0 / p.tf_rate_hz if p.tf_rate_hz > 0 else 0.0
+        self._tf_due = Schedule(1.0 / p.tf_rate_hz if p.tf_rate_hz > 0 else 0.0)
+        self._markers_due = Schedule(1.0 / p.markers_rate_hz)
+        self._after_torques = p.draw_after == "torques"
+        self._torques_at = -1e9  # monotonic time of the latest torques
         self._dirty = False
         self._stamp = None
         self._tf_encoder = V.TfEncoder(s.tree.edges)   # /tf as CDR bytes: ~0.1 ms per state
@@ -107,12 +136,15 @@ class HumanViz(ExoNode):
                 (LinkWrenches, p.external_topic, s.on_external)):
             latest = LatestMessage(msg_type)
             self._inputs.append((latest, self._guard(fn)))
-            self.create_subscription(msg_type, topic, self._store(latest), small, raw=raw)
+            store = self._store(latest)
+            if msg_type is JointTorques:
+                store = self._on_torques(store)
+            self.create_subscription(msg_type, topic, store, small, raw=raw)
         self.create_subscription(GameStatus, p.status_topic, self._guard(s.on_status), small)
         target_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(GameTarget, p.target_topic, self._guard(s.on_target), target_qos)
-        self.create_timer(1.0 / p.markers_rate_hz, self._publish_markers)
+        self.create_timer(1.0 / p.markers_rate_hz, self._markers_timer)
         if p.diagnostic_period_s > 0:
             self.create_timer(p.diagnostic_period_s, self._diagnostics)
         self.get_logger().info(
@@ -136,16 +168,36 @@ class HumanViz(ExoNode):
             self._dirty = True
         return run
 
+    def _torques_flowing(self, now: float) -> bool:
+        return self._after_torques and now - self._torques_at < TORQUES_FLOWING_S
+
+    def _on_torques(self, store):
+        def run(data):
+            store(data)
+            self._torques_at = now = time.monotonic()
+            if self._after_torques:  # the frame is estimated: draw now, out of the estimator's way
+                self._publish_tf(now)
+                if self._markers_due.due(now):
+                    self._publish_markers()
+        return run
+
     def _on_state(self, data) -> None:
         self._state.put(data)
         self.states += 1
         self._dirty = True
         now = time.monotonic()
-        if self._tf_period:
-            if now < self._next_tf:
-                return  # not decoded: the next one due is
-            # on a fixed schedule (30 Hz of a jittery 60 Hz stream stays 30 Hz), never a burst after a gap
-            self._next_tf = max(self._next_tf + self._tf_period, now)
+        if not self._torques_flowing(now):
+            self._publish_tf(now)
+
+    def _markers_timer(self) -> None:
+        now = time.monotonic()
+        if not self._torques_flowing(now) and self._markers_due.due(now):
+            self._publish_markers()
+
+    def _publish_tf(self, now: float) -> None:
+        """The /tf of the newest state not drawn yet, if one is due (else not decoded)."""
+        if not self._state.pending or not self._tf_due.due(now):
+            return
         try:
             msg = self._state.take()
             self.scene.on_state(msg)
