@@ -17,6 +17,8 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
   this build's), so that a change is measured against its baseline in the same run;
 - the variants of one repeat run in turn (deployment, view, executor, code), repeats after
   each other, so that a drift of the machine's speed during the run biases none of them;
+- `--pin no,yes`: the one-process deployment also with the profile's ``cpu_affinity``: the one
+  process on the last CPU, the recorder, the senders and this script on the others;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
@@ -80,8 +82,14 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+def split_cpus() -> tuple[set, set]:
+    """(the last CPU, the others): the one process's and everything else's with --pin."""
+    have = set(os.sched_getaffinity(0))
+    return {max(have)}, have - {max(have)}
+
+
 def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: int, bag: Path,
-            with_view: bool = False) -> Path:
+            with_view: bool = False, pin: bool = False) -> Path:
     urdf = "exoSubject01"
     params = {
         "xsens_ingest": {"port": mvn_port, "mvn_rate_hz": rate},
@@ -105,7 +113,10 @@ def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: i
         data["one_process"] = list(CHAIN)
     elif deployment == "suit_process":
         data["one_process"] = [n for n in CHAIN if n != "insole_ingest"]
-    path = tmp / f"latency_{deployment}_{rate:g}{'_view' if with_view else ''}.yaml"
+    if pin:
+        chain, rest = split_cpus()
+        data["cpu_affinity"] = {"one_process": sorted(chain), "others": sorted(rest)}
+    path = tmp / f"latency_{deployment}_{rate:g}{'_view' if with_view else ''}{'_pinned' if pin else ''}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
 
@@ -121,13 +132,24 @@ def _cpu(procs) -> dict:
     return out
 
 
-def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False) -> dict:
+def pin_process(pid: int, cpus: set) -> None:
+    """Every thread of process `pid` on `cpus` (sched_setaffinity is per thread; threads created
+    later inherit their creator's set)."""
+    for tid in os.listdir(f"/proc/{pid}/task"):
+        try:
+            os.sched_setaffinity(int(tid), cpus)
+        except OSError:  # a thread that ended
+            pass
+
+
+def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False,
+            pin: bool = False) -> dict:
     import psutil
 
     tmp = Path(tempfile.mkdtemp(prefix=f"bench-latency-{deployment}-"))
     mvn_port, shoe_port = _free_port(), _free_port()
     bag = tmp / "bag"
-    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag, with_view)
+    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag, with_view, pin)
     launch = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "launch", str(prof), "--timeout", "10"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
                               start_new_session=True)
@@ -155,6 +177,9 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
+    chain_cpu, rest_cpus = split_cpus()
+    if pin:  # the graph's processes by the profile (cpu_affinity); the senders and this script here
+        pin_process(os.getpid(), rest_cpus)
     cpu0 = _cpu(kids)
     # the shoes first: their sender takes ~3 s to start (its imports) against ~1 s for the suit's,
     # and until the first shoe sample every state waits for the shoes (startup_timeout_s) and is then
@@ -163,6 +188,8 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     shoes = subprocess.Popen(["fake_shoe_sender", "--port", str(shoe_port), "--rate", "1000",
                               "--duration", str(seconds + SHOES_LEAD_S + 2.0)], env=env,
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if pin:
+        pin_process(shoes.pid, rest_cpus)
     first = shoes.stdout.readline()
     if "streaming" not in first:
         raise RuntimeError(f"fake_shoe_sender did not start: {first}")
@@ -170,6 +197,8 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     senders = [subprocess.Popen(["fake_mvn_sender", "--port", str(mvn_port), "--rate", str(rate),
                                  "--duration", str(seconds)], env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True), shoes]
+    if pin:
+        pin_process(senders[0].pid, rest_cpus)
     for s in senders:
         s.wait(timeout=seconds + 60)
     time.sleep(1.5)
@@ -183,6 +212,8 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     os.killpg(launch.pid, signal.SIGINT)
     launch.wait(timeout=60)
     th.join(timeout=5)
+    if pin:
+        os.sched_setaffinity(0, chain_cpu | rest_cpus)
     wall = seconds
     cpu = {cpu1[p][0]: 100.0 * (cpu1[p][1] - cpu0.get(p, (None, cpu1[p][1]))[1]) / wall for p in cpu1}
     sent = int(round(seconds * rate))
@@ -242,7 +273,11 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
+    ap.add_argument("--pin", default="no", help="no,yes: also (or only) run with the one process on the last "
+                    "CPU (profile cpu_affinity) and every other process, senders included, on the others "
+                    "(one_process only)")
     args = ap.parse_args(argv)
+    pins = [x.strip() == "yes" for x in args.pin.split(",")]
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
@@ -258,14 +293,15 @@ def main(argv=None) -> int:
     if args.before:
         codes = {f"before {args.before}": before_env(env, args.before, Path(tempfile.gettempdir()) / "bench-latency"),
                  "": env}
-    runs = [(rate, dep, v, ex, code) for rate in rates for _ in range(args.repeats) for dep in deps for v in variants
-            for ex in executors for code in codes]
-    for rate, dep, v, ex, code in runs:
+    runs = [(rate, dep, v, ex, code, pin) for rate in rates for _ in range(args.repeats) for dep in deps
+            for v in variants for ex in executors for code in codes for pin in pins
+            if not (pin and dep != "one_process")]
+    for rate, dep, v, ex, code, pin in runs:
         if True:
             print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"
-                  f"{f', code {code}' if code else ''} ...", flush=True)
-            r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v)
-            r["executor"] = ex + (f" ({code})" if code else "")
+                  f"{f', code {code}' if code else ''}{', pinned' if pin else ''} ...", flush=True)
+            r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin)
+            r["executor"] = ex + (f" ({code})" if code else "") + (" pinned" if pin else "")
             results.append(r)
             if v:
                 print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
@@ -298,7 +334,8 @@ def main(argv=None) -> int:
     if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
-                for v, ex in ((v, ex + (f" ({c})" if c else "")) for v in variants for ex in executors for c in codes):
+                for v, ex in ((v, ex + (f" ({c})" if c else "") + (" pinned" if pin else "")) for v in variants
+                              for ex in executors for c in codes for pin in pins):
                     rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v
                           and r["executor"] == ex]
                     med = [r["stats"]["end to end"][0] for r in rs]

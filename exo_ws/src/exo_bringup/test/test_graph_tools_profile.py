@@ -120,3 +120,25 @@ def test_profile_level_errors(tmp_path):
     (tmp_path / "bad.yaml").write_text("nodes: [\n")
     with pytest.raises(ProfileError, match="bad.yaml: not valid YAML"):
         load_profile(tmp_path / "bad.yaml")
+
+
+def test_cpu_affinity(tmp_path):
+    import os
+
+    cpu = max(os.sched_getaffinity(0))
+    two = [node(), node(name="other")]
+    p = parse_profile({"nodes": two, "one_process": ["fake_imu"], "cpu_affinity": {"one_process": [cpu],
+                                                                                     "others": [0, 0]}},
+                      source=tmp_path / "x.yaml")
+    assert p.cpus_of("one_process") == (cpu,) and p.cpus_of("other") == (0,)
+    p = parse_profile({"nodes": two, "cpu_affinity": {"other": [cpu]}}, source=tmp_path / "x.yaml")
+    assert p.cpus_of("other") == (cpu,) and p.cpus_of("fake_imu") is None
+    bad = [({"nope": [0]}, r"cpu_affinity\.nope: not a process of the profile \(fake_imu, other, others\)"),
+           ({"one_process": [0]}, r"cpu_affinity\.one_process: not a process"),  # nothing is composed
+           ({"other": []}, r"cpu_affinity\.other: a non-empty list of CPU numbers"),
+           ({"other": [True]}, r"cpu_affinity\.other: a non-empty list of CPU numbers"),
+           ({"other": [cpu + 1000]}, rf"cpu_affinity\.other: CPU {cpu + 1000} not available here \(this machine: "),
+           ([0], r"cpu_affinity: a mapping")]
+    for aff, message in bad:
+        with pytest.raises(ProfileError, match=message):
+            parse_profile({"nodes": two, "cpu_affinity": aff}, source=tmp_path / "x.yaml")

@@ -131,3 +131,18 @@ def test_signal_handler_takes_no_lock_so_ctrl_c_cannot_deadlock():
     assert not blocked, "the signal handler waited for the run loop's lock"
     result = sup.run()  # the recorded signal stops the run as soon as it starts
     assert result.exit_code == 0
+
+
+def test_a_process_runs_on_its_cpus():
+    """ProcessPlan.cpus (profile cpu_affinity): the child and the threads it starts keep to them."""
+    cpu = max(os.sched_getaffinity(0))
+    code = ("import os, threading\nseen = []\nt = threading.Thread(target=lambda: seen.append(sorted("
+            "os.sched_getaffinity(0))))\nt.start(); t.join()\nprint('cpus', sorted(os.sched_getaffinity(0)), seen[0], "
+            "flush=True)\nimport time\nwhile True: time.sleep(0.05)")
+    result, lines = run([plan("pinned", code, cpus=(cpu,)), plan("free", code)],
+                        stop_on=[("pinned", "cpus", 1), ("free", "cpus", 1)], duration=30)
+    assert result.exit_code == 0, lines
+    assert f"[pinned] cpus [{cpu}] [{cpu}]" in lines, lines
+    every = sorted(os.sched_getaffinity(0))
+    assert f"[free] cpus {every} {every}" in lines, lines
+    assert any(f"started 'pinned'" in line and f"CPUs {cpu}" in line for line in lines), lines

@@ -30,6 +30,7 @@ class ProcessPlan:
     required: bool = True
     respawn: bool = False
     respawn_delay: float = 1.0
+    cpus: tuple[int, ...] | None = None  # CPU affinity of the process (profile cpu_affinity), None = any
 
     def shell_line(self) -> str:
         """The command as one shell line, with the profile's env additions in front."""
@@ -86,7 +87,7 @@ def _composed_plan(nodes: list[NodeSpec], profile: Profile, override_dir: Path, 
         extra.update(node.env)
     env = {**OUTPUT_ENV, **base, **extra}
     return ProcessPlan(name="+".join(n.name for n in nodes), argv=tuple(argv + ros), env=env, extra_env=extra,
-                       required=any(n.required for n in nodes))
+                       required=any(n.required for n in nodes), cpus=profile.cpus_of("one_process"))
 
 
 def _plan(node: NodeSpec, exe: Path, profile: Profile, override_dir: Path, base: dict) -> ProcessPlan:
@@ -101,4 +102,5 @@ def _plan(node: NodeSpec, exe: Path, profile: Profile, override_dir: Path, base:
         required=node.required,
         respawn=node.respawn,
         respawn_delay=node.respawn_delay,
+        cpus=profile.cpus_of(node.name),
     )

@@ -32,6 +32,13 @@ messages between them handed over as objects, no serialization); the others stay
 their own. Composed nodes keep their profile names, parameter files and remappings; namespaces,
 ``arguments`` and ``respawn`` are not supported for them.
 
+CPUs (optional): ``cpu_affinity: {one_process: [1], others: [0]}`` keeps each named process's
+threads on those CPUs (Linux ``sched_setaffinity``, set in the child before it starts): a node
+name, ``one_process`` (the composed process) or ``others`` (every process not named). On the
+2-core test machine, the one process alone on one CPU and the rest (recorder, senders) on the
+other took the 60 Hz end-to-end p99 from 7.8-100 ms to 6.6-8.5 ms (docs/graph.md). A CPU the
+machine does not have is an error naming it.
+
 The project's profiles are installed in exo_bringup's share folder (`profiles_dir()`, found
 through the ament index); `find_profile` takes a path or the name of one of them
 (``exo launch overhead_ne``).
@@ -55,7 +62,7 @@ NODE_KEYS = {
     "package", "executable", "name", "namespace", "parameters", "remappings", "env",
     "arguments", "respawn", "respawn_delay", "required",
 }
-PROFILE_KEYS = {"nodes", "env", "one_process"}
+PROFILE_KEYS = {"nodes", "env", "one_process", "cpu_affinity"}
 
 ParamValue = Union[bool, int, float, str, list, dict]
 
@@ -132,6 +139,11 @@ class Profile:
     nodes: tuple[NodeSpec, ...]
     env: dict[str, str] = field(default_factory=dict)
     one_process: tuple[str, ...] = ()  # names of the nodes run together by `compose` (in this order)
+    cpu_affinity: dict[str, tuple[int, ...]] = field(default_factory=dict)  # process -> CPUs (see above)
+
+    def cpus_of(self, process: str) -> tuple[int, ...] | None:
+        """The CPUs of a node's process (its name, or "one_process"), None = not restricted."""
+        return self.cpu_affinity.get(process, self.cpu_affinity.get("others"))
 
 
 def load_profile(path: str | Path) -> Profile:
@@ -181,7 +193,33 @@ def parse_profile(data: Any, source: Path) -> Profile:
                                "not supported in one process")
     if len(set(one)) != len(one):
         raise ProfileError(f"{where}: one_process: a node is listed twice")
-    return Profile(source=source, nodes=nodes, env=env, one_process=tuple(one))
+    cpus = _parse_cpu_affinity(data.get("cpu_affinity", {}), set(names) - set(one), bool(one), where)
+    return Profile(source=source, nodes=nodes, env=env, one_process=tuple(one), cpu_affinity=cpus)
+
+
+def _parse_cpu_affinity(data: Any, processes: set, composed: bool, where: str) -> dict:
+    """``cpu_affinity``: {process: [cpu, ...]} with processes the profile runs and CPUs this
+    machine has."""
+    if not isinstance(data, dict):
+        raise ProfileError(f"{where}: cpu_affinity: a mapping of process name -> list of CPU numbers")
+    import os
+
+    have = sorted(os.sched_getaffinity(0))
+    known = processes | {"others"} | ({"one_process"} if composed else set())
+    out = {}
+    for name, cpus in data.items():
+        at = f"cpu_affinity.{name}"
+        if name not in known:
+            raise ProfileError(f"{where}: {at}: not a process of the profile ({', '.join(sorted(known))})")
+        if not isinstance(cpus, list) or not cpus or not all(isinstance(c, int) and not isinstance(c, bool)
+                                                              for c in cpus):
+            raise ProfileError(f"{where}: {at}: a non-empty list of CPU numbers, got {cpus!r}")
+        missing = [c for c in cpus if c not in have]
+        if missing:
+            raise ProfileError(f"{where}: {at}: CPU {', '.join(map(str, missing))} not available here "
+                               f"(this machine: {', '.join(map(str, have))})")
+        out[str(name)] = tuple(sorted(set(cpus)))
+    return out
 
 
 def _parse_node(item: Any, base: Path, where: str, at: str) -> NodeSpec:

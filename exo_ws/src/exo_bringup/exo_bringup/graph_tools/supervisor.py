@@ -164,7 +164,7 @@ class Supervisor:
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             start_new_session=True,
-            preexec_fn=_die_with_parent,
+            preexec_fn=_child_setup(plan.cpus),
         )
         child.pgid = child.proc.pid
         child.starts += 1
@@ -172,7 +172,8 @@ class Supervisor:
         child.respawn_at = None
         child.reader = threading.Thread(target=self._pump, args=(child.plan.name, child.proc), daemon=True)
         child.reader.start()
-        self.log(f"started '{plan.name}' (pid {child.proc.pid})")
+        on = f", CPUs {','.join(map(str, plan.cpus))}" if plan.cpus is not None else ""
+        self.log(f"started '{plan.name}' (pid {child.proc.pid}{on})")
 
     def _pump(self, name: str, proc: subprocess.Popen) -> None:
         assert proc.stdout is not None
@@ -267,6 +268,17 @@ class Supervisor:
                     pass
             if child.proc is not None:
                 child.proc.wait()
+
+
+def _child_setup(cpus):
+    """The child's set-up before exec: die with the parent, and run on `cpus` (None: any)."""
+    if cpus is None:
+        return _die_with_parent
+
+    def setup() -> None:
+        _die_with_parent()
+        os.sched_setaffinity(0, cpus)  # before exec: every thread of the node inherits it
+    return setup
 
 
 def _die_with_parent() -> None:
