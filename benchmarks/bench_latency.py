@@ -17,8 +17,9 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
   this build's), so that a change is measured against its baseline in the same run;
 - the variants of one repeat run in turn (deployment, view, executor, code), repeats after
   each other, so that a drift of the machine's speed during the run biases none of them;
-- `--pin no,yes`: the one-process deployment also with the profile's ``cpu_affinity``: the one
-  process on the last CPU, the recorder, the senders and this script on the others;
+- `--pin no,yes`: also with the profile's ``cpu_affinity``: the one process (separate: xsens_ingest,
+  human_state and torque_estimator) on the last CPU, the recorder (and insole_ingest), the
+  senders and this script on the others;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
@@ -115,7 +116,10 @@ def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: i
         data["one_process"] = [n for n in CHAIN if n != "insole_ingest"]
     if pin:
         chain, rest = split_cpus()
-        data["cpu_affinity"] = {"one_process": sorted(chain), "others": sorted(rest)}
+        if deployment == "separate":  # the suit's chain on one CPU, the shoes and the recorder on the other
+            data["cpu_affinity"] = {n: sorted(chain) for n in CHAIN if n != "insole_ingest"} | {"others": sorted(rest)}
+        else:
+            data["cpu_affinity"] = {"one_process": sorted(chain), "others": sorted(rest)}
     path = tmp / f"latency_{deployment}_{rate:g}{'_view' if with_view else ''}{'_pinned' if pin else ''}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
@@ -274,8 +278,8 @@ def main(argv=None) -> int:
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
     ap.add_argument("--pin", default="no", help="no,yes: also (or only) run with the one process on the last "
-                    "CPU (profile cpu_affinity) and every other process, senders included, on the others "
-                    "(one_process only)")
+                    "CPU (profile cpu_affinity; separate: the suit's chain) and every other process, senders "
+                    "included, on the others")
     args = ap.parse_args(argv)
     pins = [x.strip() == "yes" for x in args.pin.split(",")]
     env = dict(os.environ)
@@ -295,7 +299,7 @@ def main(argv=None) -> int:
                  "": env}
     runs = [(rate, dep, v, ex, code, pin) for rate in rates for _ in range(args.repeats) for dep in deps
             for v in variants for ex in executors for code in codes for pin in pins
-            if not (pin and dep != "one_process")]
+            if not (pin and dep == "suit_process")]
     for rate, dep, v, ex, code, pin in runs:
         if True:
             print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"

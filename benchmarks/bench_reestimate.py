@@ -24,7 +24,9 @@ assembly, estimator, output (message build + serialization + MCAP write).
 
 Checks: the after bags of jobs=1 and jobs=N hold the same bytes; before vs after: same messages in
 the same order, human_state/joint_states bytes equal, the estimator's torques within 1e-9 N m.
-``--minutes 3`` for a shorter run; ``--no-before``, ``--no-sequential`` to skip runs.
+``--minutes 3`` for a shorter run; ``--no-before``, ``--no-sequential`` to skip runs; ``--suit-only``:
+the session without its shoes (ground contacts detected from the feet's motion; until they were
+detected in the sequential stage, 2026-12-18, that forced ``--jobs 1``).
 Single-threaded BLAS in every process.
 """
 from __future__ import annotations
@@ -46,6 +48,9 @@ from collections import defaultdict  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
+# --suit-only: no shoes, the feet's wrenches from the centroidal equations and the contacts detected
+# from the feet's motion (the left hand's support then unmeasured and ignored)
+SUIT_PARAMS = "torque_estimator:\n  ros__parameters:\n    ground_contacts: estimated\n    unknown_wrench_links: []\n"
 BEFORE = "8960408"  # main when the batched / multi-process re-estimation started
 PURE_PACKAGES = ("exo_bag", "exo_estimation", "exo_runtime")  # the code `exo reestimate` runs
 STAGES = ("read", "decode", "human_state", "sync+frame", "estimator", "output")
@@ -221,16 +226,33 @@ def prefix_bag(bag, out, seconds: float) -> Path:
     return out
 
 
+def without_topic(bag, out, topic: str) -> Path:
+    """`bag` without `topic`, copied message by message."""
+    from exo_bag.reader import BagReader
+    from exo_bag.writer import BagWriter
+    out = Path(out)
+    if out.exists():
+        return out
+    rd = BagReader(bag)
+    with BagWriter(out, custom_data=rd.custom_data) as w:
+        for t, typ in rd.topics.items():
+            if t != topic:
+                w.add_topic(t, typ)
+        for m in rd.messages([t for t in rd.topics if t != topic]):
+            w.write(m.topic, m.timestamp, m.data)
+    return out
+
+
 def estimator_frames(bag, out, n):
     """The estimator frames of the first n states (the output bag's human_state + the input's groups)."""
     from exo_bag.reader import BagReader
     from exo_estimation import convert
     rd = BagReader(bag)
-    groups: dict = {"imu": {}, "shoes": {}}
-    for m in rd.messages(["xsens/imu_frame", "shoes/wrenches"]):
+    groups: dict = {"imu": {}} | ({"shoes": {}} if "/shoes/wrenches" in rd.topics else {})
+    for m in rd.messages(["xsens/imu_frame"] + (["shoes/wrenches"] if "shoes" in groups else [])):
         g = groups["imu" if m.topic.endswith("imu_frame") else "shoes"]
         g[m.timestamp] = m
-        if len(groups["imu"]) > n + 10 and len(groups["shoes"]) > n + 10:
+        if all(len(g) > n + 10 for g in groups.values()):
             break
     frames = []
     for m in BagReader(out).messages(["human_state"]):
@@ -239,7 +261,7 @@ def estimator_frames(bag, out, n):
         st = m.decode()
         ts = st.header.stamp.sec * 10**9 + st.header.stamp.nanosec
         pick = {k: g[min(g, key=lambda x: abs(x - ts))].decode() for k, g in groups.items()}
-        frames.append(convert.estimator_frame_from_msgs(st, pick["imu"], pick["shoes"], None))
+        frames.append(convert.estimator_frame_from_msgs(st, pick["imu"], pick.get("shoes"), None))
     return frames
 
 
@@ -288,6 +310,8 @@ def main(argv=None) -> int:
     ap.add_argument("--stage-minutes", type=float, default=2.0, help="session prefix of the per-stage runs (0: none)")
     ap.add_argument("--base-frames", type=int, default=1800, help="frames of the core-alone baseline")
     ap.add_argument("--keep", default="", help="directory to keep the bags in")
+    ap.add_argument("--suit-only", action="store_true",
+                    help="the session without its shoes: ground contacts detected from the feet's motion")
     ap.add_argument("--child", default="", help=argparse.SUPPRESS)
     ap.add_argument("--bag", default="", help=argparse.SUPPRESS)
     ap.add_argument("--out", default="", help=argparse.SUPPRESS)
@@ -302,18 +326,22 @@ def main(argv=None) -> int:
     root = Path(args.keep or tempfile.mkdtemp(prefix="bench_reest_"))
     root.mkdir(parents=True, exist_ok=True)
     params = root / "params.yaml"
-    params.write_text(PARAMS)
+    params.write_text(PARAMS + (SUIT_PARAMS if args.suit_only else ""))
     bag = root / f"session_{args.minutes:g}min"
     if not bag.exists():
         t0 = time.perf_counter()
         n = write_simulated_bag(bag, args.minutes * 60.0, repeat_after=min(args.block, args.minutes * 60.0))
         print(f"generated {bag} ({n} frames) in {time.perf_counter() - t0:.1f} s", flush=True)
+    if args.suit_only:
+        bag = without_topic(bag, root / f"session_{args.minutes:g}min_suit_only", "/shoes/wrenches")
     before = None
     if not args.no_before:
         before = Before(root, args.before)
         before("warm")  # the before tree's Numba kernels into its cache, not timed
         print(f"before: commit {args.before}, extracted to {before.src}", flush=True)
-    core = EstimatorPipeline(TorqueEstimatorParams(session="NE", mode=args.mode)).core
+    from exo_estimation.estimation.params import EstimatorParams
+    est_params = EstimatorParams(ground_contacts="estimated", unknown_wrench_links=()) if args.suit_only else None
+    core = EstimatorPipeline(TorqueEstimatorParams(session="NE", mode=args.mode), est_params).core
     core.warm_up()
     variants = ([] if args.no_sequential else [1]) + [args.jobs]
     runs: dict = defaultdict(list)

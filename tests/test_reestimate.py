@@ -321,11 +321,9 @@ def test_bag_of_the_former_nested_messages_reestimates_the_same(sim_bag, tmp_pat
     assert a.keys() == b.keys() and max(np.max(np.abs(a[k] - b[k])) for k in a) <= 1e-9
 
 
-def test_suit_only_session_without_shoes(sim_bag, tmp_path):
-    """A bag without any shoe topic re-estimates with ground_contacts: estimated (the feet from the
-    centroidal equations); without that setting the error says what to set."""
+def _suit_only(d, tmp_path):
+    """The simulated bag without its shoes, and the parameters of a suit-only session."""
     from exo_bag.writer import BagWriter
-    d, n, out, _ = sim_bag
     bag = tmp_path / "suit_only"
     rd = BagReader(d / "in")
     with BagWriter(bag, custom_data={"subject": "sim3", "session": "NE"}) as w:
@@ -334,11 +332,19 @@ def test_suit_only_session_without_shoes(sim_bag, tmp_path):
                 w.add_topic(t, typ)
         for m in rd.messages(["/xsens/imu_frame", "/xsens/segments"]):
             w.write(m.topic, m.timestamp, m.data)
-    with pytest.raises(Exception, match="ground_contacts: estimated"):
-        reestimate(bag, tmp_path / "x", params_file=str(d / "p.yaml"), progress_stream=None)
     p = tmp_path / "suit.yaml"
     p.write_text(PARAMS + "torque_estimator:\n  ros__parameters:\n    ground_contacts: estimated\n"
                  "    unknown_wrench_links: []\n")
+    return bag, p
+
+
+def test_suit_only_session_without_shoes(sim_bag, tmp_path):
+    """A bag without any shoe topic re-estimates with ground_contacts: estimated (the feet from the
+    centroidal equations); without that setting the error says what to set."""
+    d, n, out, _ = sim_bag
+    bag, p = _suit_only(d, tmp_path)
+    with pytest.raises(Exception, match="ground_contacts: estimated"):
+        reestimate(bag, tmp_path / "x", params_file=str(d / "p.yaml"), progress_stream=None)
     s = reestimate(bag, tmp_path / "suit_out", params_file=str(p), progress_stream=None)
     assert s["estimates"] == n and s["dropped"] == 0
     rd2 = BagReader(tmp_path / "suit_out")
@@ -350,3 +356,44 @@ def test_suit_only_session_without_shoes(sim_bag, tmp_path):
     # the right arm does not depend on the feet: its torques stay close to the shoes' estimate
     # (the left hand's 15 N on the screen is now ignored: unknown_wrench_links [])
     assert max(abs(a[k][j] - tau[k][j]) for k in a) < 1.0
+
+
+def test_detected_contacts_any_jobs_same_as_the_estimator_in_order(sim_bag, tmp_path, monkeypatch):
+    """Contacts detected from the feet's motion (no recorded flags) are detected in frame order
+    before the frames are solved, so --jobs 2 writes the bag of --jobs 1 byte for byte; and the
+    torques are those of the estimator solving the same frames one by one with its own detector
+    (the live node's path), bit for bit."""
+    from exo_estimation import convert
+    from exo_estimation.estimation import ground_contact
+    from exo_estimation.estimation.estimator_core import TorqueEstimatorCore, TorqueEstimatorParams
+    from exo_estimation.estimation.params import EstimatorParams
+    from exo_runtime.parameters import from_ros_yaml
+
+    d, n, _, _ = sim_bag
+    bag, p = _suit_only(d, tmp_path)
+    a, b = tmp_path / "j1", tmp_path / "j2"
+    sa = reestimate(bag, a, params_file=str(p), progress_stream=None, jobs=1, chunk=8)
+    sb = reestimate(bag, b, params_file=str(p), progress_stream=None, jobs=2, chunk=8)
+    assert sa["estimates"] == sb["estimates"] == n
+    assert sb["jobs"] == 2  # solved in two worker processes (it was forced to 1 before)
+    A, B = _messages(a), _messages(b)
+    assert len(A) == 6 * n and A == B
+    # the node's path: the estimator's own detector, frame by frame in stamp order
+    te, ep = from_ros_yaml(str(p), "torque_estimator", TorqueEstimatorParams, EstimatorParams)
+    core = TorqueEstimatorCore(te, ep)
+    flags = []
+    orig = ground_contact.ContactDetector.update
+    monkeypatch.setattr(ground_contact.ContactDetector, "update",
+                        lambda self, t, soles: flags.append(orig(self, t, soles)) or flags[-1])
+    rd = BagReader(a)
+    states = [m.decode() for m in rd.messages(["/human_state"])]
+    imus = {(m.decode().header.stamp.sec, m.decode().header.stamp.nanosec): m.decode()
+            for m in BagReader(bag).messages(["/xsens/imu_frame"])}
+    mine = torques(a)
+    worst = 0.0
+    for st in states:
+        key = (st.header.stamp.sec, st.header.stamp.nanosec)
+        r = core.est.estimate(convert.estimator_frame_from_msgs(st, imus[key]), want_var=core.want_var)
+        worst = max(worst, float(np.max(np.abs(r.tau - mine[key]))))
+    assert len(flags) == n and any(all(f) for f in flags)  # the detector ran on every frame: feet down
+    assert worst == 0.0, worst

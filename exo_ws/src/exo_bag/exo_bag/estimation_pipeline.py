@@ -279,6 +279,12 @@ class EstimatorPipeline:
         self.core = TorqueEstimatorCore(self.params, est_params or EstimatorParams())
         self.model, self.mode, self.session = self.core.model, self.core.mode, self.core.session
         self.complete = complete
+        # ground contacts detected from the feet's motion (no recorded flags): the detector follows
+        # the frames in order, so it runs here, on each job as it is released (the sequential
+        # stage), and the job carries the feet it found as a "contacts" group: the frames can then
+        # be solved in any order and in any process (--jobs N) with the same result
+        est = self.core.est
+        self.detector = est.contact_detector if "contacts" not in self.core.groups else None
         p = self.params
         self.topics = {"state_topic": p.state_topic, "imu_topic": p.imu_topic, "shoes_topic": p.shoes_topic,
                        "paexo_topic": p.paexo_topic, "torques_topic": p.torques_topic,
@@ -306,9 +312,26 @@ class EstimatorPipeline:
         """End of the bag: the waiting frames go with what they have (the live stale timeout)."""
         return self._jobs(self.core.ready(complete=self.complete, end=True))
 
-    @staticmethod
-    def _jobs(ready) -> list:
-        return [EstimatorJob(r.t, r.state, r.chosen, tuple(r.missing)) for r in ready]
+    def _jobs(self, ready) -> list:
+        jobs = [EstimatorJob(r.t, r.state, r.chosen, tuple(r.missing)) for r in ready]
+        if self.detector is not None:
+            for job in jobs:
+                self._detect_contacts(job)
+        return jobs
+
+    def _detect_contacts(self, job: EstimatorJob) -> None:
+        """The feet in contact at the job's state (`ContactDetector`, in job order), as its
+        "contacts" group; a state the estimator rejects is left to fail there (not detected)."""
+        from exo_estimation.errors import ExoEstimationError
+
+        frame = convert.estimator_frame(job.state.as_dict())
+        try:
+            soles = self.core.est.sole_points(frame)
+        except ExoEstimationError:
+            return
+        on = self.detector.update(float(frame.t), soles)
+        feet = tuple(f for f, c in zip(self.core.est.contact_links, on) if c)
+        job.groups = dict(job.groups, contacts=SimpleNamespace(t=job.t, feet=feet))
 
     def worker_spec(self) -> dict:
         """What a worker process needs to build the same estimator (picklable)."""

@@ -23,7 +23,10 @@ their synchronized inputs, so they are solved in chunks by ``N`` worker processe
 `Estimator.estimate_batch` call) (``EstimatorDispatcher``, ``estimator_workers``); human_state is
 sequential (warm-started IK, causal filters) and runs in a process of its own
 (``state_stage.HumanStateStage``), fed with the suit's messages in storage order while this
-process reads, synchronizes and writes; ``--jobs 1``: everything in this process. The bag's
+process reads, synchronizes and writes; ``--jobs 1``: everything in this process. Ground contacts
+detected from the feet's motion (``ground_contacts: estimated`` without recorded flags) are
+sequential too: detected here as each frame is released (`EstimatorPipeline`), so they do not
+limit ``--jobs`` either. The bag's
 messages are handled as events in storage order, each suit message's event waiting for its states,
 so the synchronization sees exactly the sequential run's sequence, and the results are written in
 stamp order: the output bag is byte-identical for every N (test_reestimate.py). The bag is written
@@ -239,13 +242,6 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     if imu_t not in have:
         raise ReestimateError(f"bag {bag} has no {imu_t} (exo_msgs/ImuFrame): no accelerometers for the estimator", bag)
 
-    if est_params.ground_contacts == "estimated" and contacts_t == "/" and jobs > 1:
-        # the contact detector follows the feet frame by frame (the lowest sole seen, the sole speeds):
-        # in workers that each see a chunk it would start over per chunk, and the torques would depend
-        # on --jobs. Recorded contact flags (foot_contacts_topic) have no such state.
-        print("reestimate: note: ground contacts detected from the feet's motion run in order: --jobs 1",
-              file=sys.stderr)
-        jobs = 1
     est = EstimatorPipeline(te_params.replace(session=session, mode=mode or te_params.mode), est_params,
                             complete=complete)
     custom = dict(reader.custom_data)
@@ -410,7 +406,7 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
     return {"states": n_states, "estimates": n_est, "dropped": est.dropped, "degraded": est.degraded,
             "missing": dict(est.missing_counts), "human_state_errors": hs_summary["errors"],
             "waiting_at_end": hs_summary["pending"], "wall_s": wall, "session": session, "mode": est.mode,
-            "last_error": est.last_error or hs_summary["last_error"]}
+            "last_error": est.last_error or hs_summary["last_error"], "jobs": jobs}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -59,6 +59,51 @@ def test_frame_kinematics_matches_pinocchio(hm, fast):
         np.testing.assert_allclose(kin.v, vb, atol=1e-11)
 
 
+@pytest.mark.parametrize("fast", [True, False])
+def test_placements_are_those_of_update_batch_bit_for_bit(hm, fast):
+    """`placements` (position-only forward kinematics, what `exo reestimate` detects the ground
+    contacts with) gives exactly the oR, op of `update_batch` with velocities and accelerations
+    (what the estimator detects them with), frame by frame and in a batch; and Pinocchio's oMi."""
+    m = hm.model
+    kin = FrameKinematics(hm)
+    kin._fast = fast
+    rng = np.random.default_rng(5)
+    states = [_random_state(m, rng) for _ in range(4)]
+    Q, V, A = (np.array(x) for x in zip(*states))
+    kb = kin.update_batch(Q, V, A, centroidal=True)
+    oR, op = kin.placements(Q)
+    assert np.array_equal(oR, kb.oR) and np.array_equal(op, kb.op)
+    oR1, op1 = kin.placements(Q[2:3])
+    assert np.array_equal(oR1[0], kb.oR[2]) and np.array_equal(op1[0], kb.op[2])
+    ref = m.createData()
+    pin.forwardKinematics(m, ref, Q[1])
+    np.testing.assert_allclose(op[1], np.array([M.translation for M in ref.oMi])[1:], atol=1e-12)
+
+
+def test_sole_points_are_what_the_contact_detector_is_given(monkeypatch):
+    """`Estimator.sole_points` of a frame equals, bit for bit, the soles the estimator hands its own
+    `ContactDetector` when it solves that frame in a batch (estimated ground contacts)."""
+    from exo_estimation.estimation import ground_contact
+    from exo_estimation.estimation.case_generator import generate_case
+    from exo_estimation.estimation.case_io import case_frames
+    from exo_estimation.estimation.estimator import Estimator
+
+    hm = HumanModel.from_urdf(URDF)
+    est = Estimator(hm, EstimatorParams().replace(ground_contacts="estimated", unknown_wrench_links=()),
+                    session="NE")
+    frames = list(case_frames(generate_case(hm, 5, left_hand_support=False)))
+    for f in frames:
+        f.contact_links, f.contact_wrenches = (), np.zeros((0, 6))
+    seen = []
+    orig = ground_contact.ContactDetector.update
+    monkeypatch.setattr(ground_contact.ContactDetector, "update",
+                        lambda self, t, soles: seen.append(np.array(soles)) or orig(self, t, soles))
+    out = est.estimate_batch(frames)
+    assert all(not isinstance(r, Exception) for r in out) and len(seen) == len(frames)
+    for f, soles in zip(frames, seen):
+        assert np.array_equal(est.sole_points(f), soles)
+
+
 def test_tree_solver_follows_imu_pattern_changes(hm):
     imus = hm.imus
     args = ([i.joint_id - 1 for i in imus], [i.joint_H_sensor.rotation for i in imus],

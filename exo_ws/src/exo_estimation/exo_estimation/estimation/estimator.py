@@ -466,6 +466,21 @@ class Estimator:
                 session=session, degraded=tuple(degraded), contact_source="estimated" if estimated else "shoes",
                 feet_in_contact=feet_on[k], joint_wrenches=r2.f[k])
 
+    def sole_points(self, frame: EstimatorFrame) -> np.ndarray:
+        """World points (contact links, 3) of the feet's soles at the frame's state, as
+        `_estimated_ground` computes them (bit for bit): what a `ContactDetector` run outside the
+        estimator takes (`exo reestimate` detects the contacts in order, then solves the frames in
+        any order). Raises MeasurementError for a state that `estimate` would reject."""
+        if self.contact_detector is None:
+            raise MeasurementError("ground_contacts", "sole points are those of ground_contacts: estimated")
+        x = validate(frame, self.hm.n_joints)
+        jn = frame.joint_names
+        q, _, _, _ = self._state_batch([x], self._joint_index(None if jn is None else tuple(jn)))
+        oR, op = self.kin.placements(q)
+        bodies = [b for b, _ in self._sole]
+        points = np.array([p for _, p in self._sole])
+        return np.einsum("eij,ej->ei", oR[0, bodies], points) + op[0, bodies]
+
     def _estimated_ground(self, frames, kb, Y, V, measured) -> list[tuple[str, ...]]:
         """Without shoes: the feet's wrenches of every frame from the centroidal equations and the
         contact state (ground_contact.py), entered as measurements with `estimated_contact_cov`

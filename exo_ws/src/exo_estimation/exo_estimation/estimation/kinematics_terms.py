@@ -158,6 +158,19 @@ class FrameKinematics:
                 out[f] = d.v[j].vector
             for j, out in ja.items():
                 out[f] = d.a[j].vector
+        R_lp, p_lp, oR, op = self._placements(Q, H1)
+        Vw = (self._support * NU[:, None, :]) @ Jt  # (F, nb, 6) world-frame spatial velocities
+        vlin = Vw[..., :3] + cross(Vw[..., 3:], op)
+        v = np.empty((F, nb, 6))
+        v[..., :3] = (vlin[..., None, :] @ oR)[..., 0, :]
+        v[..., 3:] = (Vw[..., None, 3:] @ oR)[..., 0, :]
+        return KinematicsBatch(R_lp, p_lp, v, oR, op, com, dhg, jv, ja)
+
+
+    def _placements(self, Q: np.ndarray, H1: np.ndarray) -> tuple:
+        """(R_lp, p_lp, oR, op) of F frames from their configurations and Pinocchio's base
+        placements (fast models: `H1` (F, 4, 4)) or every joint's (others: (F, nb + 1, 4, 4))."""
+        F, nb = len(Q), self.n_bodies
         if self._fast:
             qj = Q[:, self._iq]
             sn, cs = np.sin(qj), np.cos(qj)
@@ -179,12 +192,20 @@ class FrameKinematics:
             RpT = oR[:, par].transpose(0, 1, 3, 2)
             R_lp = RpT @ oR[:, 1:]
             p_lp = (RpT @ (op[:, 1:] - op[:, par])[..., None])[..., 0]
-        Vw = (self._support * NU[:, None, :]) @ Jt  # (F, nb, 6) world-frame spatial velocities
-        vlin = Vw[..., :3] + cross(Vw[..., 3:], op)
-        v = np.empty((F, nb, 6))
-        v[..., :3] = (vlin[..., None, :] @ oR)[..., 0, :]
-        v[..., 3:] = (Vw[..., None, 3:] @ oR)[..., 0, :]
-        return KinematicsBatch(R_lp, p_lp, v, oR, op, com, dhg, jv, ja)
+        return R_lp, p_lp, oR, op
+
+    def placements(self, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World rotations (F, N_B, 3, 3) and origins (F, N_B, 3) of the bodies of F configurations:
+        the `oR`, `op` of `update_batch`, bit for bit (the same operations on the same base
+        placement), without the velocities, Jacobians and centroidal terms (position-only
+        forward kinematics)."""
+        d, m = self.data, self.model
+        H1 = np.empty((len(Q), 4, 4)) if self._fast else np.empty((len(Q), self.n_bodies + 1, 4, 4))
+        for f in range(len(Q)):
+            pin.forwardKinematics(m, d, Q[f])
+            H1[f] = d.oMi[1].homogeneous if self._fast else [M.homogeneous for M in d.oMi]
+        _, _, oR, op = self._placements(Q, H1)
+        return oR, op
 
 
 class KinematicsBatch:
