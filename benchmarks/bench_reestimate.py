@@ -26,7 +26,7 @@ Checks: the after bags of jobs=1 and jobs=N hold the same bytes; before vs after
 the same order, human_state/joint_states bytes equal, the estimator's torques within 1e-9 N m.
 ``--minutes 3`` for a shorter run; ``--no-before``, ``--no-sequential`` to skip runs; ``--suit-only``:
 the session without its shoes (ground contacts detected from the feet's motion; until they were
-detected in the sequential stage, 2026-12-18, that forced ``--jobs 1``).
+detected in the sequential stage, 2026-12-17, that forced ``--jobs 1``).
 Single-threaded BLAS in every process.
 """
 from __future__ import annotations
