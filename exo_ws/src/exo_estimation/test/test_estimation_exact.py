@@ -295,6 +295,70 @@ def test_without_shoes_the_ground_wrench_comes_from_the_centroidal_equations(tmp
         est2.estimate(frames[0])
 
 
+def _split_reference(W_g, com, soles, contact, min_vertical_force=10.0):
+    """The numpy implementation of `split_ground_wrench` before 2026-12-17 (the reference of its
+    Python-float rewrite): the module docstring's rule written on arrays."""
+    def cross(a, b):
+        return np.cross(a, b)
+    contact = np.asarray(contact, dtype=bool)
+    out = np.zeros((len(soles), 6))
+    if not contact.any():
+        return out
+    floor_z = float(np.mean(soles[contact, 2]))
+    F, M = W_g[:3], W_g[3:]
+
+    def shares(point):
+        w = np.zeros(len(soles))
+        on = np.flatnonzero(contact)
+        if len(on) == 1:
+            w[on[0]] = 1.0
+        elif len(on) >= 2:
+            a, b = soles[on[0], :2], soles[on[1], :2]
+            d = b - a
+            r = 0.5 if d @ d < 1e-12 else float(np.clip((point[:2] - a) @ d / (d @ d), 0.0, 1.0))
+            w[on[0]], w[on[1]] = 1.0 - r, r
+        return w
+    if W_g[2] < min_vertical_force or F[2] < 1e-6:
+        w = shares(com)
+        resid = M - sum(cross(soles[i] - com, w[i] * F) for i in range(len(soles)))
+        for i in range(len(soles)):
+            out[i] = np.r_[w[i] * F, cross(soles[i] - com, w[i] * F) + w[i] * resid]
+        return out
+    rz = floor_z - com[2]
+    rx, ry = (rz * F[0] - M[1]) / F[2], (M[0] + rz * F[1]) / F[2]
+    tau = M[2] - (rx * F[1] - ry * F[0])
+    c_p = com + np.array([rx, ry, rz])
+    w = shares(c_p)
+    delta = c_p - w @ soles
+    for i in range(len(soles)):
+        if w[i]:
+            f = w[i] * F
+            out[i] = np.r_[f, cross(soles[i] + delta - com, f) + [0.0, 0.0, w[i] * tau]]
+    return out
+
+
+def test_split_ground_wrench_sums_to_the_total_and_follows_the_rule():
+    """Random ground wrenches, CoM and sole positions, every contact pattern and both branches (a
+    clear support, and a vertical force under min_vertical_force): the feet's wrenches sum to the
+    total (about the CoM) whenever a foot touches, a foot in the air carries nothing, and each
+    foot's wrench is the reference rule's (the former numpy code) to 1e-12."""
+    from exo_estimation.estimation.ground_contact import split_ground_wrench
+
+    rng = np.random.default_rng(7)
+    for k in range(200):
+        com = rng.normal(size=3) * 0.1 + [0.0, 0.0, 1.0]
+        soles = np.array([[0.05, 0.1, 0.0], [-0.05, -0.1, 0.0]]) + rng.normal(size=(2, 3)) * 0.03
+        W = np.r_[rng.normal(size=2) * 20, (700.0 if k % 2 else 5.0) + rng.normal() * 3, rng.normal(size=3) * 30]
+        for contact in ((True, True), (True, False), (False, True), (False, False)):
+            got = split_ground_wrench(W, com, soles, contact)
+            np.testing.assert_allclose(got, _split_reference(W, com, soles, contact), rtol=0, atol=1e-12)
+            if any(contact):
+                np.testing.assert_allclose(got.sum(axis=0), W, atol=1e-9)
+            for i, c in enumerate(contact):
+                if not c:
+                    assert not got[i].any()
+
+
 def test_ground_contact_rules():
     from exo_estimation.estimation.ground_contact import ContactDetector, foot_shares
 

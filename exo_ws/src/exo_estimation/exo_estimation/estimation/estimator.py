@@ -479,7 +479,7 @@ class Estimator:
         oR, op = self.kin.placements(q)
         bodies = [b for b, _ in self._sole]
         points = np.array([p for _, p in self._sole])
-        return np.einsum("eij,ej->ei", oR[0, bodies], points) + op[0, bodies]
+        return (np.einsum("feij,ej->fei", oR[:, bodies], points) + op[:, bodies])[0]
 
     def _estimated_ground(self, frames, kb, Y, V, measured) -> list[tuple[str, ...]]:
         """Without shoes: the feet's wrenches of every frame from the centroidal equations and the
@@ -493,17 +493,18 @@ class Estimator:
         bodies = [b for b, _ in self._sole]
         points = np.array([p for _, p in self._sole])
         feet = []
+        all_soles = np.einsum("feij,ej->fei", kb.oR[:, bodies], points) + kb.op[:, bodies]
+        w_com = np.empty((len(frames), len(bodies), 6))
         for k, frame in enumerate(frames):
-            soles = np.einsum("eij,ej->ei", kb.oR[k, bodies], points) + kb.op[k, bodies]
+            soles = all_soles[k]
             if frame.foot_contacts is not None:
                 said = set(map(str, frame.foot_contacts))
                 on = tuple(f in said for f in self.contact_links)
             else:
                 on = self.contact_detector.update(float(frame.t), soles)
-            w_com = split_ground_wrench(W_g[k], kb.com[k], soles, on)  # world axes about the CoM
-            for e, b in enumerate(bodies):
-                Y[k, b] = np.linalg.solve(A[k, b], w_com[e])  # -> the foot's body frame
+            w_com[k] = split_ground_wrench(W_g[k], kb.com[k], soles, on)  # world axes about the CoM
             feet.append(tuple(f for f, c in zip(self.contact_links, on) if c))
+        Y[:, bodies] = np.linalg.solve(A[:, bodies], w_com[..., None])[..., 0]  # -> the feet's body frames
         for b in bodies:
             V[:, b] = P.estimated_contact_cov
             measured[b] = True

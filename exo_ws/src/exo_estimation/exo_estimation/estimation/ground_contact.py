@@ -31,8 +31,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from exo_estimation.estimation.kinematics_terms import cross
-
 FEET = ("LeftFoot", "RightFoot")
 
 
@@ -60,56 +58,86 @@ class ContactDetector:
 def foot_shares(point: np.ndarray, soles: np.ndarray, contact) -> np.ndarray:
     """Share of the ground wrench per foot: all on a single foot in contact, the projection of
     `point` (the centre of pressure, or the CoM) on the segment between two, 0 for none."""
-    contact = np.asarray(contact, dtype=bool)
-    w = np.zeros(len(soles))
-    on = np.flatnonzero(contact)
-    if len(on) == 1:
-        w[on[0]] = 1.0
-    elif len(on) >= 2:
-        a, b = soles[on[0], :2], soles[on[1], :2]
-        d = b - a
-        den = float(d @ d)
-        r = 0.5 if den < 1e-12 else float(np.clip((point[:2] - a) @ d / den, 0.0, 1.0))
-        w[on[0]], w[on[1]] = 1.0 - r, r
+    return np.array(_shares(np.asarray(point, dtype=float).tolist(), np.asarray(soles, dtype=float).tolist(),
+                            [bool(c) for c in contact]))
+
+
+def _shares(point: list, soles: list, on: list) -> list:
+    """`foot_shares` on Python floats (a few us instead of ~40 us of numpy calls on 3-vectors)."""
+    w = [0.0] * len(soles)
+    idx = [i for i, c in enumerate(on) if c]
+    if len(idx) == 1:
+        w[idx[0]] = 1.0
+    elif len(idx) >= 2:
+        (ax, ay), (bx, by) = soles[idx[0]][:2], soles[idx[1]][:2]
+        dx, dy = bx - ax, by - ay
+        den = dx * dx + dy * dy
+        r = 0.5 if den < 1e-12 else min(max(((point[0] - ax) * dx + (point[1] - ay) * dy) / den, 0.0), 1.0)
+        w[idx[0]], w[idx[1]] = 1.0 - r, r
     return w
 
 
-def centre_of_pressure(W_g: np.ndarray, com: np.ndarray, floor_z: float) -> tuple[np.ndarray, float] | None:
+def _cross(a, b) -> list:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def centre_of_pressure(W_g, com, floor_z: float) -> tuple[np.ndarray, float] | None:
     """(c_p on the plane z = floor_z, free moment tau_z) of the ground wrench W_g (world axes
     about `com`), None when its vertical force is too small to define one."""
-    F, M = W_g[:3], W_g[3:]
-    if F[2] < 1e-6:
+    out = _cop(np.asarray(W_g, dtype=float).tolist(), np.asarray(com, dtype=float).tolist(), float(floor_z))
+    return None if out is None else (np.array(out[0]), out[1])
+
+
+def _cop(W: list, com: list, floor_z: float):
+    fx, fy, fz, mx, my, mz = W
+    if fz < 1e-6:
         return None
     rz = floor_z - com[2]
-    rx = (rz * F[0] - M[1]) / F[2]
-    ry = (M[0] + rz * F[1]) / F[2]
-    tau = M[2] - (rx * F[1] - ry * F[0])
-    return com + np.array([rx, ry, rz]), float(tau)
+    rx = (rz * fx - my) / fz
+    ry = (mx + rz * fy) / fz
+    tau = mz - (rx * fy - ry * fx)
+    return [com[0] + rx, com[1] + ry, com[2] + rz], tau
 
 
 def split_ground_wrench(W_g: np.ndarray, com: np.ndarray, soles: np.ndarray, contact,
                         min_vertical_force: float = 10.0) -> np.ndarray:
     """Foot wrenches (F, 6), world axes about `com`, of the ground wrench W_g (see the module
-    docstring); their sum is W_g when a foot is in contact, zero when none is."""
-    contact = np.asarray(contact, dtype=bool)
-    out = np.zeros((len(soles), 6))
-    if not contact.any():
+    docstring); their sum is W_g when a foot is in contact, zero when none is. Computed on Python
+    floats: with numpy on 3-vectors it was ~0.3 ms a frame of calls (2026-12-17, py-spy of the
+    suit-only re-estimation), now ~20 us."""
+    on = [bool(c) for c in contact]
+    n = len(on)
+    out = np.zeros((n, 6))
+    if not any(on):
         return out
-    floor_z = float(np.mean(soles[contact, 2]))
-    cop = centre_of_pressure(W_g, com, floor_z) if W_g[2] >= min_vertical_force else None
-    F = W_g[:3]
+    W = np.asarray(W_g, dtype=float).tolist()
+    G = np.asarray(com, dtype=float).tolist()
+    S = np.asarray(soles, dtype=float).tolist()
+    zs = [S[i][2] for i in range(n) if on[i]]
+    floor_z = sum(zs) / len(zs)
+    cop = _cop(W, G, floor_z) if W[2] >= min_vertical_force else None
+    F = W[:3]
     if cop is None:  # no clear support: CoM-projection shares, forces at the soles, moment shared
-        w = foot_shares(com, soles, contact)
-        resid = W_g[3:] - sum(cross(soles[i] - com, w[i] * F) for i in range(len(soles)))
-        for i in range(len(soles)):
-            out[i] = np.r_[w[i] * F, cross(soles[i] - com, w[i] * F) + w[i] * resid]
+        w = _shares(G, S, on)
+        arms = [[S[i][k] - G[k] for k in range(3)] for i in range(n)]
+        tot = [0.0, 0.0, 0.0]
+        for i in range(n):
+            m = _cross(arms[i], [w[i] * f for f in F])
+            tot = [tot[k] + m[k] for k in range(3)]
+        resid = [W[3 + k] - tot[k] for k in range(3)]
+        for i in range(n):
+            f = [w[i] * c for c in F]
+            m = _cross(arms[i], f)
+            out[i] = f + [m[k] + w[i] * resid[k] for k in range(3)]
         return out
     c_p, tau = cop
-    w = foot_shares(c_p, soles, contact)
-    delta = c_p - w @ soles
-    for i in range(len(soles)):
+    w = _shares(c_p, S, on)
+    mid = [sum(w[i] * S[i][k] for i in range(n)) for k in range(3)]
+    delta = [c_p[k] - mid[k] for k in range(3)]
+    for i in range(n):
         if w[i] == 0.0:
             continue
-        f = w[i] * F
-        out[i] = np.r_[f, cross(soles[i] + delta - com, f) + [0.0, 0.0, w[i] * tau]]
+        f = [w[i] * c for c in F]
+        m = _cross([S[i][k] + delta[k] - G[k] for k in range(3)], f)
+        out[i] = f + [m[0], m[1], m[2] + w[i] * tau]
     return out
