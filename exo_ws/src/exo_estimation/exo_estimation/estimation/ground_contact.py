@@ -81,14 +81,9 @@ def _cross(a, b) -> list:
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
-def centre_of_pressure(W_g, com, floor_z: float) -> tuple[np.ndarray, float] | None:
-    """(c_p on the plane z = floor_z, free moment tau_z) of the ground wrench W_g (world axes
-    about `com`), None when its vertical force is too small to define one."""
-    out = _cop(np.asarray(W_g, dtype=float).tolist(), np.asarray(com, dtype=float).tolist(), float(floor_z))
-    return None if out is None else (np.array(out[0]), out[1])
-
-
 def _cop(W: list, com: list, floor_z: float):
+    """(c_p on the plane z = floor_z, free moment tau_z) of the ground wrench W (world axes about
+    `com`), None when its vertical force is too small to define one."""
     fx, fy, fz, mx, my, mz = W
     if fz < 1e-6:
         return None
