@@ -36,8 +36,9 @@ CPUs (optional): ``cpu_affinity: {one_process: [1], others: [0]}`` keeps each na
 threads on those CPUs (Linux ``sched_setaffinity``, set in the child before it starts): a node
 name, ``one_process`` (the composed process) or ``others`` (every process not named). On the
 2-core test machine, the one process alone on one CPU and the rest (recorder, senders) on the
-other took the 60 Hz end-to-end p99 from 7.8-100 ms to 6.6-8.5 ms (docs/graph.md). A CPU the
-machine does not have is an error naming it.
+other used less CPU for the same work and had a lower sensor-to-torque p99 in every pair
+measured at 60 Hz (docs/graph.md, "A CPU of its own"). A CPU the machine does not have is an
+error naming it.
 
 The project's profiles are installed in exo_bringup's share folder (`profiles_dir()`, found
 through the ament index); `find_profile` takes a path or the name of one of them
