@@ -139,8 +139,10 @@ def test_a_process_runs_on_its_cpus():
     code = ("import os, threading\nseen = []\nt = threading.Thread(target=lambda: seen.append(sorted("
             "os.sched_getaffinity(0))))\nt.start(); t.join()\nprint('cpus', sorted(os.sched_getaffinity(0)), seen[0], "
             "flush=True)\nimport time\nwhile True: time.sleep(0.05)")
+    # stop_timeout 10 s: in a full test run on a loaded 2-core machine both children once took more
+    # than the default 2 s to end on SIGINT (the affinity is what this test checks)
     result, lines = run([plan("pinned", code, cpus=(cpu,)), plan("free", code)],
-                        stop_on=[("pinned", "cpus", 1), ("free", "cpus", 1)], duration=30)
+                        stop_on=[("pinned", "cpus", 1), ("free", "cpus", 1)], duration=30, stop_timeout=10.0)
     assert result.exit_code == 0, lines
     assert f"[pinned] cpus [{cpu}] [{cpu}]" in lines, lines
     every = sorted(os.sched_getaffinity(0))
