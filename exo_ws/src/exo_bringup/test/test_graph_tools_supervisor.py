@@ -134,17 +134,19 @@ def test_signal_handler_takes_no_lock_so_ctrl_c_cannot_deadlock():
 
 
 def test_a_process_runs_on_its_cpus():
-    """ProcessPlan.cpus (profile cpu_affinity): the child and the threads it starts keep to them."""
+    """ProcessPlan.cpus (profile cpu_affinity): the child and the threads it starts keep to them.
+    The children report and end by themselves (optional one-shots), so that no stop by signal is
+    involved: in two full test runs on the loaded machine both children of a SIGINT-stopped variant
+    of this test outlived the 2 s stop timeout (never when run alone)."""
     cpu = max(os.sched_getaffinity(0))
     code = ("import os, threading\nseen = []\nt = threading.Thread(target=lambda: seen.append(sorted("
             "os.sched_getaffinity(0))))\nt.start(); t.join()\nprint('cpus', sorted(os.sched_getaffinity(0)), seen[0], "
-            "flush=True)\nimport time\nwhile True: time.sleep(0.05)")
-    # stop_timeout 10 s: in a full test run on a loaded 2-core machine both children once took more
-    # than the default 2 s to end on SIGINT (the affinity is what this test checks)
-    result, lines = run([plan("pinned", code, cpus=(cpu,)), plan("free", code)],
-                        stop_on=[("pinned", "cpus", 1), ("free", "cpus", 1)], duration=30, stop_timeout=10.0)
+            "flush=True)")
+    result, lines = run([plan("pinned", code, cpus=(cpu,), required=False), plan("free", code, required=False)],
+                        stop_on=[("exo launch", "'pinned' finished", 1), ("exo launch", "'free' finished", 1)],
+                        duration=30)
     assert result.exit_code == 0, lines
     assert f"[pinned] cpus [{cpu}] [{cpu}]" in lines, lines
     every = sorted(os.sched_getaffinity(0))
     assert f"[free] cpus {every} {every}" in lines, lines
-    assert any(f"started 'pinned'" in line and f"CPUs {cpu}" in line for line in lines), lines
+    assert any("started 'pinned'" in line and f"CPUs {cpu}" in line for line in lines), lines
