@@ -20,7 +20,11 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
 - `--pin no,yes`: also with the profile's ``cpu_affinity``: the one process (separate: xsens_ingest,
   human_state and torque_estimator) on the last CPU, the recorder (and insole_ingest), the
   senders and this script on the others;
-- the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record).
+- the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record);
+- `--estimate-rate HZ`: human_state's `decimation` set to suit rate / HZ (e.g. 240 Hz estimated at
+  60 Hz: every 4th suit frame becomes a state and torques; the suit stream is still ingested and
+  recorded whole). The drops then count the frames meant to be estimated, and the suit frames
+  missing from the bag are counted apart.
 
 From the bag (recorder arrival times of messages with the same header stamp): per-hop latency
 (imu_frame -> human_state -> joint_torques) and end to end (imu_frame -> joint_torques),
@@ -90,12 +94,12 @@ def split_cpus() -> tuple[set, set]:
 
 
 def profile(tmp: Path, rate: float, deployment: str, mvn_port: int, shoe_port: int, bag: Path,
-            with_view: bool = False, pin: bool = False) -> Path:
+            with_view: bool = False, pin: bool = False, decimation: int = 1) -> Path:
     urdf = "exoSubject01"
     params = {
         "xsens_ingest": {"port": mvn_port, "mvn_rate_hz": rate},
         "insole_ingest": {"port": shoe_port, "input_rate_hz": 1000.0, "decimation": 4, "urdf_path": urdf},
-        "human_state": {"urdf_path": urdf, "rate_hz": rate},
+        "human_state": {"urdf_path": urdf, "rate_hz": rate, "decimation": decimation},
         # two independent streams, each stamped on arrival: their stamps may be a few ms apart
         "torque_estimator": {"urdf_path": urdf, "session": "NE", "sync_tolerance_s": 0.02},
         "bag_recorder": {"bag_path": str(bag), "topics": [*TOPICS, "/shoes/wrenches"], "discovery_period": 0.2},
@@ -147,13 +151,13 @@ def pin_process(pid: int, cpus: set) -> None:
 
 
 def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False,
-            pin: bool = False) -> dict:
+            pin: bool = False, decimation: int = 1) -> dict:
     import psutil
 
     tmp = Path(tempfile.mkdtemp(prefix=f"bench-latency-{deployment}-"))
     mvn_port, shoe_port = _free_port(), _free_port()
     bag = tmp / "bag"
-    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag, with_view, pin)
+    prof = profile(tmp, rate, deployment, mvn_port, shoe_port, bag, with_view, pin, decimation)
     launch = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "launch", str(prof), "--timeout", "10"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
                               start_new_session=True)
@@ -222,7 +226,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     cpu = {cpu1[p][0]: 100.0 * (cpu1[p][1] - cpu0.get(p, (None, cpu1[p][1]))[1]) / wall for p in cpu1}
     sent = int(round(seconds * rate))
     try:
-        res = analyse(bag, rate, sent)
+        res = analyse(bag, rate, sent, decimation)
     except RuntimeError:
         print("\n".join(line for line in log[-60:] if "recording /" not in line), file=sys.stderr)
         raise
@@ -232,7 +236,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
                   "view_seen": view_seen}
 
 
-def analyse(bag: Path, rate: float, sent: int) -> dict:
+def analyse(bag: Path, rate: float, sent: int, decimation: int = 1) -> dict:
     from exo_bag.reader import BagReader
 
     arrival = {t: {} for t in TOPICS}
@@ -258,7 +262,8 @@ def analyse(bag: Path, rate: float, sent: int) -> dict:
     stats = {k: _stats(np.array(v)) for k, v in lat.items()}
     return {"stats": stats, "first3": _stats(e2e[early]), "rest": _stats(e2e[~early]), "sent": sent,
             "imu": len(imu), "states": len(hs), "torques": len(tau), "matched": len(stamps),
-            "drops": sent - len(stamps)}
+            "expected": -(-sent // decimation), "drops": -(-sent // decimation) - len(stamps),
+            "suit_lost": sent - len(imu), "decimation": decimation}
 
 
 def _stats(a: np.ndarray) -> tuple:
@@ -277,6 +282,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
+    ap.add_argument("--estimate-rate", type=float, default=0.0,
+                    help="estimate at this rate (human_state decimation = suit rate / this); 0: every frame")
     ap.add_argument("--pin", default="no", help="no,yes: also (or only) run with the one process on the last "
                     "CPU (profile cpu_affinity; separate: the suit's chain) and every other process, senders "
                     "included, on the others")
@@ -304,14 +311,17 @@ def main(argv=None) -> int:
         if True:
             print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"
                   f"{f', code {code}' if code else ''}{', pinned' if pin else ''} ...", flush=True)
-            r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin)
+            dec = max(1, int(round(rate / args.estimate_rate))) if args.estimate_rate > 0 else 1
+            r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin,
+                        decimation=dec)
             r["executor"] = ex + (f" ({code})" if code else "") + (" pinned" if pin else "")
             results.append(r)
             if v:
                 print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
             s = r["stats"]
-            print(f"   frames sent {r['sent']}, imu_frame {r['imu']}, human_state {r['states']}, joint_torques "
-                  f"{r['torques']}, matched {r['matched']}: drops {r['drops']}")
+            print(f"   frames sent {r['sent']}, imu_frame {r['imu']} (suit frames not recorded {r['suit_lost']}), "
+                  f"human_state {r['states']}, joint_torques {r['torques']}, matched {r['matched']} of "
+                  f"{r['expected']} to estimate (decimation {r['decimation']}): drops {r['drops']}")
             for k, (med, p99, mx) in s.items():
                 print(f"   {k:<15} median {med:6.2f} ms  p99 {p99:6.2f} ms  max {mx:7.2f} ms")
             print(f"   end to end first 3 s: median {r['first3'][0]:.2f} p99 {r['first3'][1]:.2f} max {r['first3'][2]:.2f} ms;"

@@ -183,7 +183,10 @@ def test_insole_ingest_combines_the_udp_shoe_stream(graph):  # noqa: F811
     assert p.stop() == 0
 
 
-def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noqa: F811
+@pytest.mark.parametrize("decimation", [1, 3])
+def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path, decimation):  # noqa: F811
+    """Every frame of the file becomes a state, or with `decimation` N the frames whose sample
+    counter is a multiple of N (a 240 Hz suit estimated at 60 Hz: N = 4), with the file's angles."""
     from exo_estimation.ingest import fake_mvn
     from exo_estimation.ingest.mvnx import write_mvnx
     from exo_estimation.model.human_model import HumanModel
@@ -194,8 +197,9 @@ def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noq
     path = str(tmp_path / "take.mvnx")
     write_mvnx(path, fake_mvn.model_frames(model, motion), 60.0)
     state = graph.start([executable("exo_estimation", "human_state"), "--ros-args", "-p", f"urdf_path:={URDF}",
-                         "-p", "rate_hz:=60.0"], name="human_state")
+                         "-p", "rate_hz:=60.0", "-p", f"decimation:={decimation}"], name="human_state")
     state.wait_for_line(r"filter delay", timeout=20)
+    kept = motion[::decimation]
     col = _Collector()
     try:
         deadline = time.monotonic() + 20
@@ -206,13 +210,17 @@ def test_mvnx_replay_as_fast_as_possible_to_human_state(graph, tmp_path):  # noq
                               "-p", f"mvnx_file:={path}", "-p", "replay_speed:=0.0"], name="xsens_ingest")
         ingest.wait_for_line(r"MVNX replay done, 120 frames", timeout=30)
         deadline = time.monotonic() + 15
-        while time.monotonic() < deadline and len(col.state) < len(motion):
+        while time.monotonic() < deadline and len(col.state) < len(kept):
             time.sleep(0.1)
+        time.sleep(0.3 if decimation > 1 else 0.0)  # none beyond the kept frames
     finally:
         col.close()
-    assert len(col.state) == len(motion)  # (this test's own IMU subscriber may match after the replay began)
-    errs = [human_state_from_msg(m)["position"] - q[7:] for m, (_, q, _, _) in zip(col.state, motion)]
+    assert len(col.state) == len(kept)  # (this test's own IMU subscriber may match after the replay began)
+    errs = [human_state_from_msg(m)["position"] - q[7:] for m, (_, q, _, _) in zip(col.state, kept)]
     assert np.degrees(np.sqrt(np.mean(np.square(errs)))) < 1e-3
+    if decimation > 1:
+        state.stop()
+        assert f"{len(kept)} frames (decimation {decimation}: {len(motion) - len(kept)} suit frames left out)" in state.output, state.tail()
 
 
 def test_xsens_ingest_counts_bad_datagrams_in_diagnostics(graph):  # noqa: F811

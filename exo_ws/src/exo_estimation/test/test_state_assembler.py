@@ -113,3 +113,31 @@ def test_a_held_pose_calibration_maps_a_rotated_suit_back_to_the_model(stream):
         np.testing.assert_allclose(out[0][1].position, q[7:], atol=1e-6)
         assert out[0][1].ik_segment_residual_rad.max() < 1e-6 and not out[0][1].ik_flagged
     assert asm.residual_summary()["RightHand"][1] > 1.0   # the window still holds the uncalibrated frame
+
+
+def test_decimation_keeps_the_frames_of_every_nth_sample_counter(stream):
+    """decimation N: the states of the counters that are multiples of N only, whatever was lost on
+    the way, with the model's joint angles; the acceleration filter runs at rate_hz / N, so the
+    decimated stream gives the states of a 40 Hz suit sending those frames alone (bit for bit)."""
+    motion, segs, imus = stream
+    lost = {4}  # a lost frame shifts nothing: the rule is the sample counter
+    dec = _asm(rate_hz=120.0, decimation=3, acceleration_source="filter")
+    out = []
+    for s, i in zip(segs, imus):
+        if s["sample_counter"] not in lost:
+            out += dec.add_imu(i) + dec.add_segments(s)
+    counters = [s["sample_counter"] for s, _ in out]
+    assert counters == list(range(0, len(segs), 3)) and dec.decimated == len(segs) - len(counters) - len(lost)
+    assert dec.with_gyros == len(counters)  # every kept frame found its gyros
+    for seg, st in out:
+        np.testing.assert_allclose(st.position, motion[seg["sample_counter"]][1][7:], atol=1e-6)
+    assert dec.tracker.diff.delay == pytest.approx((5 - 1) / 2 / 40.0)
+    at40 = _asm(rate_hz=40.0, acceleration_source="filter")
+    ref = []
+    for s, i in zip(segs[::3], imus[::3]):
+        ref += at40.add_imu(i) + at40.add_segments(s)
+    assert len(ref) == len(out)
+    for (_, a), (_, b) in zip(out, ref):
+        assert np.array_equal(a.position, b.position) and np.array_equal(a.acceleration, b.acceleration)
+    with pytest.raises(ParameterError, match="decimation"):
+        _asm(decimation=0)

@@ -22,6 +22,16 @@ Calibration (kinematics/calibration.py): `request_calibration(n)` averages the n
 frames (the subject holds a T-pose or an N-pose), computes `seg_R_link` from them and gives it to
 the tracker; `calibration` then holds it (source "held pose") and `calibration_changed` is set
 once for the caller to publish it.
+
+Decimation (`decimation` N, default 1): only the suit frames whose MVN sample counter is a
+multiple of N become states (by the counter, not by arrival, so that the live node and
+`exo reestimate` keep the same frames, whatever was lost on the way). The states, and so the
+torques, come at `rate_hz / N`; the tracker's acceleration filter runs at that rate. Decided
+2026-12-17: on a 2-core machine the chain of one frame (ingestion, human_state, the estimator)
+costs about 3-4 ms, so a 240 Hz suit cannot be estimated frame by frame, and the graph fell
+behind and lost suit frames (docs/graph.md). IIT's human-dynamics-estimation runs its
+estimator on a period of its own, not at the suit's rate, too. With `decimation: 4` a 240 Hz
+suit is ingested and recorded at 240 Hz and estimated at 60 Hz.
 """
 from __future__ import annotations
 
@@ -63,6 +73,8 @@ class HumanStateParams(ParamsBase):
                                      "causal filter", choices=("segments", "filter"))
     max_wait_frames: int = param(10, "segment frames held while waiting for their ImuFrame", low=0, high=10000)
     rate_hz: float = param(240.0, "suit sample rate (sets the filter delay)", unit="Hz", low=1.0, high=10000.0)
+    decimation: int = param(1, "a state for every Nth suit frame only (MVN sample counter a multiple of N): "
+                            "states and torques at rate_hz / N", low=1, high=1000)
     accel_window: int = param(5, "samples of the causal acceleration filter (delay (N-1)/2 periods)",
                               low=3, high=101)
     ik_tolerance: float = param(1e-7, "IK convergence tolerance", unit="rad", low=1e-15, high=1.0)
@@ -94,10 +106,14 @@ class HumanStateAssembler:
     as ``(segment frame dict, HumanStateData)`` in order. Counters for the diagnostics."""
 
     def __init__(self, model, tracker: HumanStateTracker, use_gyros: bool = True,
-                 velocity_source: str = "gyros", max_wait: int = 10):
+                 velocity_source: str = "gyros", max_wait: int = 10, decimation: int = 1):
         if velocity_source not in VELOCITY_SOURCES:
             raise ExoEstimationError(f"velocity_source: expected 'segments' or 'gyros', got '{velocity_source}'")
+        if int(decimation) != decimation or decimation < 1:
+            raise ExoEstimationError(f"decimation: expected an integer >= 1, got {decimation}")
         self.model, self.tracker = model, tracker
+        self.decimation = int(decimation)
+        self.decimated = 0  # segment frames left out by the decimation
         self.use_gyros, self.velocity_source, self.max_wait = bool(use_gyros), velocity_source, int(max_wait)
         self._imu: OrderedDict[int, dict] = OrderedDict()
         self._waiting: OrderedDict[int, dict] = OrderedDict()
@@ -133,10 +149,11 @@ class HumanStateAssembler:
             raise ExoEstimationError(f"segment_calibration_rpy: {len(calib)} values, expected {3 * len(SEGMENT_NAMES)} or none")
         cal = SegmentCalibration.from_rpy(calib) if len(calib) > 1 else None
         model = model if model is not None else HumanModel.from_urdf(p.urdf_path, p.models_dir or None)
-        args = (SEGMENT_NAMES, p.rate_hz, p.accel_window, cal.segment_R_link if cal else None, p.ik_tolerance,
+        # the tracker sees every `decimation`-th frame: its filter's rate is the states' rate
+        args = (SEGMENT_NAMES, p.rate_hz / p.decimation, p.accel_window, cal.segment_R_link if cal else None, p.ik_tolerance,
                 p.ik_max_iterations, p.acceleration_source, p.ik_residual_threshold_deg, p.ik_direction_threshold_deg)
         tracker = HumanStateTracker(model, *args)  # MeasurementError (an ExoEstimationError) names it
-        asm = cls(model, tracker, p.use_gyros, p.velocity_source, p.max_wait_frames)
+        asm = cls(model, tracker, p.use_gyros, p.velocity_source, p.max_wait_frames, p.decimation)
         asm.urdf = p.urdf_path
         asm.calibration = cal
         asm._tracker_args = args
@@ -214,11 +231,15 @@ class HumanStateAssembler:
         self.errors += 1
         self.last_error = f"{topic}: undecodable message: {exc}"
 
+    def keeps(self, sample_counter: int) -> bool:
+        """Whether the frame of this MVN sample counter becomes a state (the decimation)."""
+        return sample_counter % self.decimation == 0
+
     def add_imu(self, frame) -> list[tuple[dict, HumanStateData]]:
         """An ImuFrameData (ingest.imu_from_mvn): its gyros, kept for the segment frame of the
-        same sample counter (ignored without `use_gyros`)."""
+        same sample counter (ignored without `use_gyros`, or when the decimation leaves the frame out)."""
         out: list = []
-        if not self.use_gyros:
+        if not self.use_gyros or not self.keeps(frame.sample_counter):
             return out
         self._imu[frame.sample_counter] = world_angular_velocities(frame)
         self._imu_seen = True
@@ -230,6 +251,9 @@ class HumanStateAssembler:
     def add_segments(self, seg: dict) -> list[tuple[dict, HumanStateData]]:
         """A decoded SegmentKinematics (``convert.segment_kinematics_from_cdr``)."""
         out: list = []
+        if not self.keeps(seg["sample_counter"]):
+            self.decimated += 1
+            return out
         self._waiting[seg["sample_counter"]] = seg
         self._drain(out)
         return out

@@ -19,7 +19,10 @@ are finite differences of the IK.
 Accelerations (`acceleration_source`): "segments" (default): from the segments' angular
 accelerations and the Pelvis linear acceleration (kinematics/acceleration.py, no delay,
 HumanState.filter_delay = 0) when the message has them (and angular velocities), else the
-causal filter for that frame; "filter": always the causal filter. The diagnostics count the
+causal filter for that frame; "filter": always the causal filter.
+Decimation (`decimation` N, default 1): only the frames whose sample counter is a multiple of N
+are decoded and become states (and so torques: the estimator follows the states), at
+`rate_hz / N`; e.g. a 240 Hz suit estimated at 60 Hz with N = 4 (state_assembler.py says why). The diagnostics count the
 frames of each source (`frames_acc_segments`, `frames_acc_filter`).
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time, IK
@@ -85,7 +88,7 @@ class HumanStateNode(ExoNode):
                                f"{self.tracker.diff.delay * 1e3:.2f} ms when used), warmed up in {warm * 1e3:.0f} ms")
 
     def on_imu(self, msg: ImuFrame) -> None:
-        if not self.asm.use_gyros:
+        if not self.asm.use_gyros or not self.asm.keeps(msg.sample_counter):
             return
         try:
             _, data = convert.imu_frame_from_msg(msg)
@@ -95,6 +98,9 @@ class HumanStateNode(ExoNode):
         self._publish(self.asm.add_imu(data))
 
     def on_segments(self, msg: SegmentKinematics) -> None:
+        if not self.asm.keeps(msg.sample_counter):  # the decimation: not decoded either
+            self.asm.decimated += 1
+            return
         try:
             seg = convert.segment_kinematics_from_msg(msg)
         except ExoEstimationError as exc:
@@ -136,7 +142,7 @@ class HumanStateNode(ExoNode):
         st.level = DiagnosticStatus.OK if a.errors == 0 and a.ik_flagged == 0 else DiagnosticStatus.WARN
         st.message = "tracking" if a.frames else "waiting for xsens/segments"
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("frames", a.frames), ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
+            ("frames", a.frames), ("decimation", a.decimation), ("frames_decimated", a.decimated), ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
             ("velocity_source", a.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
             ("frames_acc_segments", a.acc_frames["segments"]), ("frames_acc_filter", a.acc_frames["filter"]),
@@ -156,7 +162,8 @@ def _report(node: HumanStateNode) -> None:
     """The session's counts (read by operators and the demo)."""
     mean, mx = node.timing()
     a = node.asm
-    print(f"human_state: {a.frames} frames, {a.errors} errors, {a.with_gyros} with gyros, {a.ik_flagged} flagged by "
+    dec = f" (decimation {a.decimation}: {a.decimated} suit frames left out)" if a.decimation > 1 else ""
+    print(f"human_state: {a.frames} frames{dec}, {a.errors} errors, {a.with_gyros} with gyros, {a.ik_flagged} flagged by "
           f"the IK, state time mean {mean:.3f} ms max {mx:.3f} ms, accelerations from segments "
           f"{a.acc_frames['segments']} / filter {a.acc_frames['filter']} frames", flush=True)
 
