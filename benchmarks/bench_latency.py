@@ -18,8 +18,8 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
 - the variants of one repeat run in turn (deployment, view, executor, code), repeats after
   each other, so that a drift of the machine's speed during the run biases none of them;
 - `--pin no,yes`: also with the profile's ``cpu_affinity``: the one process (separate: xsens_ingest,
-  human_state and torque_estimator) on the last CPU, the recorder (and insole_ingest), the
-  senders and this script on the others;
+  human_state and torque_estimator) on the last CPU, the recorder (and insole_ingest, human_viz),
+  the senders, the view's server and browser and this script on the others;
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record);
 - `--estimate-rate HZ`: human_state's `decimation` set to suit rate / HZ (e.g. 240 Hz estimated at
   60 Hz: every 4th suit frame becomes a state and torques; the suit stream is still ingested and
@@ -31,7 +31,9 @@ From the bag (recorder arrival times of messages with the same header stamp): pe
 median / p99 / max, in the first 3 s and after; and **sensor -> torques**: the recorder's
 arrival of /joint_torques minus its stamp. The stamp is the MVN sample's send time on this
 machine's clock (xsens_ingest's `StampMapper`: sender time + the smallest receive delay), so
-this one also counts the time a datagram waits in the ingestion's socket. The imu_frame-based
+this one also counts the time a datagram waits in the ingestion's socket; **at publication**:
+the same, measured by torque_estimator itself when it hands the torques to the publisher (its
+closing line, `exo_runtime.latency`), so without the recorder's share. The imu_frame-based
 figures cannot: a saturated ingestion publishes /xsens/imu_frame late, and the late part is
 invisible to them (2026-12-17, one_process at 60 Hz on a slow day: end to end p99 27 ms, while
 the torques arrived up to 2.4 s after their sample was sent); drops (frames sent by the suit that miss a
@@ -181,13 +183,14 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
         time.sleep(0.2)
     from view_session import View
 
+    chain_cpu, rest_cpus = split_cpus()
+    if pin:  # the graph's processes by the profile (cpu_affinity); the senders, the view's server and
+        # browser (started from this script: they inherit it) and this script here
+        pin_process(os.getpid(), rest_cpus)
     view = View(env) if with_view else None
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
-    chain_cpu, rest_cpus = split_cpus()
-    if pin:  # the graph's processes by the profile (cpu_affinity); the senders and this script here
-        pin_process(os.getpid(), rest_cpus)
     cpu0 = _cpu(kids)
     # the shoes first: their sender takes ~3 s to start (its imports) against ~1 s for the suit's,
     # and until the first shoe sample every state waits for the shoes (startup_timeout_s) and is then
@@ -230,6 +233,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     except RuntimeError:
         print("\n".join(line for line in log[-60:] if "recording /" not in line), file=sys.stderr)
         raise
+    res["at_publication"] = at_publication(log)
     if view is not None:
         cpu["exo view (total over the run, s)"] = next(iter(view_cpu.values()), ("", 0.0))[1]
     return res | {"cpu": cpu, "deployment": deployment, "rate": rate, "log": log, "view": with_view,
@@ -264,6 +268,19 @@ def analyse(bag: Path, rate: float, sent: int, decimation: int = 1) -> dict:
             "imu": len(imu), "states": len(hs), "torques": len(tau), "matched": len(stamps),
             "expected": -(-sent // decimation), "drops": -(-sent // decimation) - len(stamps),
             "suit_lost": sent - len(imu), "decimation": decimation}
+
+
+def at_publication(log: list[str]) -> tuple:
+    """(median, p99, max) ms of sensor -> torques as torque_estimator measured it when publishing
+    (its closing line; exo_runtime.latency): without the hop to the recorder and the recorder's
+    own scheduling. NaN when the line is missing."""
+    import re
+
+    for line in log:
+        m = re.search(r"sensor -> torques at publication median ([0-9.na]+) p99 ([0-9.na]+) max ([0-9.na]+) ms", line)
+        if m:
+            return tuple(float(x) for x in m.groups())
+    return (float("nan"),) * 3
 
 
 def _stats(a: np.ndarray) -> tuple:
@@ -322,7 +339,7 @@ def main(argv=None) -> int:
             print(f"   frames sent {r['sent']}, imu_frame {r['imu']} (suit frames not recorded {r['suit_lost']}), "
                   f"human_state {r['states']}, joint_torques {r['torques']}, matched {r['matched']} of "
                   f"{r['expected']} to estimate (decimation {r['decimation']}): drops {r['drops']}")
-            for k, (med, p99, mx) in s.items():
+            for k, (med, p99, mx) in list(s.items()) + [("at publication", r["at_publication"])]:
                 print(f"   {k:<15} median {med:6.2f} ms  p99 {p99:6.2f} ms  max {mx:7.2f} ms")
             print(f"   end to end first 3 s: median {r['first3'][0]:.2f} p99 {r['first3'][1]:.2f} max {r['first3'][2]:.2f} ms;"
                   f" after: median {r['rest'][0]:.2f} p99 {r['rest'][1]:.2f} max {r['rest'][2]:.2f} ms")
@@ -331,7 +348,7 @@ def main(argv=None) -> int:
     print(f"\nload average at end: {os.getloadavg()}")
     print(f"{'rate':>5} {'deployment':<12} {'exec':<22} {'view':<5} {'e2e median':>10} {'p99':>7} {'max':>8} "
           f"{'first3 p99':>10} {'drops':>6} {'ratio p99 vs separate':>22} {'ratio p99 vs no view':>21} "
-          f"{'sensor->torques p99':>20}")
+          f"{'sensor->torques p99':>20} {'at publication p99':>19}")
 
     def same(a, b, *keys):
         return all(a[k] == b[k] for k in ("rate", "executor", *keys))
@@ -344,7 +361,7 @@ def main(argv=None) -> int:
         med, p99, mx = r["stats"]["end to end"]
         print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {'yes' if r['view'] else 'no':<5} "
               f"{med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} "
-              f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f}")
+              f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f} {r['at_publication'][1]:>19.2f}")
     if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
@@ -355,10 +372,12 @@ def main(argv=None) -> int:
                     med = [r["stats"]["end to end"][0] for r in rs]
                     p99 = [r["stats"]["end to end"][1] for r in rs]
                     s2t = [r["stats"]["sensor->torques"][1] for r in rs]
+                    pub = [r["at_publication"][1] for r in rs]
                     print(f"{rate:g} Hz {dep} {ex} {'with' if v else 'without'} view: e2e median "
                           f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
                           f"ms (runs {', '.join(f'{x:.2f}' for x in p99)}), sensor->torques p99 runs "
-                          f"{', '.join(f'{x:.2f}' for x in s2t)} ms, drops {', '.join(str(r['drops']) for r in rs)}")
+                          f"{', '.join(f'{x:.2f}' for x in s2t)} ms, at publication p99 runs "
+                          f"{', '.join(f'{x:.2f}' for x in pub)} ms, drops {', '.join(str(r['drops']) for r in rs)}")
     return 0
 
 

@@ -111,3 +111,11 @@ def test_torque_estimator_node_matches_core():
         rclpy.try_shutdown()
         stop_process(proc)
     assert proc.returncode in (0, -15), f"node exit code {proc.returncode}"
+    # the closing line: the latency of publication against the stamps (here 100 s, 101 s, ...
+    # after the epoch: the wall clock minus about 100 s) and the frames it covers
+    import re
+    out = proc.stdout.read()
+    m = re.search(r"sensor -> torques at publication median ([0-9.]+) p99 [0-9.]+ max [0-9.]+ ms \((\d+) frames\)", out)
+    assert m, out
+    assert int(m.group(2)) >= len(got)  # (the last frames published may not have reached this test)
+    assert time.time() - sec - 120 < float(m.group(1)) * 1e-3 < time.time() - 100, m.group(0)

@@ -142,3 +142,29 @@ def test_cpu_affinity(tmp_path):
     for aff, message in bad:
         with pytest.raises(ProfileError, match=message):
             parse_profile({"nodes": two, "cpu_affinity": aff}, source=tmp_path / "x.yaml")
+
+
+def test_the_lab_profile_runs_the_chain_in_one_process_and_estimates_a_240_hz_suit_at_60_hz():
+    """profiles/lab_suit.yaml: the four nodes of the chain composed, on a CPU of their own, and the
+    parameters it gives human_state and torque_estimator (its files merged in order, later wins)
+    are accepted by their schemas: no misspelt name, states at 240 / 4 = 60 Hz."""
+    from exo_estimation.estimation.estimator_core import TorqueEstimatorParams
+    from exo_estimation.estimation.params import EstimatorParams
+    from exo_estimation.kinematics.state_assembler import HumanStateParams
+    from exo_runtime.parameters import from_mapping, read_ros_yaml
+
+    p = load_profile(PROFILES / "lab_suit.yaml")
+    assert p.one_process == ("xsens_ingest", "insole_ingest", "human_state", "torque_estimator")
+    assert p.cpus_of("one_process") == (1,) and p.cpus_of("bag_recorder") == (0,)
+
+    def merged(name):
+        out = {}
+        for f in next(n for n in p.nodes if n.name == name).parameters:
+            out.update(read_ros_yaml(f.path, name))
+        return out
+    hs = from_mapping(HumanStateParams, merged("human_state"))
+    assert hs.rate_hz / hs.decimation == 60.0 and hs.executor == "events"
+    values = merged("torque_estimator")
+    est = from_mapping(TorqueEstimatorParams, {k: v for k, v in values.items() if k in TorqueEstimatorParams.__dataclass_fields__})
+    from_mapping(EstimatorParams, {k: v for k, v in values.items() if k not in TorqueEstimatorParams.__dataclass_fields__})
+    assert est.session == "NE"

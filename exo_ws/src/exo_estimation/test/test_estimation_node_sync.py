@@ -97,7 +97,10 @@ def test_pending_states_are_bounded():
 
 def test_warm_up_makes_the_first_frame_as_fast_as_the_next(tmp_path):
     """After warm_up the first estimate takes no longer than a few times a later one (the kernels,
-    caches and first-call costs are paid before the first sample)."""
+    caches and first-call costs are paid before the first sample). Timed on this thread's CPU
+    clock: the first-call costs (compilation, imports, allocations) are CPU work, while a
+    preemption by the other processes of a loaded machine is not (the wall clock failed this test
+    twice in full runs on a saturated machine: 21 ms against a median of 3.7 ms)."""
     import time
 
     core, hm = _core(), model("02")
@@ -109,9 +112,9 @@ def test_warm_up_makes_the_first_frame_as_fast_as_the_next(tmp_path):
         for name, m in (("imu", imu), ("shoes", shoes), ("exo", px)):
             core.add_group(name, m)
         core.add_state(st)
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         assert _run(core)[0][1] is not None
-        times.append(time.perf_counter() - t0)
+        times.append(time.thread_time() - t0)
     assert times[0] < 5 * np.median(times[1:]) + 2e-3, times
 
 

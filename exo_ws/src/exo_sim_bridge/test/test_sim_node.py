@@ -17,6 +17,7 @@ def _executable(name):
 
 def test_sim_human_streams_direct_topics_and_truth():
     import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
     from exo_msgs.msg import ImuFrame, JointTorques, LinkWrenches
 
     from exo_sim_bridge.sim.session import SessionConfig
@@ -26,14 +27,24 @@ def test_sim_human_streams_direct_topics_and_truth():
                             env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rclpy.init()
     node = rclpy.create_node("test_sim_human")
-    imus, taus, wrenches, arrivals = [], [], [], []
+    imus, taus, wrenches, arrivals, late = [], [], [], [], [0]
+
+    def on_diagnostics(msg):
+        for st in msg.status:
+            if st.name == "sim_human":
+                late[0] = max(late[0], int(next((kv.value for kv in st.values if kv.key == "late_samples"), 0)))
     try:
         node.create_subscription(ImuFrame, "xsens/imu_frame", lambda m: (imus.append(m), arrivals.append(time.monotonic())), 100)
         node.create_subscription(JointTorques, "sim/truth/joint_torques", taus.append, 100)
         node.create_subscription(LinkWrenches, "sim/truth/wrenches", wrenches.append, 100)
-        end = time.monotonic() + 15.0
+        node.create_subscription(DiagnosticArray, "/diagnostics", on_diagnostics, 10)
+        # start-up (imports, MuJoCo, DDS matching) may take long on a loaded machine: 60 s for the
+        # first frame, then the 4 s stream
+        end = time.monotonic() + 60.0
         while time.monotonic() < end and (len(imus) < 120 or proc.poll() is None):
             rclpy.spin_once(node, timeout_sec=0.05)
+            if len(imus) == 1:
+                end = min(end, time.monotonic() + 15.0)
             if proc.poll() is not None and len(imus) >= 120:
                 break
     finally:
@@ -46,8 +57,11 @@ def test_sim_human_streams_direct_topics_and_truth():
     span = arrivals[-1] - arrivals[0]
     rate = (len(arrivals) - 1) / span
     print(f"sim_human direct: {len(imus)} IMU frames, {rate:.1f} Hz, {len(taus)} truth torque messages")
-    # a sanity bound only (the machine may be loaded): the stream runs near its 60 Hz clock
-    assert 40.0 < rate < 75.0
+    # the stream keeps its 60 Hz clock (never faster: no burst), or, when the simulation itself
+    # falls behind the wall clock on a loaded machine (32.9 Hz in one full run), it says so in its
+    # diagnostics (late_samples)
+    assert rate < 75.0
+    assert rate > 40.0 or late[0] > 0, f"{rate:.1f} Hz and no late samples reported"
     assert len(taus[0].joint_names) == 48 and taus[0].mode == "truth"
     assert set(wrenches[0].link_names) >= {"LeftFoot", "RightFoot", "LeftHand", "RightHand"}
     # the readings of sample k are those of the core with the same seed (noise included)

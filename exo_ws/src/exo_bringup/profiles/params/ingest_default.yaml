@@ -51,7 +51,7 @@ human_state:
     acceleration_source: segments  # segments (type-21/22 accelerations, no delay; per frame the filter
                                    # when a message has none) | filter (causal, delay below)
     max_wait_frames: 10            # segments frames queued while their ImuFrame is late
-    executor: single               # single | events (rclpy experimental EventsExecutor)
+    executor: events               # events (rclpy's EventsExecutor: half the CPU, docs/graph.md) | single (debugging)
     rate_hz: 240.0                 # MVN rate: filter delay (accel_window - 1) / 2 / rate_hz
     accel_window: 5                # 5 -> 8.33 ms at 240 Hz
     ik_tolerance: 1.0e-7           # rad

@@ -30,6 +30,7 @@ from collections import deque
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
+from exo_runtime.latency import LatencyLog
 from exo_runtime.node_runner import run_node
 from exo_runtime.parameters import ParameterError, declare
 from exo_runtime.composition import ExoNode
@@ -69,6 +70,7 @@ class TorqueEstimatorNode(ExoNode):
         if p.diagnostic_period_s > 0:
             self.create_timer(p.diagnostic_period_s, self.publish_diagnostics)
         self.stamps: deque = deque(maxlen=200)
+        self.latency = LatencyLog()  # publication time of the torques - their stamp (exo_runtime.latency)
         self.rejected_logged_at, self.rejected_unlogged = -1e9, 0
         self.missing_groups: set[str] = set()
         self.get_logger().info(f"torque_estimator: {p.urdf_path} ({self.model.n_joints} joints), mode {p.mode}, "
@@ -101,9 +103,11 @@ class TorqueEstimatorNode(ExoNode):
             missing = sorted(set(r.missing) | set(est.degraded))
             if missing:
                 self.missing_groups = set(missing)
-            for pub, msg in zip((self.pub_tau, self.pub_js, self.pub_w, self.pub_eff),
-                                self.core.outputs(est, r.state)):
+            for k, (pub, msg) in enumerate(zip((self.pub_tau, self.pub_js, self.pub_w, self.pub_eff),
+                                               self.core.outputs(est, r.state))):
                 pub.publish(msg)
+                if k == 0:  # the torques: handed to DDS (and, in one process, to the local subscribers)
+                    self.latency.add(self.get_clock().now().nanoseconds * 1e-9 - r.t)
 
     # ---------------------------------------------------------------- diagnostics
     def rate(self) -> float:
@@ -125,7 +129,9 @@ class TorqueEstimatorNode(ExoNode):
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
             ("frames", c.frames), ("dropped", c.dropped), ("degraded", c.degraded),
             ("rate_hz", f"{self.rate():.2f}"), ("solve_time_median_ms", f"{med:.3f}"),
-            ("solve_time_max_ms", f"{mx:.3f}"), ("mode", c.mode), ("session", c.session),
+            ("solve_time_max_ms", f"{mx:.3f}"),
+            ("sensor_to_torques_ms", "{:.2f} {:.2f} {:.2f}".format(*self.latency.window_ms())),  # median p99 max
+            ("mode", c.mode), ("session", c.session),
             ("ground_contacts", c.est_params.ground_contacts),
             ("missing_groups", ",".join(sorted(self.missing_groups))), ("last_error", c.last_error),
             ("field", error[0] if error else ""))]
@@ -139,7 +145,8 @@ def _report(node: TorqueEstimatorNode) -> None:
     c = node.core
     med, mx = c.timing_ms()
     print(f"torque_estimator: {c.frames} frames, {c.dropped} dropped, {c.degraded} degraded, "
-          f"solve time median {med:.3f} ms max {mx:.3f} ms", flush=True)
+          f"solve time median {med:.3f} ms max {mx:.3f} ms, sensor -> torques at publication "
+          f"{LatencyLog.text(node.latency.session_ms())} ({len(node.latency)} frames)", flush=True)
 
 
 def main(args=None) -> int:
