@@ -192,6 +192,9 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
     cpu0 = _cpu(kids)
+    from view_session import browser_cpu_s
+
+    browser0 = browser_cpu_s() if view is not None else 0.0
     # the shoes first: their sender takes ~3 s to start (its imports) against ~1 s for the suit's,
     # and until the first shoe sample every state waits for the shoes (startup_timeout_s) and is then
     # rejected (feet and LeftHand unmeasured): a sender artefact, not the graph's start-up transient.
@@ -215,6 +218,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     time.sleep(1.5)
     cpu1 = _cpu(kids)
     view_seen = ""
+    browser = browser_cpu_s() - browser0 if view is not None else 0.0
     if view is not None:
         view_seen = view.seen()
         view_cpu = _cpu([psutil.Process(view.proc.pid)])
@@ -236,6 +240,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     res["at_publication"] = at_publication(log)
     if view is not None:
         cpu["exo view (total over the run, s)"] = next(iter(view_cpu.values()), ("", 0.0))[1]
+        cpu["the browser (Chromium, all its processes)"] = 100.0 * browser / wall
     return res | {"cpu": cpu, "deployment": deployment, "rate": rate, "log": log, "view": with_view,
                   "view_seen": view_seen}
 

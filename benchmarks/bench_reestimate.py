@@ -51,7 +51,10 @@ PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
 # --suit-only: no shoes, the feet's wrenches from the centroidal equations and the contacts detected
 # from the feet's motion (the left hand's support then unmeasured and ignored)
 SUIT_PARAMS = "torque_estimator:\n  ros__parameters:\n    ground_contacts: estimated\n    unknown_wrench_links: []\n"
-BEFORE = "8960408"  # main when the batched / multi-process re-estimation started
+# The before code runs on this build's interfaces: the first commit with today's messages (flat
+# HumanState, a700a31). 8960408, where the batched / multi-process re-estimation started, wrote
+# the former nested HumanState and fails on them (found 2026-12-17).
+BEFORE = "a700a31"
 PURE_PACKAGES = ("exo_bag", "exo_estimation", "exo_runtime")  # the code `exo reestimate` runs
 STAGES = ("read", "decode", "human_state", "sync+frame", "estimator", "output")
 

@@ -11,16 +11,42 @@ from exo_viz.view.headless import launch_chromium
 BROWSER_NICE = 10  # docs/visualization.md: a browser on the acquisition machine runs niced (renice)
 
 
+def _browser_processes() -> list:
+    """The Chromium processes started under this process (by playwright)."""
+    import psutil
+
+    me, out = os.getpid(), []
+    for p in psutil.process_iter(["name", "cmdline"]):
+        try:
+            if "chromium" in " ".join(p.info["cmdline"] or [])[:200] and me in [a.pid for a in p.parents()]:
+                out.append(p)
+        except (psutil.NoSuchProcess, psutil.AccessDenied):
+            pass
+    return out
+
+
+def browser_cpu_s() -> float:
+    """CPU seconds (user + system) the browser's processes have used so far."""
+    import psutil
+
+    total = 0.0
+    for p in _browser_processes():
+        try:
+            t = p.cpu_times()
+            total += t.user + t.system
+        except psutil.NoSuchProcess:
+            pass
+    return total
+
+
 def _renice_browser(inc: int) -> None:
     """The Chromium processes started under this process at `inc` lower priority (as `exo view`
     and human_viz take by default), so that the three parts of the view yield to the graph alike."""
     import psutil
 
-    me = os.getpid()
-    for p in psutil.process_iter(["name", "cmdline"]):
+    for p in _browser_processes():
         try:
-            if "chromium" in " ".join(p.info["cmdline"] or [])[:200] and me in [a.pid for a in p.parents()]:
-                p.nice(min(19, p.nice() + inc))
+            p.nice(min(19, p.nice() + inc))
         except (psutil.NoSuchProcess, psutil.AccessDenied):
             pass
 
