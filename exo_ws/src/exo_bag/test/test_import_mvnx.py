@@ -157,3 +157,24 @@ def test_real_recordings_import_with_every_frame_and_flexion_agreement(path, tmp
     for joint, (rms, *_r) in s.flexion.items():
         assert rms <= limits[joint], (joint, rms)
     HumanModel.from_urdf(str(out / "model.urdf"))
+
+
+@pytest.mark.realdata
+@pytest.mark.parametrize("path", REC or [None], ids=[p.name for p in REC] or ["absent"])
+def test_real_recordings_decimated_keep_the_counters_multiple_of_n_with_the_same_angles(path, tmp_path):
+    """human_state's `decimation: 4` on files MVN wrote: a state for the frames whose sample counter
+    is a multiple of 4 only, with the joint angles of the every-frame import (the IK's warm start
+    differs, its tolerance does not: within 1e-5 deg; 2.5e-7 measured on test_mocap.mvnx)."""
+    if path is None:
+        pytest.skip("no real MVNX file")
+    params = tmp_path / "d4.yaml"
+    params.write_text("human_state:\n  ros__parameters:\n    decimation: 4\n")
+    every, dec = import_mvnx(str(path), str(tmp_path / "b1"), mass=75.0), \
+        import_mvnx(str(path), str(tmp_path / "b4"), mass=75.0, params_file=str(params))
+    t1, _ = _read(tmp_path / "b1")
+    t4, _ = _read(tmp_path / "b4")
+    kept = [t for t, m in t1["/xsens/segments"] if m.sample_counter % 4 == 0]
+    assert [t for t, _ in t4["/human_state"]] == kept and dec.states == len(kept) < every.states
+    q1 = {t: np.asarray(m.position) for t, m in t1["/human_state"]}
+    for t, m in t4["/human_state"]:
+        np.testing.assert_allclose(np.degrees(m.position), np.degrees(q1[t]), atol=1e-5, rtol=0)
