@@ -181,7 +181,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
         if launch.poll() is not None:
             raise RuntimeError("graph failed:\n" + "\n".join(log[-30:]))
         time.sleep(0.2)
-    from view_session import View
+    from view_session import View, browser_cpu_s
 
     chain_cpu, rest_cpus = split_cpus()
     if pin:  # the graph's processes by the profile (cpu_affinity); the senders, the view's server and
@@ -192,8 +192,6 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
     cpu0 = _cpu(kids)
-    from view_session import browser_cpu_s
-
     browser0 = browser_cpu_s() if view is not None else 0.0
     # the shoes first: their sender takes ~3 s to start (its imports) against ~1 s for the suit's,
     # and until the first shoe sample every state waits for the shoes (startup_timeout_s) and is then

@@ -209,39 +209,25 @@ class Before:
 
 
 # ---------------------------------------------------------------------------- inputs, checks
-def prefix_bag(bag, out, seconds: float) -> Path:
-    """The first `seconds` of `bag` (by log time), copied message by message."""
+def copy_bag(bag, out, *, seconds: float | None = None, without: str = "") -> Path:
+    """`bag` copied message by message: its first `seconds` (by log time) only, and/or without the
+    topic `without` (kept when `out` exists)."""
     from exo_bag.reader import BagReader
     from exo_bag.writer import BagWriter
     out = Path(out)
     if out.exists():
         return out
     rd = BagReader(bag)
+    topics = [t for t in rd.topics if t != without]
     t_end = None
     with BagWriter(out, custom_data=rd.custom_data) as w:
-        for t, typ in rd.topics.items():
-            w.add_topic(t, typ)
-        for m in rd.messages():
-            t_end = m.timestamp + int(seconds * 1e9) if t_end is None else t_end
-            if m.timestamp >= t_end:
-                break
-            w.write(m.topic, m.timestamp, m.data)
-    return out
-
-
-def without_topic(bag, out, topic: str) -> Path:
-    """`bag` without `topic`, copied message by message."""
-    from exo_bag.reader import BagReader
-    from exo_bag.writer import BagWriter
-    out = Path(out)
-    if out.exists():
-        return out
-    rd = BagReader(bag)
-    with BagWriter(out, custom_data=rd.custom_data) as w:
-        for t, typ in rd.topics.items():
-            if t != topic:
-                w.add_topic(t, typ)
-        for m in rd.messages([t for t in rd.topics if t != topic]):
+        for t in topics:
+            w.add_topic(t, rd.topics[t])
+        for m in rd.messages(topics):
+            if seconds is not None:
+                t_end = m.timestamp + int(seconds * 1e9) if t_end is None else t_end
+                if m.timestamp >= t_end:
+                    break
             w.write(m.topic, m.timestamp, m.data)
     return out
 
@@ -336,7 +322,7 @@ def main(argv=None) -> int:
         n = write_simulated_bag(bag, args.minutes * 60.0, repeat_after=min(args.block, args.minutes * 60.0))
         print(f"generated {bag} ({n} frames) in {time.perf_counter() - t0:.1f} s", flush=True)
     if args.suit_only:
-        bag = without_topic(bag, root / f"session_{args.minutes:g}min_suit_only", "/shoes/wrenches")
+        bag = copy_bag(bag, root / f"session_{args.minutes:g}min_suit_only", without="/shoes/wrenches")
     before = None
     if not args.no_before:
         before = Before(root, args.before)
@@ -375,7 +361,7 @@ def main(argv=None) -> int:
                                       "load0": os.getloadavg()[0], "load1": os.getloadavg()[0]})
     stages = {}
     if args.stage_minutes > 0:
-        short = prefix_bag(bag, root / f"session_{args.stage_minutes:g}min_prefix", args.stage_minutes * 60.0)
+        short = copy_bag(bag, root / f"session_{args.stage_minutes:g}min_prefix", seconds=args.stage_minutes * 60.0)
         for who in (["before"] if before else []) + ["after"]:
             kw = dict(bag=short, out=root / f"stages_{who}", params=params, mode=args.mode)
             stages[who] = before("stages", **kw) if who == "before" else stages_once(**kw)

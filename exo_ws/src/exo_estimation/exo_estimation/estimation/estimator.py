@@ -476,10 +476,13 @@ class Estimator:
         x = validate(frame, self.hm.n_joints)
         jn = frame.joint_names
         q, _, _, _ = self._state_batch([x], self._joint_index(None if jn is None else tuple(jn)))
-        oR, op = self.kin.placements(q)
+        return self._sole_points(*self.kin.placements(q))[0]
+
+    def _sole_points(self, oR: np.ndarray, op: np.ndarray) -> np.ndarray:
+        """(F, contact links, 3) world sole points from the bodies' placements (F, N_B, ...)."""
         bodies = [b for b, _ in self._sole]
         points = np.array([p for _, p in self._sole])
-        return (np.einsum("feij,ej->fei", oR[:, bodies], points) + op[:, bodies])[0]
+        return np.einsum("feij,ej->fei", oR[:, bodies], points) + op[:, bodies]
 
     def _estimated_ground(self, frames, kb, Y, V, measured) -> list[tuple[str, ...]]:
         """Without shoes: the feet's wrenches of every frame from the centroidal equations and the
@@ -491,9 +494,8 @@ class Estimator:
         A = centroidal_maps(kb.oR, kb.op, kb.com)                       # (F, nb, 6, 6)
         W_g = (kb.dhg - self._mg6) - np.einsum("fbij,fbj->fi", A, Y)    # the ground's total, world about the CoM
         bodies = [b for b, _ in self._sole]
-        points = np.array([p for _, p in self._sole])
         feet = []
-        all_soles = np.einsum("feij,ej->fei", kb.oR[:, bodies], points) + kb.op[:, bodies]
+        all_soles = self._sole_points(kb.oR, kb.op)
         w_com = np.empty((len(frames), len(bodies), 6))
         for k, frame in enumerate(frames):
             soles = all_soles[k]

@@ -166,7 +166,6 @@ class FrameKinematics:
         v[..., 3:] = (Vw[..., None, 3:] @ oR)[..., 0, :]
         return KinematicsBatch(R_lp, p_lp, v, oR, op, com, dhg, jv, ja)
 
-
     def _placements(self, Q: np.ndarray, H1: np.ndarray) -> tuple:
         """(R_lp, p_lp, oR, op) of F frames from their configurations and Pinocchio's base
         placements (fast models: `H1` (F, 4, 4)) or every joint's (others: (F, nb + 1, 4, 4))."""

@@ -22,8 +22,9 @@ HumanState.filter_delay = 0) when the message has them (and angular velocities),
 causal filter for that frame; "filter": always the causal filter.
 Decimation (`decimation` N, default 1): only the frames whose sample counter is a multiple of N
 are decoded and become states (and so torques: the estimator follows the states), at
-`rate_hz / N`; e.g. a 240 Hz suit estimated at 60 Hz with N = 4 (state_assembler.py says why). The diagnostics count the
-frames of each source (`frames_acc_segments`, `frames_acc_filter`).
+`rate_hz / N`; e.g. a 240 Hz suit estimated at 60 Hz with N = 4 (state_assembler.py says why).
+The diagnostics count the frames of each source (`frames_acc_segments`, `frames_acc_filter`)
+and those the decimation left out (`frames_decimated`).
 Publishes `human_state` (exo_msgs/HumanState, stamp = the segments' stamp) and `joint_states`
 (sensor_msgs/JointState: position, velocity); `/diagnostics` (frames, errors, IK time, IK
 iterations, frames flagged by the IK (not published: kinematics/state_assembler.py) and the
@@ -142,7 +143,8 @@ class HumanStateNode(ExoNode):
         st.level = DiagnosticStatus.OK if a.errors == 0 and a.ik_flagged == 0 else DiagnosticStatus.WARN
         st.message = "tracking" if a.frames else "waiting for xsens/segments"
         st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("frames", a.frames), ("decimation", a.decimation), ("frames_decimated", a.decimated), ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
+            ("frames", a.frames), ("decimation", a.decimation), ("frames_decimated", a.decimated),
+            ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
             ("velocity_source", a.velocity_source), ("acceleration_source", self.tracker.acceleration_source),
             ("frames_acc_segments", a.acc_frames["segments"]), ("frames_acc_filter", a.acc_frames["filter"]),
