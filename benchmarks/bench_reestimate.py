@@ -264,24 +264,33 @@ def same_bytes(a, b) -> bool:
 
 
 def compare_before_after(before, after) -> str:
-    """Same messages in the same order; state bytes equal; torques' largest difference."""
+    """Same messages in the same order; state bytes equal (else the largest difference of the
+    states' numbers: a change of rounding, e.g. the compiled normal-equation solves of
+    human_state, 2026-12-17); torques' largest difference."""
     import numpy as np
 
     from exo_bag.reader import BagReader
     A, B = BagReader(before).messages(), BagReader(after).messages()
     n = diff_state = 0
-    worst = 0.0
+    worst = worst_state = 0.0
     for x, y in zip(A, B):
         n += 1
         if (x.topic, x.timestamp) != (y.topic, y.timestamp):
             return f"message {n}: {x.topic}@{x.timestamp} before, {y.topic}@{y.timestamp} after"
         if x.topic in ("/human_state", "/joint_states"):
-            diff_state += bytes(x.data) != bytes(y.data)
+            if bytes(x.data) != bytes(y.data):
+                diff_state += 1
+                mx, my = x.decode(), y.decode()
+                for f in ("position", "velocity", "acceleration", "base_twist", "base_acceleration"):
+                    if hasattr(mx, f):
+                        worst_state = max(worst_state, float(np.max(np.abs(np.asarray(getattr(mx, f), dtype=float)
+                                                                           - np.asarray(getattr(my, f), dtype=float)),
+                                                                    initial=0.0)))
         elif x.topic == "/joint_torques":
             worst = max(worst, float(np.max(np.abs(np.asarray(x.decode().torque) - np.asarray(y.decode().torque)))))
     rest = next(A, None) is not None or next(B, None) is not None
     return (f"{n} messages in the same order{' (but different counts!)' if rest else ''}; human_state/joint_states "
-            f"bytes {'equal' if not diff_state else f'DIFFERENT in {diff_state}'}; max |tau_before - tau_after| "
+            f"bytes {'equal' if not diff_state else f'different in {diff_state} (numbers within {worst_state:.2e})'}; max |tau_before - tau_after| "
             f"{worst:.2e} N m ({'<=' if worst <= 1e-9 else '>'} 1e-9)")
 
 

@@ -37,7 +37,6 @@ import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
 from exo_estimation.estimation.kinematics_terms import cross
-from exo_estimation.linalg import solve1
 from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
 
@@ -88,6 +87,5 @@ class SegmentAccelerationSolver:
         # link's Jacobian (and its variation) is data.J (data.dJ) masked
         bias = (self.frames.mask * nu[None, :]) @ d.dJ[3:6, :].T
         rhs = al[self.others] - (Jw[:, :6] @ a[:6])[None, :] - bias   # every link is carried by the base
-        G, g = self._normal.normal_equations(Jw, rhs)
-        a[6:] = solve1(G, g)  # SPD: damped normal equations
+        a[6:] = self._normal.solve(Jw, rhs)  # SPD: damped normal equations
         return a

@@ -15,7 +15,8 @@ over the joint columns s, never form the stacked (3k, n) matrix: with the masks 
 
 (`.*` elementwise; `MaskedNormalEquations`). Same normal equations as the stacked form, two
 small products instead of k masked copies (measured on 3000 frames of the simulated session, same
-hour: velocity solve 0.22 -> 0.15 ms, acceleration solve 0.30 -> 0.17 ms).
+hour: velocity solve 0.22 -> 0.15 ms, acceleration solve 0.30 -> 0.17 ms). `solve` forms and
+solves them in one compiled kernel (`normal_kernels`: ~70 -> ~30 us a solve).
 
 `log3_batch(R)`: the rotation vectors (rad) of a stack of rotation matrices (Pinocchio's log3,
 vectorized; the antisymmetric-part formula, with the series near 0 and the symmetric-part
@@ -27,6 +28,9 @@ from typing import Sequence
 
 import numpy as np
 import pinocchio as pin
+
+from exo_estimation.kinematics import normal_kernels
+from exo_estimation.linalg import solve1
 
 
 def log3_batch(R: np.ndarray) -> np.ndarray:
@@ -94,8 +98,22 @@ class MaskedNormalEquations:
         w = np.asarray(weights, dtype=float)
         self.WM = w[:, None] * Ms                       # (k, n)
         self.C = Ms.T @ self.WM                         # (n, n)
-        self.damping_eye = float(damping) * np.eye(Ms.shape[1])
+        self.damping = float(damping)
+        self.damping_eye = self.damping * np.eye(Ms.shape[1])
+        self.compiled = normal_kernels.available()
+        if self.compiled:
+            normal_kernels.warm_up()
 
     def normal_equations(self, Jw: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         Js = Jw[:, 6:]
         return (Js.T @ Js) * self.C + self.damping_eye, np.einsum("ca,ca->a", Js, R.T @ self.WM)
+
+    def solve(self, Jw: np.ndarray, R: np.ndarray) -> np.ndarray:
+        """The joint columns' solution G^-1 g of `normal_equations` (n,): compiled
+        (`normal_kernels`, Cholesky) when Numba is there, else (or for a system the Cholesky
+        refuses) numpy + LAPACK's LU."""
+        if self.compiled:
+            out = np.empty(self.C.shape[0])
+            if normal_kernels.masked_normal_solve(Jw, R, self.WM, self.C, self.damping, out):
+                return out
+        return solve1(*self.normal_equations(Jw, R))

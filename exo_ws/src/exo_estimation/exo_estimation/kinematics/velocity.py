@@ -26,7 +26,6 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
-from exo_estimation.linalg import solve1
 from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
 
@@ -82,6 +81,5 @@ class JointVelocitySolver:
             ne = self._normal[key] = MaskedNormalEquations(
                 self.frames, [self.row[l] for l in names], [self.weights.get(l, 1.0) for l in names], mu)
         Jw = d.J[3:6, :]                                   # world angular rows; every link is carried
-        G, g = ne.normal_equations(Jw, om - Jw[:, :6] @ nu[:6])  # by the base: same base columns
-        nu[6:] = solve1(G, g)  # SPD: damped normal equations
+        nu[6:] = ne.solve(Jw, om - Jw[:, :6] @ nu[:6])  # by the base: same base columns; SPD (damped)
         return nu
