@@ -19,7 +19,8 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
   each other, so that a drift of the machine's speed during the run biases none of them;
 - `--pin no,yes`: also with the profile's ``cpu_affinity``: the one process (separate: xsens_ingest,
   human_state and torque_estimator) on the last CPU, the recorder (and insole_ingest, human_viz),
-  the senders, the view's server and browser and this script on the others;
+  the senders, the view's server and browser and this script on the others (suit_process: the
+  composed suit chain on the last CPU, insole_ingest's process with the others);
 - the senders start once the graph is up; they stream for `--seconds` (>= 60 for the record);
 - `--estimate-rate HZ`: human_state's `decimation` set to suit rate / HZ (e.g. 240 Hz estimated at
   60 Hz: every 4th suit frame becomes a state and torques; the suit stream is still ingested and
@@ -47,7 +48,8 @@ without and with the subject's view, i.e. human_viz in the graph (subscribing /h
 /joint_torques, ..., publishing /tf and the markers, recorded too) plus `exo view` on a free
 port with a headless Chromium (Debian's /usr/bin/chromium driven by playwright) showing the page
 for the whole stream. The "with view" p99 is printed as a ratio against "without view", and the
-spread between repeats of the same variant tells the noise.
+spread between repeats of the same variant tells the noise. `--view-rates 20,10,5`: the view at
+each of these drawing rates (`exo view --rate`) as variants of their own.
 """
 from __future__ import annotations
 
@@ -187,7 +189,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     if pin:  # the graph's processes by the profile (cpu_affinity); the senders, the view's server and
         # browser (started from this script: they inherit it) and this script here
         pin_process(os.getpid(), rest_cpus)
-    view = View(env) if with_view else None
+    view = View(env, rate_hz=None if with_view is True else float(with_view)) if with_view else None
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
@@ -292,6 +294,14 @@ def _stats(a: np.ndarray) -> tuple:
     return float(np.median(a)), float(np.percentile(a, 99)), float(a.max())
 
 
+def _view_label(v, long: bool = False) -> str:
+    """A view variant's label: False (none), True (exo view's own rate), a rate in Hz."""
+    if not v:
+        return "without view" if long else "no"
+    rate = "" if v is True else f"{v:g}Hz"
+    return f"with view{' at ' + rate if rate else ''}" if long else (rate or "yes")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=60.0)
@@ -299,6 +309,9 @@ def main(argv=None) -> int:
     ap.add_argument("--deployments", default="separate,one_process")
     ap.add_argument("--with-view", action="store_true",
                     help="run every configuration without and with the view (human_viz + exo view + a browser)")
+    ap.add_argument("--view-rates", default="",
+                    help="with --with-view: the view's drawing rates to compare (exo view --rate), e.g. 20,10; "
+                         "default: exo view's own")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
@@ -316,7 +329,9 @@ def main(argv=None) -> int:
     deps = [d.strip() for d in args.deployments.split(",")]
     results = []
     print(f"load average at start: {os.getloadavg()}", flush=True)
-    variants = (False, True) if args.with_view else (False,)
+    view_rates = [float(x) for x in args.view_rates.split(",") if x.strip()]
+    # a variant: False (no view), True (the view at exo view's own rate) or the view's rate (Hz)
+    variants = ((False, *(view_rates or [True])) if args.with_view else (False,))
     executors = [e.strip() for e in args.executors.split(",")]
     # every variant once per repeat, in turn: a machine whose speed drifts during the run
     # biases no variant
@@ -325,11 +340,11 @@ def main(argv=None) -> int:
         codes = {f"before {args.before}": before_env(env, args.before, Path(tempfile.gettempdir()) / "bench-latency"),
                  "": env}
     runs = [(rate, dep, v, ex, code, pin) for rate in rates for _ in range(args.repeats) for dep in deps
-            for v in variants for ex in executors for code in codes for pin in pins
-            if not (pin and dep == "suit_process")]
+            for v in variants for ex in executors for code in codes for pin in pins]
     for rate, dep, v, ex, code, pin in runs:
         if True:
             print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"
+                  f"{f' at {v:g} Hz' if v is not True and v else ''}"
                   f"{f', code {code}' if code else ''}{', pinned' if pin else ''} ...", flush=True)
             dec = max(1, int(round(rate / args.estimate_rate))) if args.estimate_rate > 0 else 1
             r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin,
@@ -362,7 +377,7 @@ def main(argv=None) -> int:
         ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {'yes' if r['view'] else 'no':<5} "
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {_view_label(r['view']):<5} "
               f"{med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} "
               f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f} {r['at_publication'][1]:>19.2f}")
     if args.with_view or args.repeats > 1:
@@ -376,7 +391,7 @@ def main(argv=None) -> int:
                     p99 = [r["stats"]["end to end"][1] for r in rs]
                     s2t = [r["stats"]["sensor->torques"][1] for r in rs]
                     pub = [r["at_publication"][1] for r in rs]
-                    print(f"{rate:g} Hz {dep} {ex} {'with' if v else 'without'} view: e2e median "
+                    print(f"{rate:g} Hz {dep} {ex} {_view_label(v, long=True)}: e2e median "
                           f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
                           f"ms (runs {', '.join(f'{x:.2f}' for x in p99)}), sensor->torques p99 runs "
                           f"{', '.join(f'{x:.2f}' for x in s2t)} ms, at publication p99 runs "
