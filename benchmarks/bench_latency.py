@@ -49,7 +49,8 @@ without and with the subject's view, i.e. human_viz in the graph (subscribing /h
 port with a headless Chromium (Debian's /usr/bin/chromium driven by playwright) showing the page
 for the whole stream. The "with view" p99 is printed as a ratio against "without view", and the
 spread between repeats of the same variant tells the noise. `--view-rates 20,10,5`: the view at
-each of these drawing rates (`exo view --rate`) as variants of their own.
+each of these drawing rates (`exo view --rate`) as variants of their own; `--view-args '--max-fps
+3'`: more options of `exo view`.
 """
 from __future__ import annotations
 
@@ -83,6 +84,7 @@ def before_env(env: dict, commit: str, root: Path) -> dict:
         raise RuntimeError(f"the before code of {commit} is not what the nodes import ({got})")
     return out
 SHOES_LEAD_S = 1.0
+VIEW_ARGS: tuple = ()  # --view-args: more options of `exo view`
 
 
 def _free_port() -> int:
@@ -189,7 +191,8 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     if pin:  # the graph's processes by the profile (cpu_affinity); the senders, the view's server and
         # browser (started from this script: they inherit it) and this script here
         pin_process(os.getpid(), rest_cpus)
-    view = View(env, rate_hz=None if with_view is True else float(with_view)) if with_view else None
+    view = (View(env, rate_hz=None if with_view is True else float(with_view), extra=VIEW_ARGS)
+            if with_view else None)
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
     kids = parent.children(recursive=True)
@@ -312,6 +315,7 @@ def main(argv=None) -> int:
     ap.add_argument("--view-rates", default="",
                     help="with --with-view: the view's drawing rates to compare (exo view --rate), e.g. 20,10; "
                          "default: exo view's own")
+    ap.add_argument("--view-args", default="", help="with --with-view: more `exo view` options, e.g. '--max-fps 5'")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
@@ -321,6 +325,8 @@ def main(argv=None) -> int:
                     "CPU (profile cpu_affinity; separate: the suit's chain) and every other process, senders "
                     "included, on the others")
     args = ap.parse_args(argv)
+    global VIEW_ARGS
+    VIEW_ARGS = tuple(args.view_args.split())
     pins = [x.strip() == "yes" for x in args.pin.split(",")]
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))

@@ -54,7 +54,7 @@ def _renice_browser(inc: int) -> None:
 class View:
     """`exo view` on a free port and (optionally) a headless Chromium showing the page."""
 
-    def __init__(self, env: dict, browser: bool = True, rate_hz: float | None = None):
+    def __init__(self, env: dict, browser: bool = True, rate_hz: float | None = None, extra: tuple = ()):
         import subprocess
         import threading
 
@@ -64,7 +64,7 @@ class View:
             s.bind(("127.0.0.1", 0))
             self.port = s.getsockname()[1]
         self.proc = subprocess.Popen([sys.executable, "-m", "exo_bringup.cli", "view", "--port", str(self.port),
-                                      *(["--rate", f"{rate_hz:g}"] if rate_hz else [])],
+                                      *(["--rate", f"{rate_hz:g}"] if rate_hz else []), *extra],
                                      env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      start_new_session=True)
         for line in self.proc.stdout:

@@ -267,8 +267,8 @@ def test_marker_sphere_colours_follow_the_effort(session):
 
 def test_replay_of_the_recorded_session(session, tmp_path):
     port = _free_port()
-    view = GraphProcess(exo_command("view", "--bag", str(session["bag"]), "--port", str(port), "--rate", "20"),
-                        name="view-bag")
+    view = GraphProcess(exo_command("view", "--bag", str(session["bag"]), "--port", str(port), "--rate", "20",
+                                    "--max-fps", "4"), name="view-bag")
     try:
         view.wait_for_line(r"open http://127\.0\.0\.1:\d+/", timeout=60)
         page = session["browser"].new_page(viewport={"width": 1100, "height": 760})
@@ -278,6 +278,13 @@ def test_replay_of_the_recorded_session(session, tmp_path):
         assert "Session NE" in _text(page, "#exo-session")
         _wait(lambda: re.search(r"replay \d+\.\d / \d+\.\d s", page.inner_text("body")), 20, "the replay position")
         page.screenshot(path=str(ARTIFACTS / "exo_view_replay.png"))
+        # the browser's frames capped (exo_viz/view/frame_cap.py): 4 a second while the replay plays
+        assert page.evaluate("window.__exoFrameCap ? window.__exoFrameCap.fps : null") == 4
+        f0 = page.evaluate("window.__exoFrameCap.frames")
+        time.sleep(3.0)
+        frames = page.evaluate("window.__exoFrameCap.frames") - f0
+        print(f"frames drawn in 3 s with --max-fps 4: {frames}")
+        assert 1 <= frames <= 3 * 4 + 2
         page.get_by_role("button", name="Pause").click()
         _wait(lambda: "paused" in page.inner_text("body"), 20, "the replay to pause")
         page.get_by_role("button", name="Play").click()

@@ -53,6 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--effort-full-scale", type=float, default=30.0, help="N m shown fully red (default 30)")
     p.add_argument("--change-full-scale", type=float, default=10.0, help="N m of change shown fully red/green")
     p.add_argument("--rate", type=float, default=20.0, help="drawing rate, Hz (default 20, at most 30)")
+    p.add_argument("--max-fps", type=float, default=None,
+                   help="frames a second the browser draws at most (default: the drawing rate; 0: no cap; "
+                        "exo_viz/view/frame_cap.py)")
     p.add_argument("--nice", type=int, default=10, choices=range(0, 20), metavar="N",
                    help="priority increment taken at start (default 10: the estimation graph on the same machine "
                         "gets the CPU first; 0: none)")
@@ -78,6 +81,9 @@ def main(argv: list[str] | None = None) -> int:
         os.nice(args.nice)
     if not 0 < args.rate <= MAX_RATE_HZ:
         print(f"exo view: error: --rate must be in (0, {MAX_RATE_HZ:g}] Hz, got {args.rate:g}", file=sys.stderr)
+        return 2
+    if args.max_fps is not None and not args.max_fps >= 0:
+        print(f"exo view: error: --max-fps must be >= 0, got {args.max_fps:g}", file=sys.stderr)
         return 2
     if args.domain_id is not None:
         os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)
@@ -123,7 +129,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"exo view: error: cannot serve on {args.host}:{args.port}: {exc}", file=sys.stderr)
         source.close()
         return 2
+    from exo_viz.view.frame_cap import cap_frame_rate
     from exo_viz.view.page import Page
+
+    cap_frame_rate(server, args.rate if args.max_fps is None else args.max_fps)
 
     what = f"replay of {args.bag}" if args.bag else f"live, ROS_DOMAIN_ID {os.environ.get('ROS_DOMAIN_ID', '0')}"
     page = Page(server, scene, exposed_host=exposed, replay=source if args.bag else None,
