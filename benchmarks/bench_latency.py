@@ -84,7 +84,6 @@ def before_env(env: dict, commit: str, root: Path) -> dict:
         raise RuntimeError(f"the before code of {commit} is not what the nodes import ({got})")
     return out
 SHOES_LEAD_S = 1.0
-VIEW_ARGS: tuple = ()  # --view-args: more options of `exo view`
 
 
 def _free_port() -> int:
@@ -157,7 +156,7 @@ def pin_process(pid: int, cpus: set) -> None:
 
 
 def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: bool = False,
-            pin: bool = False, decimation: int = 1) -> dict:
+            pin: bool = False, decimation: int = 1, view_args: tuple = ()) -> dict:
     import psutil
 
     tmp = Path(tempfile.mkdtemp(prefix=f"bench-latency-{deployment}-"))
@@ -191,7 +190,7 @@ def run_one(rate: float, deployment: str, seconds: float, env: dict, with_view: 
     if pin:  # the graph's processes by the profile (cpu_affinity); the senders, the view's server and
         # browser (started from this script: they inherit it) and this script here
         pin_process(os.getpid(), rest_cpus)
-    view = (View(env, rate_hz=None if with_view is True else float(with_view), extra=VIEW_ARGS)
+    view = (View(env, rate_hz=None if with_view is True else float(with_view), extra=view_args)
             if with_view else None)
     time.sleep(3.0)  # DDS endpoints matched (recorder <-> publishers)
     parent = psutil.Process(launch.pid)
@@ -325,8 +324,6 @@ def main(argv=None) -> int:
                     "CPU (profile cpu_affinity; separate: the suit's chain) and every other process, senders "
                     "included, on the others")
     args = ap.parse_args(argv)
-    global VIEW_ARGS
-    VIEW_ARGS = tuple(args.view_args.split())
     pins = [x.strip() == "yes" for x in args.pin.split(",")]
     env = dict(os.environ)
     env.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
@@ -354,7 +351,7 @@ def main(argv=None) -> int:
                   f"{f', code {code}' if code else ''}{', pinned' if pin else ''} ...", flush=True)
             dec = max(1, int(round(rate / args.estimate_rate))) if args.estimate_rate > 0 else 1
             r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin,
-                        decimation=dec)
+                        decimation=dec, view_args=tuple(args.view_args.split()))
             r["executor"] = ex + (f" ({code})" if code else "") + (" pinned" if pin else "")
             results.append(r)
             if v:

@@ -81,9 +81,10 @@ nkern="$WS/src/exo_estimation/exo_estimation/kinematics/normal_kernels.py"
 kern_hash="$( (sha256sum "$kdir/task2_kernels.py" "$kdir/task2_frames.py" "$ikern" "$nkern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
   step "kernels: compiling the Numba kernels of the estimator and the IK (cached on disk)"
-  # Numba's cache does not follow calls across modules (task2_frames inlines task2_kernels):
-  # drop both modules' cached code so that neither is loaded stale after an edit
-  rm -f "$kdir"/__pycache__/task2_kernels.*.nb[ic] "$kdir"/__pycache__/task2_frames.*.nb[ic]
+  # Numba's cache does not follow calls across modules (task2_frames and normal_kernels call
+  # task2_kernels): drop these modules' cached code so that none is loaded stale after an edit
+  rm -f "$kdir"/__pycache__/task2_kernels.*.nb[ic] "$kdir"/__pycache__/task2_frames.*.nb[ic] \
+    "$(dirname "$nkern")"/__pycache__/normal_kernels.*.nb[ic]
   (
     # shellcheck disable=SC1091
     set +u; . "$top/tools/env.sh"

@@ -114,6 +114,9 @@ class MaskedNormalEquations:
         refuses) numpy + LAPACK's LU."""
         if self.compiled:
             out = np.empty(self.C.shape[0])
-            if normal_kernels.masked_normal_solve(Jw, R, self.WM, self.C, self.damping, out):
-                return out
+            try:
+                if normal_kernels.masked_normal_solve(Jw, R, self.WM, self.C, self.damping, out):
+                    return out
+            except ZeroDivisionError:  # an exactly zero pivot: not positive definite
+                pass
         return solve1(*self.normal_equations(Jw, R))

@@ -9,20 +9,22 @@ and the joint rates (or accelerations) are `G^-1 g`. With numpy that is two prod
 einsum and LAPACK's LU (`linalg.solve1`): ~70 us a solve on the 48 joints, mostly call
 overhead, twice a frame (velocity, acceleration) in human_state. `masked_normal_solve` forms G
 (its lower triangle) and g in loops and solves by Cholesky (G is symmetric positive definite:
-a damped Gram matrix): ~30 us, measured in `benchmarks/bench_tracker.py`. The result equals the
+a damped Gram matrix) with the Task 2 solver's kernels: ~30 us, measured in
+`benchmarks/bench_tracker.py`. (Numba's disk cache does not see an edit of `task2_kernels`
+from here: `tools/setup.sh` drops this module's cached code with that one's.) The result equals the
 numpy path to rounding (Cholesky instead of LU, a different summation order: relative
 differences ~1e-15 on the tracker's systems, condition numbers ~1e2-1e3; tested to 1e-12).
 
 A pivot that is not positive (a system that is not positive definite: not finite inputs, which
-the solvers reject before) returns False, and the caller falls back on the numpy path, which
-then gives what it always gave.
+the solvers reject before) returns False (an exactly zero one raises ZeroDivisionError in the
+factorization), and the caller falls back on the numpy path, which then gives what it always
+gave.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from exo_estimation.estimation import task2_kernels as _k
 from exo_estimation.numba_jit import NUMBA as _NUMBA, njit
 
 
@@ -34,10 +36,11 @@ def available() -> bool:
 @njit(cache=True, nogil=True)
 def masked_normal_solve(Jw, R, WM, C, mu, out):  # pragma: no cover - compiled
     """out (n,) <- G^-1 g (module docstring) for Jw (3, 6 + n), R (k, 3), WM (k, n), C (n, n);
-    False when a Cholesky pivot is not positive (out is then undefined)."""
+    False when a Cholesky pivot is not positive (out is then undefined). The factorization and
+    the solve are the Task 2 solver's (`task2_kernels._cholesky`, `_cholesky_solve`)."""
     k, n = WM.shape
     G = np.empty((n, n))
-    g = np.zeros(n)
+    g = np.zeros((n, 1))
     for a in range(n):
         ja0, ja1, ja2 = Jw[0, 6 + a], Jw[1, 6 + a], Jw[2, 6 + a]
         for b in range(a + 1):
@@ -48,30 +51,14 @@ def masked_normal_solve(Jw, R, WM, C, mu, out):  # pragma: no cover - compiled
             t = 0.0
             for i in range(k):
                 t += R[i, c] * WM[i, a]
-            g[a] += Jw[c, 6 + a] * t
-    for j in range(n):  # G = L L^T, L in the lower triangle of G
-        d = G[j, j]
-        for p in range(j):
-            d -= G[j, p] * G[j, p]
-        if not d > 0.0:
+            g[a, 0] += Jw[c, 6 + a] * t
+    _k._cholesky(G, n)
+    for j in range(n):
+        if not G[j, j] > 0.0:  # a pivot's square root of a negative (NaN) or zero
             return False
-        d = math.sqrt(d)
-        G[j, j] = d
-        for i in range(j + 1, n):
-            s = G[i, j]
-            for p in range(j):
-                s -= G[i, p] * G[j, p]
-            G[i, j] = s / d
-    for i in range(n):  # L y = g
-        s = g[i]
-        for p in range(i):
-            s -= G[i, p] * out[p]
-        out[i] = s / G[i, i]
-    for i in range(n - 1, -1, -1):  # L^T x = y
-        s = out[i]
-        for p in range(i + 1, n):
-            s -= G[p, i] * out[p]
-        out[i] = s / G[i, i]
+    _k._cholesky_solve(G, g, n, 1)
+    for i in range(n):
+        out[i] = g[i, 0]
     return True
 
 
