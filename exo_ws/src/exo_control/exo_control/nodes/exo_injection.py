@@ -28,7 +28,8 @@ from __future__ import annotations
 
 import sys
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, ERROR, diagnostic_array
 from exo_msgs.msg import HumanState, LinkWrenches
 from exo_runtime.composition import ExoNode
 from exo_runtime.node_runner import run_node
@@ -100,27 +101,22 @@ class ExoInjection(ExoNode):
             out = self.core.compute(msg)
         except ExoControlError as exc:
             field = exc.field if isinstance(exc, StateError) else getattr(exc, "field", "")
-            self._publish_diag(DiagnosticStatus.ERROR, f"frame dropped: {exc}", field, msg.header.stamp)
+            self._publish_diag(ERROR, f"frame dropped: {exc}", field, msg.header.stamp)
             return
         self._channels = out.channels
         self._publish(out, msg)
         if out.clamped:
-            self._publish_diag(DiagnosticStatus.WARN, *self.CLAMPED, msg.header.stamp)
+            self._publish_diag(WARN, *self.CLAMPED, msg.header.stamp)
 
     def _publish_diag(self, level, message: str, field: str, stamp=None, extra=()) -> None:
         c = self.core
-        arr = DiagnosticArray()
-        arr.header.stamp = stamp if stamp is not None else self.get_clock().now().to_msg()
-        st = DiagnosticStatus(level=level, name=self.NAME, message=message, hardware_id=c.name)
-        st.values = [KeyValue(key="field", value=field), KeyValue(key="frames", value=str(c.frames)),
-                     KeyValue(key="errors", value=str(c.errors)), KeyValue(key="clamped", value=str(c.clamped))]
-        st.values += [KeyValue(key=k, value=v) for k, v in extra]
-        arr.status.append(st)
-        self._diag.publish(arr)
+        self._diag.publish(diagnostic_array(
+            stamp if stamp is not None else self.get_clock().now().to_msg(), self.NAME, c.name, level, message,
+            [("field", field), ("frames", c.frames), ("errors", c.errors), ("clamped", c.clamped), *extra]))
 
     def _summary(self) -> None:
         c = self.core
-        level = DiagnosticStatus.OK if c.errors == 0 else DiagnosticStatus.WARN
+        level = OK if c.errors == 0 else WARN
         msg = "ok" if c.errors == 0 else f"last error: {c.last_error}"
         extra = [("exo_model", c.name)] + [(k, f"{v:.6g}" if isinstance(v, (int, float)) else str(v))
                                            for k, v in sorted(self._channels.items())]

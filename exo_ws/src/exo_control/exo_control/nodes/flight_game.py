@@ -13,7 +13,8 @@ import sys
 
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import AircraftState, GameStatus, GameTarget, WexosState
 from rclpy.node import Node
 
@@ -83,14 +84,11 @@ class FlightGameNode(Node):
         self.pub_s.publish(sm)
 
     def publish_diagnostics(self):
-        st = DiagnosticStatus(name="flight_game", hardware_id="flight_simulator")
-        st.level = DiagnosticStatus.OK if self.q is not None else DiagnosticStatus.WARN
-        st.message = "running" if self.q is not None else "waiting for wexos/state"
-        st.values = [KeyValue(key="target", value=str(self.game.target_id)),
-                     KeyValue(key="hits", value=str(sum(r == 1 for r in self.game.results)))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.diag.publish(arr)
+        running = self.q is not None
+        self.diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), "flight_game", "flight_simulator", OK if running else WARN,
+            "running" if running else "waiting for wexos/state",
+            [("target", self.game.target_id), ("hits", sum(r == 1 for r in self.game.results))]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -21,7 +21,8 @@ import sys
 
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import ERROR, diagnostic_array
 from exo_msgs.msg import GameStatus, GameTarget, HumanState
 from exo_runtime.composition import ExoNode
 from rclpy.parameter import Parameter
@@ -127,7 +128,7 @@ class GameTargets(ExoNode):
             if self._game is None:
                 self._game = self._make_game(G.screen_center(self._model, self._offset, q[:3], q[3:7]))
         except ExoControlError as exc:
-            self._diagnostic(DiagnosticStatus.ERROR, f"frame ignored: {exc}",
+            self._diagnostic(ERROR, f"frame ignored: {exc}",
                              exc.field if isinstance(exc, StateError) else "")
             return
         now = self._now()
@@ -145,7 +146,7 @@ class GameTargets(ExoNode):
         try:
             events = self._game.update(now, tip)
         except ExoControlError as exc:
-            self._diagnostic(DiagnosticStatus.ERROR, str(exc), "time")
+            self._diagnostic(ERROR, str(exc), "time")
             return
         status = self._game.status
         for ev in events:
@@ -160,12 +161,8 @@ class GameTargets(ExoNode):
             self._status_pub.publish(status_message(status, stamp))
 
     def _diagnostic(self, level, message: str, field: str) -> None:
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        st = DiagnosticStatus(level=level, name=NODE_NAME, message=message, hardware_id="overhead_game")
-        st.values = [KeyValue(key="field", value=field)]
-        arr.status.append(st)
-        self._diag.publish(arr)
+        self._diag.publish(diagnostic_array(self.get_clock().now().to_msg(), NODE_NAME, "overhead_game", level,
+                                            message, [("field", field)]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -14,7 +14,8 @@ import sys
 
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import AircraftState, GameTarget, WexosCommand, WexosState
 from rclpy.node import Node
 
@@ -139,14 +140,9 @@ class WexosAssistance(Node):
         self.last_faults = out.faults
 
     def publish_diagnostics(self):
-        st = DiagnosticStatus(name="wexos_assistance", hardware_id="wexos")
-        st.level = DiagnosticStatus.WARN if self.last_faults else DiagnosticStatus.OK
-        st.message = ", ".join(self.last_faults) if self.last_faults else "ok"
-        st.values = [KeyValue(key="commands", value=str(self.n_cmd)),
-                     KeyValue(key="mode", value=str(self.mode))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.diag.publish(arr)
+        self.diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), "wexos_assistance", "wexos", WARN if self.last_faults else OK,
+            ", ".join(self.last_faults) if self.last_faults else "ok", [("commands", self.n_cmd), ("mode", self.mode)]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -46,7 +46,8 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import HumanState, ImuFrame, SegmentKinematics
 from exo_runtime.parameters import ParameterError, declare
 from exo_runtime.composition import ExoNode
@@ -138,11 +139,8 @@ class HumanStateNode(ExoNode):
 
     def publish_diagnostics(self) -> None:
         mean, mx = self.timing()
-        st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
         a = self.asm
-        st.level = DiagnosticStatus.OK if a.errors == 0 and a.ik_flagged == 0 else DiagnosticStatus.WARN
-        st.message = "tracking" if a.frames else "waiting for xsens/segments"
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
+        values = [
             ("frames", a.frames), ("decimation", a.decimation), ("frames_decimated", a.decimated),
             ("errors", a.errors), ("frames_with_gyros", a.with_gyros),
             ("state_time_mean_ms", f"{mean:.3f}"), ("state_time_max_ms", f"{mx:.3f}"),
@@ -152,12 +150,11 @@ class HumanStateNode(ExoNode):
             ("ik_iterations_mean", f"{a.iterations_mean:.2f}"), ("ik_flagged", a.ik_flagged),
             ("last_flagged", a.last_flagged),
             ("calibration", a.calibration.source if a.calibration else "none (identity)"),
-            ("calibrating", a.calibrating))]
-        st.values += [KeyValue(key=f"ik_residual_deg/{seg}", value=f"{m:.2f} {x:.2f}")
-                      for seg, (m, x) in a.residual_summary().items()]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+            ("calibrating", a.calibrating)]
+        values += [(f"ik_residual_deg/{seg}", f"{m:.2f} {x:.2f}") for seg, (m, x) in a.residual_summary().items()]
+        level = OK if a.errors == 0 and a.ik_flagged == 0 else WARN
+        self.pub_diag.publish(diagnostic_array(self.get_clock().now().to_msg(), NODE_NAME, "human_model", level,
+                                               "tracking" if a.frames else "waiting for xsens/segments", values))
 
 
 def _report(node: HumanStateNode) -> None:

@@ -30,7 +30,8 @@ import numpy as np
 import pinocchio as pin
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import LinkWrenches
 from geometry_msgs.msg import WrenchStamped
 from exo_runtime.composition import ExoNode
@@ -211,16 +212,13 @@ class InsoleIngest(ExoNode):
 
     def publish_diagnostics(self) -> None:
         s = self.assembler.stats
-        st = DiagnosticStatus(name=NODE_NAME, hardware_id="ftshoes")
-        st.level = DiagnosticStatus.OK if (s.bad_lines + s.incomplete + s.gaps + s.out_of_order) == 0 else DiagnosticStatus.WARN
-        st.message = "receiving" if self.published else "waiting for shoe data"
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("readings", s.readings), ("samples", s.samples), ("published", self.published),
-            ("bad_lines", s.bad_lines), ("incomplete", s.incomplete), ("gaps", s.gaps),
-            ("gap_samples", s.gap_samples), ("out_of_order", s.out_of_order), ("last_error", s.last_error))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        bad = s.bad_lines + s.incomplete + s.gaps + s.out_of_order
+        self.pub_diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), NODE_NAME, "ftshoes", OK if bad == 0 else WARN,
+            "receiving" if self.published else "waiting for shoe data",
+            [("readings", s.readings), ("samples", s.samples), ("published", self.published),
+             ("bad_lines", s.bad_lines), ("incomplete", s.incomplete), ("gaps", s.gaps),
+             ("gap_samples", s.gap_samples), ("out_of_order", s.out_of_order), ("last_error", s.last_error)]))
 
     def close(self) -> None:
         self._stop.set()

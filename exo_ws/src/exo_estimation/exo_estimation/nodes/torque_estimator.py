@@ -28,8 +28,9 @@ import sys
 import time
 from collections import deque
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from exo_msgs.msg import EffortSummary, HumanState, ImuFrame, JointTorques, LinkWrenches, PaexoForces
+from exo_runtime.diagnostics import OK, WARN, ERROR, diagnostic_array
 from exo_runtime.latency import LatencyLog
 from exo_runtime.node_runner import run_node
 from exo_runtime.parameters import ParameterError, declare
@@ -118,15 +119,14 @@ class TorqueEstimatorNode(ExoNode):
     def publish_diagnostics(self, error: tuple[str, str] | None = None) -> None:
         c = self.core
         med, mx = c.timing_ms()
-        st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
         if error is not None:
-            st.level, st.message = DiagnosticStatus.ERROR, f"rejected frame: {error[0]}: {error[1]}"
+            level, message = ERROR, f"rejected frame: {error[0]}: {error[1]}"
         elif self.missing_groups:
-            st.level, st.message = DiagnosticStatus.WARN, f"degraded: missing {', '.join(sorted(self.missing_groups))}"
+            level, message = WARN, f"degraded: missing {', '.join(sorted(self.missing_groups))}"
         else:
-            st.level = DiagnosticStatus.OK
-            st.message = "estimating" if c.frames else "waiting for human_state"
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
+            level, message = OK, "estimating" if c.frames else "waiting for human_state"
+        stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(diagnostic_array(stamp, NODE_NAME, "human_model", level, message, (
             ("frames", c.frames), ("dropped", c.dropped), ("degraded", c.degraded),
             ("rate_hz", f"{self.rate():.2f}"), ("solve_time_median_ms", f"{med:.3f}"),
             ("solve_time_max_ms", f"{mx:.3f}"),
@@ -134,10 +134,7 @@ class TorqueEstimatorNode(ExoNode):
             ("mode", c.mode), ("session", c.session),
             ("ground_contacts", c.est_params.ground_contacts),
             ("missing_groups", ",".join(sorted(self.missing_groups))), ("last_error", c.last_error),
-            ("field", error[0] if error else ""))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+            ("field", error[0] if error else ""))))
         self.missing_groups = set()
 
 

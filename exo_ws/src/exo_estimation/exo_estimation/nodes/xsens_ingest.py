@@ -34,7 +34,8 @@ import time
 
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import ImuFrame, SegmentKinematics
 from rcl_interfaces.msg import ParameterDescriptor
 from exo_runtime.composition import ExoNode
@@ -208,18 +209,14 @@ class XsensIngest(ExoNode):
 
     def publish_diagnostics(self) -> None:
         s = self.assembler.stats
-        st = DiagnosticStatus(name=NODE_NAME, hardware_id="xsens_mvn")
         bad = s.parse_errors + s.incomplete + s.gaps + s.out_of_order + self.imu_errors
-        st.level = DiagnosticStatus.OK if bad == 0 else DiagnosticStatus.WARN
-        st.message = "receiving" if self.published else "waiting for MVN data"
         values = {k: v for k, v in s.as_dict().items() if k != "unknown_type_ids"}
         values["unknown_type_ids"] = ",".join(f"{k}:{v}" for k, v in sorted(s.unknown_type_ids.items()))
         values["published"] = self.published
         values["imu_errors"] = self.imu_errors
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        self.pub_diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), NODE_NAME, "xsens_mvn", OK if bad == 0 else WARN,
+            "receiving" if self.published else "waiting for MVN data", values))
 
     def close(self) -> None:
         self._stop.set()

@@ -37,7 +37,8 @@ import time
 import numpy as np
 import rclpy
 import rclpy.exceptions
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import GameStatus, GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
 from exo_runtime.composition import ExoNode
 from exo_runtime.node_runner import run_node
@@ -273,16 +274,12 @@ class SimHuman(ExoNode):
         self.pub_wr.publish(link_wrenches_to_msg(wr, "ground_truth", stamp))
 
     def publish_diagnostics(self) -> None:
-        st = DiagnosticStatus(name="sim_human", hardware_id="sim_human")
-        st.level = DiagnosticStatus.WARN if self.late or self.rejected else DiagnosticStatus.OK
-        st.message = "done" if self.done else ("running, late samples" if self.late else "running")
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("samples", self.sent), ("late_samples", self.late), ("sim_time_s", f"{self.sim.t:.3f}"),
-            ("targets_followed", self.targets), ("targets_rejected", self.rejected),
-            ("output", self.output), ("session", self.session))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.diag.publish(arr)
+        self.diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), "sim_human", "sim_human", WARN if self.late or self.rejected else OK,
+            "done" if self.done else ("running, late samples" if self.late else "running"),
+            [("samples", self.sent), ("late_samples", self.late), ("sim_time_s", f"{self.sim.t:.3f}"),
+             ("targets_followed", self.targets), ("targets_rejected", self.rejected),
+             ("output", self.output), ("session", self.session)]))
 
 
 def _publish_final_diagnostics(node: SimHuman) -> None:

@@ -13,7 +13,8 @@ import sys
 
 import rclpy
 from exo_runtime.node_runner import run_node
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import AircraftState, GameTarget, WexosCommand, WexosState
 from rclpy.node import Node
 
@@ -105,13 +106,10 @@ class SimWexos(Node):
         self.pub.publish(m)
 
     def publish_diagnostics(self):
-        st = DiagnosticStatus(name="sim_wexos", hardware_id="sim_wexos")
-        st.level = DiagnosticStatus.OK if self.t_cmd is not None else DiagnosticStatus.WARN
-        st.message = "commanded" if self.t_cmd is not None else "no wexos/command yet"
-        st.values = [KeyValue(key="commands", value=str(self.n_cmd))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.diag.publish(arr)
+        commanded = self.t_cmd is not None
+        self.diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), "sim_wexos", "sim_wexos", OK if commanded else WARN,
+            "commanded" if commanded else "no wexos/command yet", [("commands", self.n_cmd)]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -42,7 +42,8 @@ import os
 import sys
 import time
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
+from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import GameStatus, GameTarget, HumanState, JointTorques, LinkWrenches, PaexoForces
 from exo_runtime.composition import ExoNode, current_bus
 from exo_runtime.node_runner import run_node
@@ -230,15 +231,11 @@ class HumanViz(ExoNode):
         self.markers_sent += 1
 
     def _diagnostics(self) -> None:
-        st = DiagnosticStatus(name=NODE_NAME, hardware_id="human_model")
-        st.level = DiagnosticStatus.OK if self.errors == 0 else DiagnosticStatus.WARN
-        st.message = "publishing" if self.states else "waiting for human_state"
-        st.values = [KeyValue(key=k, value=str(v)) for k, v in (
-            ("frames", self.states), ("tf_published", self.tf_sent), ("markers_published", self.markers_sent),
-            ("errors", self.errors), ("last_error", self.last_error))]
-        arr = DiagnosticArray(status=[st])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(arr)
+        self.pub_diag.publish(diagnostic_array(
+            self.get_clock().now().to_msg(), NODE_NAME, "human_model", OK if self.errors == 0 else WARN,
+            "publishing" if self.states else "waiting for human_state",
+            [("frames", self.states), ("tf_published", self.tf_sent), ("markers_published", self.markers_sent),
+             ("errors", self.errors), ("last_error", self.last_error)]))
 
 
 def main(args: list[str] | None = None) -> int:
