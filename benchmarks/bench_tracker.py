@@ -9,7 +9,7 @@ node run: pairing, IK, joint rates from the gyros and segment rates, acceleratio
 segments) takes every suit message:
 
 - **numpy**: the velocity and acceleration solves' normal equations formed with numpy and solved
-  by LAPACK's LU (`MaskedNormalEquations.compiled = False`, the code before `normal_kernels`);
+  by LAPACK's LU (the solvers' `use_compiled(False)`, the code before `normal_kernels`);
 - **compiled**: `normal_kernels.masked_normal_solve` (one Numba kernel, Cholesky).
 
 Printed: ms per frame of the whole pipeline and of the two solves (mean over the frames, the
@@ -48,8 +48,8 @@ def run(items, compiled: bool, skip: int = 60) -> dict:
 
     pipe = HumanStatePipeline(HumanStateParams(rate_hz=60.0))
     tracker = pipe.tracker
-    for ne in (*tracker.vel._normal.values(), tracker.acc._normal):
-        ne.compiled = compiled and ne.compiled
+    tracker.vel.use_compiled(compiled)  # for the link sets built later too
+    tracker.acc.use_compiled(compiled)
     solves = [0.0]
 
     def timed(f):
@@ -60,12 +60,6 @@ def run(items, compiled: bool, skip: int = 60) -> dict:
             return out
         return g
     tracker.vel.solve, tracker.acc.solve = timed(tracker.vel.solve), timed(tracker.acc.solve)
-    # the velocity solver builds its normal equations per link set on first use: set the mode then too
-    class Normals(dict):
-        def __setitem__(self, key, ne):
-            ne.compiled = compiled and ne.compiled
-            super().__setitem__(key, ne)
-    tracker.vel._normal = Normals(tracker.vel._normal)
     states, total, frames = [], 0.0, 0
     for kind, item in items:
         t0 = time.perf_counter()

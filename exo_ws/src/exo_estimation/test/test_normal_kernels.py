@@ -97,6 +97,33 @@ def test_acceleration_solver_uses_the_kernel(model):
     alphas = rng.normal(size=(len(SEGMENT_NAMES), 3))
     solver = SegmentAccelerationSolver(model, SEGMENT_NAMES)
     a = solver.solve(q, nu, np.zeros(3), alphas)
-    solver._normal.compiled = False
+    assert solver._normal.compiled
+    solver.use_compiled(False)
+    assert not solver._normal.compiled
     b = solver.solve(q, nu, np.zeros(3), alphas)
     assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, np.max(np.abs(b)))
+
+
+def test_velocity_solver_switch_holds_for_later_link_sets(model):
+    """`use_compiled(False)` reaches the normal equations built before it and those built after
+    (one per link set), and the two paths agree to rounding."""
+    from exo_estimation.kinematics.velocity import JointVelocitySolver
+
+    rng = np.random.default_rng(6)
+    q = pin.neutral(model.model)
+    solver = JointVelocitySolver(model)
+    base = model.base_link
+    others = [l for l in model.link_names if l != base]
+    om_all = {l: rng.normal(size=3) for l in [base] + others}
+    om_some = {l: om_all[l] for l in [base] + others[:5]}
+    a = solver.solve(q, np.zeros(3), om_all)
+    solver.use_compiled(False)
+    b = solver.solve(q, np.zeros(3), om_all)
+    c = solver.solve(q, np.zeros(3), om_some)  # a link set first seen after the switch
+    assert solver._normal and not any(ne.compiled for ne in solver._normal.values())
+    assert len(solver._normal) == 2
+    assert np.max(np.abs(a - b)) <= 1e-9 * max(1.0, np.max(np.abs(b)))
+    solver.use_compiled(True)
+    d = solver.solve(q, np.zeros(3), om_some)
+    assert all(ne.compiled for ne in solver._normal.values())
+    assert np.max(np.abs(c - d)) <= 1e-9 * max(1.0, np.max(np.abs(c)))

@@ -37,6 +37,7 @@ import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
 from exo_estimation.estimation.kinematics_terms import cross
+from exo_estimation.kinematics import normal_kernels
 from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
 
@@ -61,6 +62,11 @@ class SegmentAccelerationSolver:
         self.frames = LinkFrames(model, [self.segments[k] for k in self.others])
         w = np.array([float((weights or {}).get(self.segments[k], 1.0)) for k in self.others])
         self._normal = MaskedNormalEquations(self.frames, range(len(self.others)), w, self.damping)
+
+    def use_compiled(self, on: bool) -> None:
+        """Solve with `normal_kernels` (default, when Numba is there) or with numpy + LU (``False``:
+        the code before the kernel, for benchmarks and tests)."""
+        self._normal.compiled = bool(on) and normal_kernels.available()
 
     def solve(self, q: np.ndarray, nu: np.ndarray, base_acceleration_w: np.ndarray,
               alphas_w: np.ndarray) -> np.ndarray:

@@ -90,7 +90,7 @@ class MaskedNormalEquations:
     damped normal matrix `(J_s^T J_s) .* C + mu I` and right-hand side over the joint columns
     (6:) for residual targets R (k, 3), world; weights w (k,) >= 0."""
 
-    def __init__(self, frames: LinkFrames, rows, weights, damping: float):
+    def __init__(self, frames: LinkFrames, rows, weights, damping: float, compiled: bool = True):
         M = frames.mask[np.asarray(rows, dtype=int)]
         if not np.all(M[:, :6] == 1.0):
             raise ValueError("every link must be carried by the free flyer (mask 1 on the base columns)")
@@ -100,7 +100,7 @@ class MaskedNormalEquations:
         self.C = Ms.T @ self.WM                         # (n, n)
         self.damping = float(damping)
         self.damping_eye = self.damping * np.eye(Ms.shape[1])
-        self.compiled = normal_kernels.available()
+        self.compiled = bool(compiled) and normal_kernels.available()  # False: numpy + LU (benchmarks)
         if self.compiled:
             normal_kernels.warm_up()
 

@@ -26,6 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from exo_estimation.errors import MeasurementError
+from exo_estimation.kinematics import normal_kernels
 from exo_estimation.kinematics.link_frames import LinkFrames, MaskedNormalEquations
 
 
@@ -45,6 +46,14 @@ class JointVelocitySolver:
         self.frames = LinkFrames(model, links)
         self.row = {l: k for k, l in enumerate(links)}
         self._normal: dict = {}  # (links, damping) -> MaskedNormalEquations
+        self._compiled = True
+
+    def use_compiled(self, on: bool) -> None:
+        """Solve with `normal_kernels` (default, when Numba is there) or with numpy + LU (``False``:
+        the code before the kernel, for benchmarks and tests), now and for every link set after."""
+        self._compiled = bool(on)
+        for ne in self._normal.values():
+            ne.compiled = self._compiled and normal_kernels.available()
 
     def solve(self, q: np.ndarray, base_link_velocity_w: np.ndarray,
               omegas_w: Mapping[str, np.ndarray], damping: float | None = None) -> np.ndarray:
@@ -79,7 +88,8 @@ class JointVelocitySolver:
             if len(self._normal) > 64:
                 self._normal.clear()
             ne = self._normal[key] = MaskedNormalEquations(
-                self.frames, [self.row[l] for l in names], [self.weights.get(l, 1.0) for l in names], mu)
+                self.frames, [self.row[l] for l in names], [self.weights.get(l, 1.0) for l in names], mu,
+                compiled=self._compiled)
         Jw = d.J[3:6, :]                                   # world angular rows; every link is carried
         nu[6:] = ne.solve(Jw, om - Jw[:, :6] @ nu[:6])  # by the base: same base columns; SPD (damped)
         return nu
