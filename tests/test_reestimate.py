@@ -397,3 +397,12 @@ def test_detected_contacts_any_jobs_same_as_the_estimator_in_order(sim_bag, tmp_
         worst = max(worst, float(np.max(np.abs(r.tau - mine[key]))))
     assert len(flags) == n and any(all(f) for f in flags)  # the detector ran on every frame: feet down
     assert worst == 0.0, worst
+
+
+def test_summary_line_names_the_missing_groups():
+    """The closing line says which groups degraded frames went without, in words (it printed the
+    counts' dict repr, with a stray space when there were none)."""
+    from exo_bag.reestimate import _missing_text
+
+    assert _missing_text({}) == ""
+    assert _missing_text({"shoes": 2, "imu": 1}) == ": missing imu 1, shoes 2"

@@ -409,6 +409,11 @@ def reestimate(bag, out, *, params_file: str | None = None, mode: str | None = N
             "last_error": est.last_error or hs_summary["last_error"], "jobs": jobs}
 
 
+def _missing_text(missing: dict) -> str:
+    """': missing imu 3, shoes 1' (the groups frames went without, and how many), or ''."""
+    return ": missing " + ", ".join(f"{g} {n}" for g, n in sorted(missing.items())) if missing else ""
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="exo reestimate", description=__doc__.split("\n")[0])
     ap.add_argument("bag", help="input bag (directory, or a .mcap file)")
@@ -448,7 +453,7 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, prev)
     dur = s["wall_s"]
     print(f"exo reestimate: {s['states']} states, {s['estimates']} estimates ({s['dropped']} dropped, "
-          f"{s['degraded']} degraded {s['missing'] or ''}), session {s['session']}, mode {s['mode']}, "
+          f"{s['degraded']} degraded{_missing_text(s['missing'])}), session {s['session']}, mode {s['mode']}, "
           f"{dur:.1f} s ({s['states'] / max(dur, 1e-9):.0f} frames/s) -> {args.out}")
     if s["last_error"]:
         print(f"exo reestimate: last error: {s['last_error']}", file=sys.stderr)
