@@ -78,7 +78,7 @@ fi
 kdir="$WS/src/exo_estimation/exo_estimation/estimation"
 ikern="$WS/src/exo_estimation/exo_estimation/kinematics/ik_kernels.py"
 nkern="$WS/src/exo_estimation/exo_estimation/kinematics/normal_kernels.py"
-kern_hash="$( (sha256sum "$kdir/task2_kernels.py" "$kdir/task2_frames.py" "$ikern" "$nkern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
+kern_hash="$( (sha256sum "$kdir/task2_kernels.py" "$kdir/task2_frames.py" "$kdir/kinematics_kernels.py" "$ikern" "$nkern"; cat "$VENV/.exo-deps") | sha256sum | cut -c1-16)"
 if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
   step "kernels: compiling the Numba kernels of the estimator and the IK (cached on disk)"
   # Numba's cache does not follow calls across modules (task2_frames and normal_kernels call
@@ -91,6 +91,7 @@ if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
     python -c 'from exo_estimation.estimation import task2_frames, task2_kernels; task2_kernels.warm_up(); task2_frames.warm_up()'
     python -c 'from exo_estimation.kinematics.ik_kernels import warm_up; warm_up()'
     python -c 'from exo_estimation.kinematics.normal_kernels import warm_up; warm_up()'
+    python -c 'from exo_estimation.estimation.kinematics_kernels import warm_up; warm_up()'
   ) || fail "kernels: numba compilation"
   echo "$kern_hash" > "$WS/install/.exo-kernels"
 fi

@@ -20,7 +20,7 @@ import exo_bag.state_stage  # noqa: E402,F401
 import exo_estimation.estimation.estimator_core  # noqa: E402,F401
 import exo_estimation.kinematics.state_assembler  # noqa: E402,F401
 from exo_bag.typestore import bag_kit, exo_typestore  # noqa: E402
-from exo_estimation.estimation import task2_frames, task2_kernels  # noqa: E402
+from exo_estimation.estimation import kinematics_kernels, task2_frames, task2_kernels  # noqa: E402
 from exo_estimation.kinematics import normal_kernels  # noqa: E402
 
 exo_typestore()
@@ -28,4 +28,5 @@ bag_kit()
 task2_kernels.warm_up()
 task2_frames.warm_up()
 normal_kernels.warm_up()
+kinematics_kernels.warm_up()
 

@@ -17,6 +17,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from exo_estimation.estimation import kinematics_kernels
 from exo_estimation.estimation.kinematics_terms import FrameKinematics
 from exo_estimation.estimation.params import EstimatorParams
 from exo_estimation.estimation.task2 import Task2Solver
@@ -37,12 +38,25 @@ def _random_state(m, rng):
     return q, rng.normal(size=m.nv), rng.normal(size=m.nv)
 
 
-@pytest.mark.parametrize("fast", [True, False])
-def test_frame_kinematics_matches_pinocchio(hm, fast):
-    m = hm.model
+def _kinematics(hm, variant: str) -> FrameKinematics:
+    """FrameKinematics on its compiled fast path, its numpy fast path or the generic fallback."""
     kin = FrameKinematics(hm)
     assert kin._fast  # the IIT models only have revolute x/y/z joints
-    kin._fast = fast
+    assert kin.compiled == kinematics_kernels.available()
+    if variant == "compiled" and not kin.compiled:
+        pytest.skip("Numba is not in use")
+    kin.use_compiled(variant == "compiled")
+    kin._fast = variant != "generic"
+    return kin
+
+
+VARIANTS = ["compiled", "numpy", "generic"]
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_frame_kinematics_matches_pinocchio(hm, variant):
+    m = hm.model
+    kin = _kinematics(hm, variant)
     ref = m.createData()
     rng = np.random.default_rng(3)
     for _ in range(3):
@@ -59,14 +73,13 @@ def test_frame_kinematics_matches_pinocchio(hm, fast):
         np.testing.assert_allclose(kin.v, vb, atol=1e-11)
 
 
-@pytest.mark.parametrize("fast", [True, False])
-def test_placements_are_those_of_update_batch_bit_for_bit(hm, fast):
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_placements_are_those_of_update_batch_bit_for_bit(hm, variant):
     """`placements` (position-only forward kinematics, what `exo reestimate` detects the ground
     contacts with) gives exactly the oR, op of `update_batch` with velocities and accelerations
     (what the estimator detects them with), frame by frame and in a batch; and Pinocchio's oMi."""
     m = hm.model
-    kin = FrameKinematics(hm)
-    kin._fast = fast
+    kin = _kinematics(hm, variant)
     rng = np.random.default_rng(5)
     states = [_random_state(m, rng) for _ in range(4)]
     Q, V, A = (np.array(x) for x in zip(*states))
@@ -78,6 +91,22 @@ def test_placements_are_those_of_update_batch_bit_for_bit(hm, fast):
     ref = m.createData()
     pin.forwardKinematics(m, ref, Q[1])
     np.testing.assert_allclose(op[1], np.array([M.translation for M in ref.oMi])[1:], atol=1e-12)
+
+
+def test_compiled_kinematics_equal_the_numpy_path_in_a_batch(hm):
+    """The compiled pass down the tree and numpy's batched products (pointer doubling) give the
+    same terms to rounding, frame by frame in a batch of 48 (the chunks of `exo reestimate`)."""
+    m = hm.model
+    kin = _kinematics(hm, "compiled")
+    rng = np.random.default_rng(11)
+    Q, V, A = (np.array(x) for x in zip(*[_random_state(m, rng) for _ in range(48)]))
+    a = kin.update_batch(Q, V, A, centroidal=True)
+    kin.use_compiled(False)
+    b = kin.update_batch(Q, V, A, centroidal=True)
+    for name in ("R_lp", "p_lp", "oR", "op", "v", "com", "dhg"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert x.shape == y.shape
+        assert np.max(np.abs(x - y)) <= 1e-13 * max(1.0, np.max(np.abs(y))), name
 
 
 def test_sole_points_are_what_the_contact_detector_is_given(monkeypatch):

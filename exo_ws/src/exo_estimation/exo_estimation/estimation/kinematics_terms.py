@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from exo_estimation.estimation import kinematics_kernels
 from exo_estimation.model.human_model import HumanModel
 
 
@@ -83,7 +84,8 @@ class FrameKinematics:
         # revolute joints about x/y/z (the IIT models): liMi = placement * rot(axis, q), so
         # R_lp = Rpl + sin q (Rpl K) + (1 - cos q) (Rpl K^2) (Rodrigues, K = [axis]x), p_lp = ppl,
         # and the world placements by pointer doubling over the tree (log2(depth) batched products)
-        # instead of reading Pinocchio's 49 oMi objects one by one.
+        # instead of reading Pinocchio's 49 oMi objects one by one; with Numba, both in one pass
+        # down the tree per frame (`kinematics_kernels`), the twists too.
         axes = {"JointModelRX": (1.0, 0.0, 0.0), "JointModelRY": (0.0, 1.0, 0.0), "JointModelRZ": (0.0, 0.0, 1.0)}
         shortnames = [m.joints[i].shortname() for i in range(2, m.njoints)]
         self._fast = m.joints[1].shortname() == "JointModelFreeFlyer" and all(sn in axes for sn in shortnames)
@@ -94,7 +96,9 @@ class FrameKinematics:
             self._RK = Rpl @ K
             self._RK2 = Rpl @ K @ K
             self._ppl = np.array([m.jointPlacements[i].translation for i in range(2, m.njoints)])
-            self._iq = np.array([m.joints[i].idx_q for i in range(2, m.njoints)])
+            self._iq = np.array([m.joints[i].idx_q for i in range(2, m.njoints)], dtype=np.int64)
+            self._iv = np.array([m.joints[i].idx_v for i in range(2, m.njoints)], dtype=np.int64)
+            self._parent64 = np.ascontiguousarray(self._parent, dtype=np.int64)
             anc = np.empty(nb + 1, dtype=int)  # index nb: the world (identity, its own ancestor)
             anc[0], anc[nb] = nb, nb
             anc[1:nb] = self._parent
@@ -108,6 +112,15 @@ class FrameKinematics:
             H0[nb, :3, :3] = np.eye(3)
             H0[1:nb, :3, 3] = self._ppl
             self._H0 = H0
+        # the fast models' placements and twists in one compiled pass down the tree (`kinematics_kernels`)
+        self.compiled = self._fast and kinematics_kernels.available()
+        if self._fast and self.compiled:
+            kinematics_kernels.warm_up()
+
+    def use_compiled(self, on: bool) -> None:
+        """The compiled placements and twists (default on the fast models when Numba is there) or
+        the numpy path (``False``: the code before the kernels, for benchmarks and tests)."""
+        self.compiled = bool(on) and self._fast and kinematics_kernels.available()
 
     def update(self, q: np.ndarray, nu: np.ndarray, a: np.ndarray | None = None,
                centroidal: bool = True) -> "FrameKinematics":
@@ -159,6 +172,10 @@ class FrameKinematics:
             for j, out in ja.items():
                 out[f] = d.a[j].vector
         R_lp, p_lp, oR, op = self._placements(Q, H1)
+        if self._fast and self.compiled:
+            v = np.empty((F, nb, 6))
+            kinematics_kernels.twists(np.ascontiguousarray(NU, dtype=float), Jt, oR, op, self._parent64, self._iv, v)
+            return KinematicsBatch(R_lp, p_lp, v, oR, op, com, dhg, jv, ja)
         Vw = (self._support * NU[:, None, :]) @ Jt  # (F, nb, 6) world-frame spatial velocities
         vlin = Vw[..., :3] + cross(Vw[..., 3:], op)
         v = np.empty((F, nb, 6))
@@ -170,6 +187,12 @@ class FrameKinematics:
         """(R_lp, p_lp, oR, op) of F frames from their configurations and Pinocchio's base
         placements (fast models: `H1` (F, 4, 4)) or every joint's (others: (F, nb + 1, 4, 4))."""
         F, nb = len(Q), self.n_bodies
+        if self._fast and self.compiled:
+            R_lp, p_lp = np.empty((F, nb - 1, 3, 3)), np.empty((F, nb - 1, 3))
+            oR, op = np.empty((F, nb, 3, 3)), np.empty((F, nb, 3))
+            kinematics_kernels.placements(np.ascontiguousarray(Q, dtype=float), H1, self._iq, self._Rpl, self._RK,
+                                          self._RK2, self._ppl, self._parent64, R_lp, p_lp, oR, op)
+            return R_lp, p_lp, oR, op
         if self._fast:
             qj = Q[:, self._iq]
             sn, cs = np.sin(qj), np.cos(qj)
