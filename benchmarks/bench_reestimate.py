@@ -3,12 +3,14 @@
 Generates the session bag once (the simulated subject, ``exo_sim_bridge.sim.bag_export.write_simulated_bag``:
 ``--block`` seconds simulated, then repeated with shifted stamps and sample counters). Then, in
 the same run and interleaved so that the load of the shared machine hits all of them alike
-(``--rounds`` rounds, each: before jobs=1, after jobs=1, before jobs=N, after jobs=N):
+(``--rounds`` rounds, each: before jobs=1, after jobs=1, before jobs=N, after jobs=N; the odd rounds
+after first), each run a fresh process, after an untimed run of each variant on the first 2 s (every
+Numba kernel of that code compiled into its cache):
 
 - **before**: the code of ``--before`` (default: the commit this work started from), extracted
   with ``git archive`` into the bench directory and run as a subprocess of this script with that
   tree first on ``PYTHONPATH`` (its Numba kernels compiled before the timed run);
-- **after**: this tree's `exo reestimate`, in this process.
+- **after**: this tree's `exo reestimate`, run the same way (a subprocess of this script).
 
 Each run is the whole command (read, human_state, synchronization, estimator, serialization, MCAP
 write, worker start-up); printed: wall time, frames/s, real-time factor (target >= 30x, aim 60x)
@@ -46,6 +48,8 @@ import tempfile  # noqa: E402
 import time  # noqa: E402
 from collections import defaultdict  # noqa: E402
 from pathlib import Path  # noqa: E402
+
+from process_tree_cpu import TreeCpu, describe  # noqa: E402  (this folder, first on sys.path)
 
 PARAMS = "human_state:\n  ros__parameters:\n    rate_hz: 60.0\n"
 # --suit-only: no shoes, the feet's wrenches from the centroidal equations and the contacts detected
@@ -172,11 +176,7 @@ def stages_once(bag, out, params, mode) -> dict:
 def child(args) -> int:
     """``--child run|stages``: one run of whichever code is first on the path, as JSON on stdout."""
     import exo_bag
-    if args.child == "warm":
-        from exo_estimation.estimation import task2_kernels
-        task2_kernels.warm_up()
-        res = {"code": exo_bag.__file__}
-    elif args.child == "run":
+    if args.child == "run":
         res = run_once(args.bag, args.out, args.params, args.mode, args.jobs)
     else:
         res = stages_once(args.bag, args.out, args.params, args.mode)
@@ -185,14 +185,21 @@ def child(args) -> int:
     return 0
 
 
-class Before:
-    """The code of a commit, extracted under `root`, run as subprocesses of this script."""
+class CodeTree:
+    """The code of a commit extracted under `root` (`commit`), or this tree (``commit=None``), run
+    as subprocesses of this script: each run a fresh process, as a user runs the command (its
+    imports, forkserver and workers started anew; measured in-process, the later runs of this
+    tree reused the first run's forkserver, ~2 s of CPU a run that the before code paid)."""
 
-    def __init__(self, root: Path, commit: str):
+    def __init__(self, root: Path, commit: str | None):
+        self.commit = commit or "this tree"
+        if commit is None:
+            import exo_bag
+            self.src, self.env = Path(exo_bag.__file__).resolve().parent, dict(os.environ)
+            return
         from baseline_code import extract, pythonpath_env
         self.src = extract(commit, root)
         self.env = pythonpath_env(dict(os.environ), self.src, PURE_PACKAGES)
-        self.commit = commit
 
     def __call__(self, what: str, **kw) -> dict:
         cmd = [sys.executable, __file__, "--child", what]
@@ -201,10 +208,10 @@ class Before:
         p = subprocess.run(cmd, env=self.env, capture_output=True, text=True)
         lines = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT ")]
         if p.returncode or not lines:
-            raise RuntimeError(f"before ({self.commit}) {what} failed:\n{p.stdout[-2000:]}\n{p.stderr[-4000:]}")
+            raise RuntimeError(f"{self.commit} {what} failed:\n{p.stdout[-2000:]}\n{p.stderr[-4000:]}")
         res = json.loads(lines[-1][7:])
-        if str(self.src) not in res["code"]:
-            raise RuntimeError(f"the before run imported {res['code']}, not the extracted tree")
+        if str(self.src) not in str(Path(res["code"]).resolve()):
+            raise RuntimeError(f"the {self.commit} run imported {res['code']}, not {self.src}")
         return res
 
 
@@ -332,31 +339,43 @@ def main(argv=None) -> int:
         print(f"generated {bag} ({n} frames) in {time.perf_counter() - t0:.1f} s", flush=True)
     if args.suit_only:
         bag = copy_bag(bag, root / f"session_{args.minutes:g}min_suit_only", without="/shoes/wrenches")
-    before = None
+    trees = {"after": CodeTree(root, None)}
     if not args.no_before:
-        before = Before(root, args.before)
-        before("warm")  # the before tree's Numba kernels into its cache, not timed
-        print(f"before: commit {args.before}, extracted to {before.src}", flush=True)
+        trees["before"] = CodeTree(root, args.before)
+        print(f"before: commit {args.before}, extracted to {trees['before'].src}", flush=True)
+    before = trees.get("before")
+    variants = ([] if args.no_sequential else [1]) + [args.jobs]
+    # each tree's whole command once on the first 2 s, not timed: every Numba kernel it uses compiled
+    # into its cache (until 2026-12-17 the before tree warmed task2_kernels alone: its first timed run
+    # then compiled the other modules in every process, 32 s for a 1-minute session against 5 s)
+    warm_bag = copy_bag(bag, root / "session_2s_prefix", seconds=2.0)
+    for who, tree in trees.items():
+        for j in variants:
+            tree("run", bag=warm_bag, out=root / f"warm_{who}_j{j}", params=params, mode=args.mode, jobs=j)
+            shutil.rmtree(root / f"warm_{who}_j{j}", ignore_errors=True)
     from exo_estimation.estimation.params import EstimatorParams
     est_params = EstimatorParams(ground_contacts="estimated", unknown_wrench_links=()) if args.suit_only else None
     core = EstimatorPipeline(TorqueEstimatorParams(session="NE", mode=args.mode), est_params).core
     core.warm_up()
-    variants = ([] if args.no_sequential else [1]) + [args.jobs]
     runs: dict = defaultdict(list)
     outs: dict = {}
     frames = None
     n_states = 0
     for rnd in range(args.rounds):
         for j in variants:
-            for who in (["before"] if before else []) + ["after"]:
+            order = (["before"] if before else []) + ["after"]
+            # alternate which variant goes first, round by round (a cold page cache, a neighbour's load)
+            for who in (order if rnd % 2 == 0 else order[::-1]):
                 out = root / f"out_{who}_j{j}_r{rnd}"
                 kw = dict(bag=bag, out=out, params=params, mode=args.mode, jobs=j)
-                r = before("run", **kw) if who == "before" else run_once(**kw)
+                with TreeCpu() as tc:
+                    r = trees[who]("run", **kw)
                 n_states = r["states"]
+                r["cpu"] = tc.report()
                 runs[(who, j)].append(r)
                 print(f"round {rnd} {who:6s} jobs={j}: {r['wall_s']:.1f} s, {r['states'] / r['wall_s']:.0f} frames/s, "
                       f"{r['estimates']} estimates, {r['dropped']} dropped, {r['degraded']} degraded; load "
-                      f"{r['load0']:.2f} -> {r['load1']:.2f}", flush=True)
+                      f"{r['load0']:.2f} -> {r['load1']:.2f}\n    CPU: {describe(r['cpu'], n_states)}", flush=True)
                 if rnd == 0:
                     outs[(who, j)] = out
                 else:
@@ -379,17 +398,29 @@ def main(argv=None) -> int:
     base = statistics.median(r["wall_s"] for r in runs[("base", 0)])
     print(f"\n== exo reestimate, {n_states} frames ({duration / 60:.1f} min at 60 Hz), mode {args.mode}, "
           f"{os.cpu_count()} cores, rounds {args.rounds}, before = {args.before if before else '-'}")
-    print(f"{'run':24s} {'wall s':>8s} {'frames/s':>9s} {'RT factor':>10s} {'/ baseline':>11s}  load (start -> end)")
+    # median and best (the least disturbed run: the shared machine only ever adds time)
+    print(f"{'run':24s} {'wall s':>8s} {'frames/s':>9s} {'RT factor':>10s} {'/ baseline':>11s} {'best s':>7s} "
+          f"{'best RT':>8s}  runs s; load (start -> end)")
     for (who, j), rs in runs.items():
         w = statistics.median(r["wall_s"] for r in rs)
+        best = min(r["wall_s"] for r in rs)
         label = "baseline (core alone)" if who == "base" else f"{who} jobs={j}"
-        loads = ", ".join(f"{r['load0']:.1f}->{r['load1']:.1f}" for r in rs)
-        print(f"{label:24s} {w:8.1f} {n_states / w:9.0f} {duration / w:9.1f}x {w / base:10.2f}   {loads}")
+        loads = ", ".join(f"{r['wall_s']:.1f} ({r['load0']:.1f}->{r['load1']:.1f})" for r in rs)
+        print(f"{label:24s} {w:8.1f} {n_states / w:9.0f} {duration / w:9.1f}x {w / base:10.2f} {best:7.1f} "
+              f"{duration / best:7.1f}x  {loads}")
     for j in variants:
         if ("before", j) in runs:
             b = statistics.median(r["wall_s"] for r in runs[("before", j)])
             a = statistics.median(r["wall_s"] for r in runs[("after", j)])
-            print(f"after / before, jobs={j}: {a / b:.3f} (speed-up {b / a:.1f}x)")
+            bb = min(r["wall_s"] for r in runs[("before", j)])
+            ab = min(r["wall_s"] for r in runs[("after", j)])
+            print(f"after / before, jobs={j}: median {a / b:.3f} (speed-up {b / a:.2f}x), best {ab / bb:.3f} "
+                  f"(speed-up {bb / ab:.2f}x)")
+    for (who, j), rs in runs.items():
+        if who != "base":
+            cpu = statistics.median(r["cpu"]["total"] for r in rs)
+            print(f"CPU of all its processes, {who} jobs={j}: median {cpu:.1f} s, {1e3 * cpu / max(n_states, 1):.2f} ms a "
+                  f"frame (start-up included: the interpreter's imports, the forkserver, each worker's model)")
     if stages:
         print(f"\nper stage (jobs=1, {args.stage_minutes:g} min prefix; CPU time of the stage's functions, as frames/s "
               "of that stage alone; other = the rest of the process's CPU)")
