@@ -163,11 +163,11 @@ def run_once(bag, out, params, mode, jobs) -> dict:
 
 def stages_once(bag, out, params, mode) -> dict:
     """A jobs=1 run with the stage clock: CPU s per stage, total CPU s, frames."""
+    from exo_bag.reestimate import reestimate  # imported before the clock starts
     clock = StageClock()
     instrument(clock)
     shutil.rmtree(out, ignore_errors=True)
     c0 = time.thread_time()
-    from exo_bag.reestimate import reestimate
     s = reestimate(bag, out, params_file=str(params), mode=mode, jobs=1, progress_stream=None)
     total = time.thread_time() - c0
     return {"stages": dict(clock.t), "total": total, "frames": s["states"], "wall_s": s["wall_s"]}
@@ -392,7 +392,7 @@ def main(argv=None) -> int:
         short = copy_bag(bag, root / f"session_{args.stage_minutes:g}min_prefix", seconds=args.stage_minutes * 60.0)
         for who in (["before"] if before else []) + ["after"]:
             kw = dict(bag=short, out=root / f"stages_{who}", params=params, mode=args.mode)
-            stages[who] = before("stages", **kw) if who == "before" else stages_once(**kw)
+            stages[who] = trees[who]("stages", **kw)  # both in a fresh process, as the runs
 
     duration = n_states / 60.0
     base = statistics.median(r["wall_s"] for r in runs[("base", 0)])
