@@ -114,7 +114,7 @@ class FrameKinematics:
             self._H0 = H0
         # the fast models' placements and twists in one compiled pass down the tree (`kinematics_kernels`)
         self.compiled = self._fast and kinematics_kernels.available()
-        if self._fast and self.compiled:
+        if self.compiled:
             kinematics_kernels.warm_up()
 
     def use_compiled(self, on: bool) -> None:
