@@ -296,12 +296,13 @@ def _stats(a: np.ndarray) -> tuple:
     return float(np.median(a)), float(np.percentile(a, 99)), float(a.max())
 
 
-def _view_label(v, long: bool = False) -> str:
-    """A view variant's label: False (none), True (exo view's own rate), a rate in Hz."""
+def _view_label(v, long: bool = False, va: str = "") -> str:
+    """A view variant's label: False (none), True (exo view's own rate), a rate in Hz; its options."""
     if not v:
         return "without view" if long else "no"
     rate = "" if v is True else f"{v:g}Hz"
-    return f"with view{' at ' + rate if rate else ''}" if long else (rate or "yes")
+    opts = f" [{va}]" if va else ""
+    return f"with view{' at ' + rate if rate else ''}{opts}" if long else (rate or "yes") + opts
 
 
 def main(argv=None) -> int:
@@ -314,7 +315,9 @@ def main(argv=None) -> int:
     ap.add_argument("--view-rates", default="",
                     help="with --with-view: the view's drawing rates to compare (exo view --rate), e.g. 20,10; "
                          "default: exo view's own")
-    ap.add_argument("--view-args", default="", help="with --with-view: more `exo view` options, e.g. '--max-fps 5'")
+    ap.add_argument("--view-args", default="",
+                    help="with --with-view: more `exo view` options, e.g. '--max-fps 5'; alternatives separated by "
+                         "'|' are variants of their own, e.g. '|--pixel-ratio 0.5' (without, then with)")
     ap.add_argument("--repeats", type=int, default=1, help="runs of each variant (alternated), for the noise")
     ap.add_argument("--executors", default="events", help="node executors to compare: events,single")
     ap.add_argument("--before", default="", help="also run every variant with the node code of this commit")
@@ -333,8 +336,11 @@ def main(argv=None) -> int:
     results = []
     print(f"load average at start: {os.getloadavg()}", flush=True)
     view_rates = [float(x) for x in args.view_rates.split(",") if x.strip()]
-    # a variant: False (no view), True (the view at exo view's own rate) or the view's rate (Hz)
-    variants = ((False, *(view_rates or [True])) if args.with_view else (False,))
+    # a variant: (False, "") (no view), or (True: the view at exo view's own rate, or its rate in Hz;
+    # the `exo view` options of that variant)
+    view_arg_sets = [a.strip() for a in args.view_args.split("|")] if args.view_args else [""]
+    variants = [(False, "")] + ([(v, va) for v in (view_rates or [True]) for va in view_arg_sets]
+                                if args.with_view else [])
     executors = [e.strip() for e in args.executors.split(",")]
     # every variant once per repeat, in turn: a machine whose speed drifts during the run
     # biases no variant
@@ -344,15 +350,16 @@ def main(argv=None) -> int:
                  "": env}
     runs = [(rate, dep, v, ex, code, pin) for rate in rates for _ in range(args.repeats) for dep in deps
             for v in variants for ex in executors for code in codes for pin in pins]
-    for rate, dep, v, ex, code, pin in runs:
+    for rate, dep, (v, va), ex, code, pin in runs:
         if True:
             print(f"== {dep} at {rate:g} Hz for {args.seconds:g} s, {ex} executor{' WITH the view' if v else ''}"
-                  f"{f' at {v:g} Hz' if v is not True and v else ''}"
+                  f"{f' at {v:g} Hz' if v is not True and v else ''}{f' ({va})' if va else ''}"
                   f"{f', code {code}' if code else ''}{', pinned' if pin else ''} ...", flush=True)
             dec = max(1, int(round(rate / args.estimate_rate))) if args.estimate_rate > 0 else 1
             r = run_one(rate, dep, args.seconds, dict(codes[code], EXO_EXECUTOR=ex), with_view=v, pin=pin,
-                        decimation=dec, view_args=tuple(args.view_args.split()))
+                        decimation=dec, view_args=tuple(va.split()))
             r["executor"] = ex + (f" ({code})" if code else "") + (" pinned" if pin else "")
+            r["view_args"] = va
             results.append(r)
             if v:
                 print(f"   the page showed whole-body effort {r['view_seen']} N m at the end")
@@ -380,21 +387,21 @@ def main(argv=None) -> int:
         ratio_v = (r["stats"]["end to end"][1] / np.mean([b["stats"]["end to end"][1] for b in nov])
                    if nov else float("nan"))
         med, p99, mx = r["stats"]["end to end"]
-        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {_view_label(r['view']):<5} "
+        print(f"{r['rate']:>5g} {r['deployment']:<12} {r['executor']:<22} {_view_label(r['view'], va=r['view_args']):<5} "
               f"{med:>10.2f} {p99:>7.2f} {mx:>8.2f} {r['first3'][1]:>10.2f} {r['drops']:>6d} {ratio:>22.3f} "
               f"{ratio_v:>21.3f} {r['stats']['sensor->torques'][1]:>20.2f} {r['at_publication'][1]:>19.2f}")
     if args.with_view or args.repeats > 1:
         for rate in rates:
             for dep in deps:
-                for v, ex in ((v, ex + (f" ({c})" if c else "") + (" pinned" if pin else "")) for v in variants
-                              for ex in executors for c in codes for pin in pins):
+                for (v, va), ex in (((v, va), ex + (f" ({c})" if c else "") + (" pinned" if pin else ""))
+                                    for v, va in variants for ex in executors for c in codes for pin in pins):
                     rs = [r for r in results if r["rate"] == rate and r["deployment"] == dep and r["view"] == v
-                          and r["executor"] == ex]
+                          and r["view_args"] == va and r["executor"] == ex]
                     med = [r["stats"]["end to end"][0] for r in rs]
                     p99 = [r["stats"]["end to end"][1] for r in rs]
                     s2t = [r["stats"]["sensor->torques"][1] for r in rs]
                     pub = [r["at_publication"][1] for r in rs]
-                    print(f"{rate:g} Hz {dep} {ex} {_view_label(v, long=True)}: e2e median "
+                    print(f"{rate:g} Hz {dep} {ex} {_view_label(v, long=True, va=va)}: e2e median "
                           f"{np.mean(med):.2f} ms (runs {', '.join(f'{x:.2f}' for x in med)}), p99 {np.mean(p99):.2f} "
                           f"ms (runs {', '.join(f'{x:.2f}' for x in p99)}), sensor->torques p99 runs "
                           f"{', '.join(f'{x:.2f}' for x in s2t)} ms, at publication p99 runs "

@@ -69,6 +69,7 @@ class View:
                                      start_new_session=True)
         for line in self.proc.stdout:
             if "open http://" in line:
+                self.url = line.split("open ", 1)[1].strip()  # with its query (--pixel-ratio)
                 break
         else:
             raise RuntimeError("exo view did not start")
@@ -81,7 +82,7 @@ class View:
         self.page = self.browser.new_page(viewport={"width": 1100, "height": 760})
         if BROWSER_NICE:
             _renice_browser(BROWSER_NICE)
-        self.page.goto(f"http://127.0.0.1:{self.port}/")
+        self.page.goto(self.url)
         self.page.wait_for_selector("#exo-stale", timeout=60000)
 
     def seen(self) -> str:

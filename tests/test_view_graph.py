@@ -268,11 +268,12 @@ def test_marker_sphere_colours_follow_the_effort(session):
 def test_replay_of_the_recorded_session(session, tmp_path):
     port = _free_port()
     view = GraphProcess(exo_command("view", "--bag", str(session["bag"]), "--port", str(port), "--rate", "20",
-                                    "--max-fps", "4"), name="view-bag")
+                                    "--max-fps", "4", "--pixel-ratio", "0.5"), name="view-bag")
     try:
-        view.wait_for_line(r"open http://127\.0\.0\.1:\d+/", timeout=60)
+        url = view.wait_for_line(r"open (http://127\.0\.0\.1:\d+/\S*)", timeout=60).group(1)
+        assert url == f"http://127.0.0.1:{port}/?fixedDpr=0.5"
         page = session["browser"].new_page(viewport={"width": 1100, "height": 760})
-        page.goto(f"http://127.0.0.1:{port}/")
+        page.goto(url)
         _wait(lambda: page.query_selector("#exo-effort-whole_body"), 60, "the replay page")
         _wait(lambda: re.fullmatch(r"\d+\.\d+", _text(page, "#exo-effort-whole_body")), 60, "replayed effort", page)
         assert "Session NE" in _text(page, "#exo-session")
@@ -285,6 +286,15 @@ def test_replay_of_the_recorded_session(session, tmp_path):
         frames = page.evaluate("window.__exoFrameCap.frames") - f0
         print(f"frames drawn in 3 s with --max-fps 4: {frames}")
         assert 1 <= frames <= 3 * 4 + 2
+        # --pixel-ratio 0.5: the 3-D canvas's backing store has half the page's pixels along each side
+        # (the headless browser's own device pixel ratio is 1)
+        canvases = page.evaluate("[...document.querySelectorAll('canvas')].map(c => [c.width, c.clientWidth])")
+        print(f"canvases (pixels, CSS pixels): {canvases}")
+        width, css, dpr = page.evaluate("(() => { const c = [...document.querySelectorAll('canvas')].sort("
+                                        "(a, b) => b.width - a.width)[0]; "
+                                        "return [c.width, c.clientWidth, window.devicePixelRatio]; })()")
+        print(f"3-D canvas: {width} pixels for {css} CSS pixels (device pixel ratio {dpr})")
+        assert dpr == 1 and abs(width - 0.5 * css) <= 1
         page.get_by_role("button", name="Pause").click()
         _wait(lambda: "paused" in page.inner_text("body"), 20, "the replay to pause")
         page.get_by_role("button", name="Play").click()

@@ -56,6 +56,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-fps", type=float, default=None,
                    help="frames a second the browser draws at most (default: the drawing rate; 0: no cap; "
                         "exo_viz/view/frame_cap.py)")
+    p.add_argument("--pixel-ratio", type=float, default=None, metavar="R",
+                   help="pixels drawn per CSS pixel of the 3-D view, in the printed address (viser's fixedDpr; "
+                        "e.g. 0.5: a quarter of the pixels, for a browser without a GPU; default: viser's "
+                        "adaptive ratio, the screen's at most)")
     p.add_argument("--nice", type=int, default=10, choices=range(0, 20), metavar="N",
                    help="priority increment taken at start (default 10: the estimation graph on the same machine "
                         "gets the CPU first; 0: none)")
@@ -63,6 +67,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the live graph")
     p.add_argument("--duration", type=float, default=0.0, help=argparse.SUPPRESS)  # tests: stop after S s
     return p
+
+
+def page_url(args) -> str:
+    """The address to open: host (IPv6 in brackets), port, and the pixel ratio when one is set
+    (viser's client reads `fixedDpr` from the address when the page loads)."""
+    host = args.host if ":" not in args.host else f"[{args.host}]"
+    query = f"?fixedDpr={args.pixel_ratio:g}" if args.pixel_ratio is not None else ""
+    return f"http://{host}:{args.port}/{query}"
 
 
 def _wait_description(source, seconds: float) -> str | None:
@@ -84,6 +96,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.max_fps is not None and not args.max_fps >= 0:
         print(f"exo view: error: --max-fps must be >= 0, got {args.max_fps:g}", file=sys.stderr)
+        return 2
+    if args.pixel_ratio is not None and not 0 < args.pixel_ratio <= 4:
+        print(f"exo view: error: --pixel-ratio must be in (0, 4], got {args.pixel_ratio:g}", file=sys.stderr)
         return 2
     if args.domain_id is not None:
         os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)
@@ -139,9 +154,7 @@ def main(argv: list[str] | None = None) -> int:
                 reference_label=args.reference or "", title=f"exo view: {what}")
     model = ViewModel(scene, stale_after_s=args.stale_after)
     page.model_errors = lambda: (model.errors, model.last_error) if model.errors else None
-    url_host = args.host if ":" not in args.host else f"[{args.host}]"
-    print(f"exo view: {what}; subject {hm.urdf_path or '/robot_description'}; open http://{url_host}:{args.port}/",
-          flush=True)
+    print(f"exo view: {what}; subject {hm.urdf_path or '/robot_description'}; open {page_url(args)}", flush=True)
     if exposed:
         print(f"exo view: warning: serving on {exposed}: the page is visible to the network", flush=True)
 
