@@ -3,7 +3,7 @@
 <package format="3">
   <name>exo_runtime</name>
   <version>0.1.0</version>
-  <description>How every exo graph node process runs: the shared node runner (init, spin, clean stop on Ctrl-C/SIGTERM, start-up errors) and the ROS domain reservation of tests and benchmarks.</description>
+  <description>How every exo graph node process runs: the shared node runner (init, spin, clean stop on Ctrl-C/SIGTERM, start-up errors), the nodes' /diagnostics message, and the ROS domain reservation of tests and benchmarks.</description>
   <maintainer email="exo-graph@example.com">exo graph team</maintainer>
   <license>BSD-3-Clause</license>
 

@@ -14,6 +14,6 @@ setup(
     zip_safe=True,
     maintainer="exo graph team",
     maintainer_email="exo-graph@example.com",
-    description="How every exo graph node process runs: the shared node runner (init, spin, clean stop on Ctrl-C/SIGTERM, start-up errors) and the ROS domain reservation of tests and benchmarks.",
+    description="How every exo graph node process runs: the shared node runner (init, spin, clean stop on Ctrl-C/SIGTERM, start-up errors), the nodes' /diagnostics message, and the ROS domain reservation of tests and benchmarks.",
     license="BSD-3-Clause",
 )
