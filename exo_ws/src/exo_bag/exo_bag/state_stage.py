@@ -70,6 +70,13 @@ class HumanStateStage:
         self.proc = ctx.Process(target=_stage_main, args=(params, self.inq, self.outq), daemon=True,
                                 name="reestimate-human_state")
         self.proc.start()
+        # This process only reads outq: its copy of the pipe's write end is closed, so that a child
+        # killed in the middle of a message (SIGKILL, the OOM killer) ends the read with EOFError
+        # instead of leaving it waiting for the rest for ever (it did, 1 run in 8, 2026-12-17). The
+        # Queue's write end is private (`_writer`); Python 3.12 has no public way.
+        writer = getattr(self.outq, "_writer", None)
+        if writer is not None:
+            writer.close()
 
     def push(self, kind: str, item) -> None:
         self.pushed += 1
@@ -110,6 +117,9 @@ class HumanStateStage:
                     return None
                 if not self.proc.is_alive():
                     raise ReestimateError(f"the human_state process stopped (exit code {self.proc.exitcode})")
+            except (EOFError, OSError):  # the child ended, possibly in the middle of a message
+                self.proc.join(timeout=5)
+                raise ReestimateError(f"the human_state process stopped (exit code {self.proc.exitcode})") from None
 
     def _receive(self, block: bool) -> None:
         msg = self._get(block)
