@@ -4,7 +4,8 @@ the command ends in seconds, with the bag written so far closed, readable and na
 - SIGTERM to the whole process group (`timeout`, `kill -TERM -<pgid>`, SLURM, systemd): the
   workers die at any point, possibly in the middle of a message. Before the fix it hung for ever in
   the pool's shutdown, and its bag was never closed (2026-12-17).
-- One worker killed (SIGKILL): the command says which process ended, and stops with exit code 2.
+- Workers killed (SIGKILL; all three, or the two estimator workers): the command says which process
+  ended, and stops with exit code 2.
 """
 from __future__ import annotations
 
@@ -97,3 +98,27 @@ def test_a_killed_worker_is_named_and_stops_the_run_with_its_partial_bag(long_ba
     assert proc.returncode == 2, err
     assert ("estimator worker process ended abruptly" in err) or ("human_state process stopped" in err), err
     _check_partial(out, err)
+
+
+def test_killed_estimator_workers_are_named_and_stop_the_run(long_bag, tmp_path):
+    """Only the two estimator workers killed (the human_state process is spawned first): the command
+    names them and stops with its partial bag. Before the fix, 4 runs in 10 waited for ever (a worker
+    killed while sending its results leaves the pool's manager thread waiting for the rest) and 4
+    ended with BrokenProcessPool's traceback, exit code 1 (a chunk submitted to the broken pool);
+    two runs here, to catch either."""
+    for k in range(2):
+        out = tmp_path / f"o{k}"
+        proc = _start(long_bag, out)
+        try:
+            _wait_for_output(out, proc)
+            victims = sorted(_workers(proc), key=lambda p: p.pid)[1:]
+            assert len(victims) == 2, victims
+            for v in victims:
+                v.kill()
+            _, err = proc.communicate(timeout=20)
+        finally:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+        assert proc.returncode == 2, err
+        assert "estimator worker process ended abruptly" in err and "Traceback" not in err, err
+        _check_partial(out, err)

@@ -152,7 +152,11 @@ class EstimatorDispatcher:
         if not jobs:
             res: object = []
         elif self.pool is not None:
-            res = self.pool.submit(_worker_run, jobs)
+            from concurrent.futures.process import BrokenProcessPool
+            try:
+                res = self.pool.submit(_worker_run, jobs)
+            except BrokenProcessPool:  # a worker already died: the pool takes no more tasks
+                raise _worker_died() from None
             self.in_pool += 1
             self.pool_chunks += 1
         else:
@@ -175,13 +179,7 @@ class EstimatorDispatcher:
         """Emit the oldest chunk, waiting for its worker if needed."""
         items, res = self.queue.popleft()
         if not isinstance(res, list):
-            from concurrent.futures.process import BrokenProcessPool
-            try:
-                res = res.result()
-            except BrokenProcessPool:
-                from .estimation_pipeline import ReestimateError
-                raise ReestimateError("an estimator worker process ended abruptly (killed?): the re-estimation "
-                                      "stops; the bag written so far is kept") from None
+            res = self._result(res)
             self.in_pool -= 1
         results = iter(res)
         for it in items:
@@ -191,6 +189,24 @@ class EstimatorDispatcher:
                     self.emit(out, it[2])
             else:
                 self.raw_write(*it)
+
+    def _result(self, fut):
+        """The chunk's results, waiting for its worker; the named error when a worker died. A
+        worker killed in the middle of sending its results leaves the pool's manager thread
+        waiting for the rest of that message for ever (this process holds the other end of the
+        pipe), so the future would never complete: while it is not done, the workers' liveness
+        is checked every second (2026-12-17: 4 hangs in 10 kills of the two workers before)."""
+        from concurrent.futures import TimeoutError as FutureTimeout
+        from concurrent.futures.process import BrokenProcessPool
+        while True:
+            try:
+                return fut.result(timeout=1.0)
+            except BrokenProcessPool:
+                raise _worker_died() from None
+            except FutureTimeout:
+                procs = list((getattr(self.pool, "_processes", None) or {}).values())
+                if any(not p.is_alive() for p in procs):
+                    raise _worker_died() from None
 
     def finish(self) -> None:
         """Solve what is left and emit everything, in order."""
@@ -208,6 +224,12 @@ class EstimatorDispatcher:
             pool.shutdown(wait=True)
             return
         _kill_pool(pool)
+
+
+def _worker_died():
+    from .estimation_pipeline import ReestimateError
+    return ReestimateError("an estimator worker process ended abruptly (killed?): the re-estimation stops; the "
+                           "bag written so far is kept")
 
 
 def _kill_pool(pool, limit_s: float = 5.0) -> None:
