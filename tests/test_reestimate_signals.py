@@ -82,20 +82,28 @@ def test_sigterm_to_the_process_group_ends_the_run_with_its_partial_bag(long_bag
     _check_partial(out, err)
 
 
-def test_a_killed_worker_is_named_and_stops_the_run_with_its_partial_bag(long_bag, tmp_path):
-    out = tmp_path / "o"
-    proc = _start(long_bag, out)
+def _kill_workers(d: Path, out: Path, skip_first: bool) -> tuple[int, str, int]:
+    """Start a run, kill its worker processes once it writes (all three, or with `skip_first` the
+    two estimator workers: the human_state process is spawned first); its exit code, stderr and
+    how many were killed."""
+    proc = _start(d, out)
     try:
         _wait_for_output(out, proc)
-        victims = _workers(proc)
-        assert len(victims) == 3, victims  # 2 estimator workers + human_state
+        victims = sorted(_workers(proc), key=lambda p: p.pid)[1 if skip_first else 0:]
         for v in victims:
             v.kill()
         _, err = proc.communicate(timeout=20)
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
-    assert proc.returncode == 2, err
+    return proc.returncode, err, len(victims)
+
+
+def test_a_killed_worker_is_named_and_stops_the_run_with_its_partial_bag(long_bag, tmp_path):
+    out = tmp_path / "o"
+    code, err, killed = _kill_workers(long_bag, out, skip_first=False)
+    assert killed == 3  # 2 estimator workers + human_state
+    assert code == 2, err
     assert ("estimator worker process ended abruptly" in err) or ("human_state process stopped" in err), err
     _check_partial(out, err)
 
@@ -108,17 +116,8 @@ def test_killed_estimator_workers_are_named_and_stop_the_run(long_bag, tmp_path)
     two runs here, to catch either."""
     for k in range(2):
         out = tmp_path / f"o{k}"
-        proc = _start(long_bag, out)
-        try:
-            _wait_for_output(out, proc)
-            victims = sorted(_workers(proc), key=lambda p: p.pid)[1:]
-            assert len(victims) == 2, victims
-            for v in victims:
-                v.kill()
-            _, err = proc.communicate(timeout=20)
-        finally:
-            if proc.poll() is None:
-                os.killpg(proc.pid, signal.SIGKILL)
-        assert proc.returncode == 2, err
+        code, err, killed = _kill_workers(long_bag, out, skip_first=True)
+        assert killed == 2
+        assert code == 2, err
         assert "estimator worker process ended abruptly" in err and "Traceback" not in err, err
         _check_partial(out, err)
