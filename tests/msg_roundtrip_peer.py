@@ -4,14 +4,19 @@ Usage: python msg_roundtrip_peer.py SEED [PERIOD_S]
 Publishes message `Name` on /roundtrip/<Name> (reliable, depth 10) every PERIOD_S s (default
 0.2), the same message each time: msg_fill.random_message(cls, msg_fill.rng_for(SEED, Name)).
 Prints 'ready N' once its N publishers exist; exits cleanly on SIGINT/SIGTERM.
+
+It runs like every node of the graph (`exo_runtime.node_runner.run_node`): a stop signal that lands
+while the timer callback is publishing is a clean stop, not a crash. With a plain `rclpy.spin` that
+race ended the peer with exit code 1 ("context is not valid"), about one clean-clone run in three,
+and failed the 12 round-trip tests at once.
 """
 from __future__ import annotations
 
 import sys
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+
+from exo_runtime.node_runner import run_node
 
 import msg_fill
 
@@ -32,21 +37,11 @@ class RoundtripPeer(Node):
             pub.publish(msg)
 
 
-def main() -> None:
+def main() -> int:
     seed = int(sys.argv[1])
     period = float(sys.argv[2]) if len(sys.argv) > 2 else 0.2
-    rclpy.init()
-    node = None
-    try:
-        node = RoundtripPeer(seed, period)
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return run_node(lambda: RoundtripPeer(seed, period), "msg_roundtrip_peer", args=[])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -43,7 +43,8 @@ def received():
         while len(got) < len(NAMES) and time.monotonic() < deadline and peer.running:
             executor.spin_once(timeout_sec=0.05)
         code = peer.stop()
-        assert code == 0, f"peer exit code {code}:\n{peer.tail()}"
+        assert code == 0, (f"peer exit code {code} ({len(got)} of {len(NAMES)} types received, "
+                           f"{time.monotonic() - deadline + 20:.1f} s after 'ready'):\n{peer.tail()}")
     executor.shutdown()
     node.destroy_node()
     rclpy.try_shutdown(context=context)

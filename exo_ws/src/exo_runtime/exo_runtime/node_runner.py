@@ -97,9 +97,12 @@ def run_node(factory: Callable[[], Node], name: str, args: list[str] | None = No
             return 0
         raise
     settle()  # the start-up objects out of every later full collection (gc_settle)
-    ex = executor(node) if executor is not None else default_executor()
-    ex.add_node(node)
+    ex: Executor | None = None
     try:
+        # made inside the guard: a stop signal between the node's start and here shuts the
+        # context down, and the executor's guard condition then cannot be created (RCLError)
+        ex = executor(node) if executor is not None else default_executor()
+        ex.add_node(node)
         while rclpy.ok() and not (finished is not None and finished(node)):
             ex.spin_once(timeout_sec=SPIN_PERIOD_S)
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -138,9 +141,10 @@ def bounded_teardown(name: str, teardown: Callable[[], None]) -> None:
         watchdog.cancel()
 
 
-def _teardown_one(node: Node, ex: Executor) -> Callable[[], None]:
+def _teardown_one(node: Node, ex: Executor | None) -> Callable[[], None]:
     def run() -> None:
-        ex.shutdown(timeout_sec=1.0)
+        if ex is not None:
+            ex.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
     return run

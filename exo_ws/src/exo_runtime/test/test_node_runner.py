@@ -91,3 +91,35 @@ def test_a_node_under_the_events_executor_runs_its_timers_and_finishes():
                           env={**__import__("os").environ, "EXO_EXECUTOR": "events"})
     assert proc.returncode == 0, proc.stderr
     assert int(proc.stdout.split("ticks ")[1]) >= 20
+
+
+STOPPED_RIGHT_AFTER_START = textwrap.dedent("""
+    import sys
+    import rclpy
+    from rclpy.node import Node
+    from exo_runtime.node_runner import run_node
+
+    class Started(Node):
+        def __init__(self):
+            super().__init__("stopped_right_after_start")
+            print("ready", flush=True)
+            # what a SIGINT landing after the node's start does (rclpy's handler shuts the context
+            # down); a signal sent from here would raise KeyboardInterrupt inside the start instead
+            rclpy.shutdown()
+
+    def closed(node):
+        print("closed", flush=True)
+
+    sys.exit(run_node(Started, "stopped_right_after_start", [], on_close=closed))
+""")
+
+
+def test_a_stop_signal_between_the_start_and_the_first_spin_is_a_clean_stop():
+    # the race of tests/msg_roundtrip_peer.py in a clean-clone run (rclpy.spin then raised RCLError
+    # "the given context is not valid" while creating its executor: exit code 1)
+    import os
+    for kind in ("single", "events"):
+        proc = subprocess.run([sys.executable, "-c", STOPPED_RIGHT_AFTER_START], capture_output=True, text=True,
+                              timeout=30, env={**os.environ, "EXO_EXECUTOR": kind})
+        assert proc.returncode == 0, (kind, proc.stderr)
+        assert proc.stdout.split() == ["ready", "closed"], (kind, proc.stdout)
