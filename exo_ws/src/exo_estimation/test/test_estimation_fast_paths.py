@@ -202,6 +202,25 @@ def test_compiled_tree_loops_equal_numpy_loops_and_sparse_reference(hm, want_var
         assert compiled.tau_var is None and batched.tau_var is None
 
 
+def test_compiled_cholesky_inverse_is_the_inverse_whole_and_symmetric():
+    """`task2_kernels._cholesky_inverse` (the marginal covariances of the variance path) against
+    numpy's inverse, for every block size the solver meets (1 to 24), in a larger work array."""
+    from exo_estimation.estimation import task2_kernels
+    if not task2_kernels.available():
+        pytest.skip("numba disabled (EXO_NO_NUMBA)")
+    rng = np.random.default_rng(11)
+    for n in range(1, 25):
+        A = rng.normal(size=(n, n))
+        A = A @ A.T + n * np.eye(n)
+        C, Li, Y = np.zeros((24, 24)), np.full((24, 24), np.nan), np.full((24, 24), np.nan)
+        C[:n, :n] = A
+        task2_kernels._cholesky(C, n)
+        task2_kernels._cholesky_inverse(C, Li, n, Y)
+        np.testing.assert_allclose(Li[:n, :n], np.linalg.inv(A), rtol=1e-12, atol=1e-14)
+        assert np.array_equal(Li[:n, :n], Li[:n, :n].T)
+        assert np.isnan(Li[n:, :]).all() and np.isnan(Li[:, n:]).all()  # nothing outside the block
+
+
 def test_compiled_tree_loops_report_an_indefinite_system(hm):
     """Negative accelerometer weights make the information blocks indefinite: the Cholesky of
     the compiled loops fails and the solver raises instead of returning a number."""

@@ -249,6 +249,7 @@ if _k.available():
         eta = np.empty((nb, m))
         C = np.empty((m, m))
         S0 = np.empty((m, m))
+        Y0 = np.empty((m, m))
         w1 = m + 1
         oE = nb * m * m + n * m * 13
         for f in range(F):
@@ -262,10 +263,7 @@ if _k.available():
                 for j in range(i + 1):
                     C[i, j] = Z[i * m + j]
             _k._cholesky(C, g0)
-            for i in range(g0):
-                for j in range(g0):
-                    S0[i, j] = 1.0 if i == j else 0.0
-            _k._cholesky_solve(C, S0, g0, g0)
+            _k._cholesky_inverse(C, S0, g0, Y0)
             for i in range(g0):
                 s = 0.0
                 for j in range(g0):

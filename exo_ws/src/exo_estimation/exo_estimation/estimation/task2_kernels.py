@@ -68,6 +68,40 @@ if _NUMBA:
                 B[i, j] *= d
 
     @njit(cache=True, nogil=True, fastmath=_FAST)
+    def _cholesky_inverse(C, Li, n, Y):  # pragma: no cover - compiled
+        """Li[:n, :n] <- (C C^T)^-1 = Y^T Y with Y = C^-1 (lower triangular, in the work array Y),
+        from the lower factor C of `_cholesky`: n^3 / 3 multiply-adds, where solving for the n
+        columns of the identity (`_cholesky_solve`) takes n^3. Row operations on contiguous
+        rows, as `_cholesky_solve`; Li is filled whole (symmetric). Measured 2026-12-17 (both
+        compiled in one process, alternated): a 12 x 12 block 0.94 -> 0.70 us, 18 x 18 2.1 ->
+        1.6 us, 24 x 24 equal (3.0 us); with the mirrored Sigma of `back_substitute_var`, the whole
+        `task2_frames.solve_frames` with variances 0.308 -> 0.283 ms a frame (960 frames of the
+        simulated session, results within 2e-15 relative). The same products ordered by columns
+        (Y[k, i] Y[k, j] summed over k) were slower than the identity solve: 1.07 us at 12 x 12."""
+        for i in range(n):
+            for j in range(i + 1):
+                Y[i, j] = 0.0
+            Y[i, i] = 1.0
+            for k in range(i):
+                c = C[i, k]
+                for j in range(k + 1):
+                    Y[i, j] -= c * Y[k, j]
+            d = 1.0 / C[i, i]
+            for j in range(i + 1):
+                Y[i, j] *= d
+        for i in range(n):
+            for j in range(i + 1):
+                Li[i, j] = 0.0
+        for k in range(n):
+            for i in range(k + 1):
+                a = Y[k, i]
+                for j in range(i + 1):
+                    Li[i, j] += a * Y[k, j]
+        for i in range(n):
+            for j in range(i):
+                Li[j, i] = Li[i, j]
+
+    @njit(cache=True, nogil=True, fastmath=_FAST)
     def eliminate(Z, oL, oB, m, order, gsize, upd_flat, need_sig, Li_all, sol_all, want_var):  # pragma: no cover
         """Leaves-to-root elimination. For each body b (in `order`, children before parents),
         with its group's information block L_b (gsize[b] square, at Z[oL + b m m]) and its coupling
@@ -76,6 +110,7 @@ if _NUMBA:
         and eta). Keeps sol (and L_b^-1 with `want_var`, for the bodies whose covariance the
         torque variances need: `need_sig`) per body for the back-substitution."""
         C = np.empty((m, m))
+        Y = np.empty((m, m))
         rhs = np.empty((m, 13))
         upd = np.empty((12, 13))
         for ii in range(order.shape[0]):
@@ -94,11 +129,7 @@ if _NUMBA:
             _cholesky(C, ml)
             _cholesky_solve(C, sol_all[b], ml, 13)
             if want_var and need_sig[b]:
-                Li = Li_all[b]
-                for i in range(ml):
-                    for j in range(ml):
-                        Li[i, j] = 1.0 if i == j else 0.0
-                _cholesky_solve(C, Li, ml, ml)
+                _cholesky_inverse(C, Li_all[b], ml, Y)
             sol = sol_all[b]
             for r in range(12):
                 for c in range(13):
@@ -138,13 +169,14 @@ if _NUMBA:
             base = b * m * w
             for i in range(ml):
                 SXf[base + i * w + m] = sol_all[b, i, 12] - GS[i, 12]
-            if need_sig[b]:
+            if need_sig[b]:  # symmetric: the lower triangle, mirrored
                 for i in range(ml):
-                    for j in range(ml):
+                    for j in range(i + 1):
                         s = Li_all[b, i, j]
                         for r in range(12):
                             s += GS[i, r] * sol_all[b, j, r]
                         SXf[base + i * w + j] = s
+                        SXf[base + j * w + i] = s
 
     @njit(cache=True, nogil=True)
     def back_substitute_mean(xf, m, order, gsize, x_flat, sol_all):  # pragma: no cover
