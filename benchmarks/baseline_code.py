@@ -2,12 +2,15 @@
 
 `extract(commit, root)` unpacks the commit's `exo_ws/src` (`git archive`) under `root` once;
 `pythonpath_env(env, src, packages)` puts those packages first on PYTHONPATH (the interfaces and
-the compiled parts stay this build's). Used by bench_reestimate (`--before`) and bench_latency
+the compiled parts stay this build's); `warm_kernels(env)` compiles the tree's Numba kernels into
+its own cache first, as `tools/setup.sh` does for the build, so that the before code's nodes do not
+compile them while they start. Used by bench_reestimate (`--before`) and bench_latency
 (`--before`)."""
 from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 TOP = Path(__file__).resolve().parents[1]
@@ -28,3 +31,26 @@ def pythonpath_env(env: dict, src: Path, packages) -> dict:
     """`env` with the `packages` of the extracted tree `src` first on PYTHONPATH."""
     paths = [str(Path(src) / "exo_ws" / "src" / p) for p in packages]
     return dict(env, PYTHONPATH=os.pathsep.join(paths + [env.get("PYTHONPATH", "")]))
+
+
+#: the kernel modules' warm-ups, as tools/setup.sh runs them (a commit without one of them skips it)
+WARM_UPS = ("exo_estimation.estimation.task2_kernels", "exo_estimation.estimation.task2_frames",
+            "exo_estimation.kinematics.ik_kernels", "exo_estimation.kinematics.normal_kernels",
+            "exo_estimation.estimation.kinematics_kernels")
+
+
+def warm_kernels(env: dict) -> list[str]:
+    """Run every kernel module's `warm_up()` with `env` (the before tree first on PYTHONPATH); the
+    modules warmed. Each in its own interpreter, as Numba's cache does not follow calls across
+    modules (tools/setup.sh)."""
+    done = []
+    for mod in WARM_UPS:
+        code = (f"import importlib.util, sys\nif importlib.util.find_spec({mod!r}) is None: sys.exit(3)\n"
+                f"import {mod} as m\nm.warm_up()")
+        r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+        if r.returncode == 3:
+            continue
+        if r.returncode != 0:
+            raise RuntimeError(f"warming {mod} of the before code failed: {r.stderr.strip()[-400:]}")
+        done.append(mod)
+    return done

@@ -13,8 +13,9 @@ For each suit rate (`--rates`, default 60 and 240 Hz) and deployment, in the sam
   (``EXO_EXECUTOR``: `events`, rclpy's EventsExecutor, the default; `single`, the
   SingleThreadedExecutor), so that both can be compared in the same run;
 - `--before COMMIT`: every variant also runs with the node code of that commit (its Python
-  packages extracted with `git archive` and put first on the nodes' PYTHONPATH; the interfaces are
-  this build's), so that a change is measured against its baseline in the same run;
+  packages extracted with `git archive` and put first on the nodes' PYTHONPATH, its Numba kernels
+  compiled into its own cache before the runs; the interfaces are this build's), so that a change
+  is measured against its baseline in the same run;
 - the variants of one repeat run in turn (deployment, view, executor, code), repeats after
   each other, so that a drift of the machine's speed during the run biases none of them;
 - `--pin no,yes`: also with the profile's ``cpu_affinity``: the one process (separate: xsens_ingest,
@@ -75,9 +76,10 @@ NODE_PACKAGES = ("exo_estimation", "exo_runtime", "exo_bringup", "exo_bag", "exo
 def before_env(env: dict, commit: str, root: Path) -> dict:
     """`env` with the Python packages of `commit` first on PYTHONPATH (extracted under `root`);
     checks that a child process imports them."""
-    from baseline_code import extract, pythonpath_env
+    from baseline_code import extract, pythonpath_env, warm_kernels
     src = extract(commit, root)
     out = pythonpath_env(env, src, NODE_PACKAGES)
+    warm_kernels(out)  # its nodes then start as this build's do, from a filled Numba cache
     got = subprocess.run([sys.executable, "-c", "import exo_estimation; print(exo_estimation.__file__)"], env=out,
                          capture_output=True, text=True).stdout.strip()
     if not got.startswith(str(src)):
