@@ -12,16 +12,17 @@ frames) and in its closing line (the whole session).
 from __future__ import annotations
 
 from array import array
-from collections import deque
 
 import numpy as np
+
+from exo_runtime.ring_buffer import RingBuffer
 
 
 class LatencyLog:
     """Latencies in seconds: the last `window` for the diagnostics, every one for the session."""
 
     def __init__(self, window: int = 600):
-        self.recent: deque = deque(maxlen=int(window))
+        self.recent = RingBuffer(int(window))
         self.all = array("d")
 
     def add(self, seconds: float) -> None:
@@ -40,7 +41,7 @@ class LatencyLog:
 
     def window_ms(self) -> tuple[float, float, float]:
         """(median, p99, max) in ms of the last `window` latencies (NaN when none)."""
-        return self._stats_ms(self.recent)
+        return self._stats_ms(self.recent.view())
 
     def session_ms(self) -> tuple[float, float, float]:
         """(median, p99, max) in ms of every latency so far (NaN when none)."""

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from exo_runtime.parameters import ParamsBase, param
+from exo_runtime.ring_buffer import RingBuffer
 
 from exo_estimation import convert
 from exo_estimation.errors import ExoEstimationError, MeasurementError
@@ -130,7 +131,7 @@ class TorqueEstimatorCore:
         self.max_pending = params.max_pending
         self.frames = self.dropped = self.degraded = self.overflow = 0
         self.missing_counts: dict[str, int] = {}
-        self.solve_times: deque = deque(maxlen=2000)
+        self.solve_times = RingBuffer(2000)  # s (exo_runtime.ring_buffer: no conversion per summary)
         self.last_error = ""
 
     # ---------------------------------------------------------------- input
@@ -213,8 +214,8 @@ class TorqueEstimatorCore:
         return convert.iter_estimate_msgs(self.model, est, state)
 
     def timing_ms(self) -> tuple[float, float]:
-        st = np.asarray(self.solve_times) * 1e3
-        return (float(np.median(st)), float(st.max())) if len(st) else (0.0, 0.0)
+        st = self.solve_times.view()
+        return (float(np.median(st)) * 1e3, float(st.max()) * 1e3) if len(st) else (0.0, 0.0)
 
     # ---------------------------------------------------------------- start-up
     def warm_up(self) -> float:

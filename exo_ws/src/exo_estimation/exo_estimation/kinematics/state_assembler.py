@@ -36,13 +36,14 @@ suit is ingested and recorded at 240 Hz and estimated at 60 Hz.
 from __future__ import annotations
 
 import time
-from collections import Counter, OrderedDict, deque
+from collections import Counter, OrderedDict
 
 import numpy as np
 
 from dataclasses import dataclass
 
 from exo_runtime.parameters import ParamsBase, param
+from exo_runtime.ring_buffer import RingBuffer
 
 from exo_estimation.errors import ExoEstimationError
 from exo_estimation.ingest.imu_from_mvn import world_angular_velocities
@@ -120,15 +121,15 @@ class HumanStateAssembler:
         self._imu_seen = False
         self.frames = self.errors = self.with_gyros = 0
         self.acc_frames = {"segments": 0, "filter": 0}
-        self.ik_time: deque = deque(maxlen=2000)  # s, the last frames' state computation times
+        self.ik_time = RingBuffer(2000)  # s, the last frames' state computation times (exo_runtime.ring_buffer)
         self.last_error = ""
         self.ik_flagged = 0
         self.last_flagged = ""
         self.flag_reasons: Counter = Counter()
         self._res_sum = self._res_max = None
         self._res_n = 0
-        self._residuals: deque = deque(maxlen=RESIDUAL_WINDOW)
-        self._iterations: deque = deque(maxlen=RESIDUAL_WINDOW)
+        self._residuals: RingBuffer | None = None  # (RESIDUAL_WINDOW, fitted segments), made at the first frame
+        self._iterations = RingBuffer(RESIDUAL_WINDOW)
         self.calibration: SegmentCalibration | None = None
         self.calibration_changed = False
         self._calib_frames: list | None = None
@@ -214,8 +215,9 @@ class HumanStateAssembler:
         if window:
             if not self._residuals:
                 return {}
-            R = np.degrees(np.array(self._residuals))
-            return {s: (float(R[:, k].mean()), float(R[:, k].max())) for k, s in enumerate(self.tracker.fitted)}
+            R = self._residuals.view()
+            m, x = np.degrees(R.mean(axis=0)), np.degrees(R.max(axis=0))
+            return {s: (float(m[k]), float(x[k])) for k, s in enumerate(self.tracker.fitted)}
         if not self._res_n:
             return {}
         m, x = np.degrees(self._res_sum / self._res_n), np.degrees(self._res_max)
@@ -223,7 +225,7 @@ class HumanStateAssembler:
 
     @property
     def iterations_mean(self) -> float:
-        return float(np.mean(self._iterations)) if self._iterations else 0.0
+        return float(self._iterations.view().mean()) if self._iterations else 0.0
 
     # ---------------------------------------------------------------- input
     def decode_error(self, topic: str, exc: Exception) -> None:
@@ -321,6 +323,8 @@ class HumanStateAssembler:
             return None
         if st.ik_segment_residual_rad is not None:
             r = st.ik_segment_residual_rad
+            if self._residuals is None or self._residuals.width != len(r):
+                self._residuals = RingBuffer(RESIDUAL_WINDOW, len(r))
             self._residuals.append(r)
             self._res_sum = r.copy() if self._res_sum is None else self._res_sum + r
             self._res_max = r.copy() if self._res_max is None else np.maximum(self._res_max, r)

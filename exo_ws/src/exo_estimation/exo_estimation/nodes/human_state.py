@@ -134,7 +134,7 @@ class HumanStateNode(ExoNode):
             self.pub_js.publish(convert.joint_state_to_msg(names, st.position, st.velocity, seg["t"]))
 
     def timing(self) -> tuple[float, float]:
-        t = np.asarray(self.asm.ik_time) * 1e3
+        t = self.asm.ik_time.view() * 1e3
         return (float(t.mean()), float(t.max())) if len(t) else (0.0, 0.0)
 
     def publish_diagnostics(self) -> None:
