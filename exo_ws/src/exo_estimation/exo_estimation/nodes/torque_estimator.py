@@ -104,14 +104,8 @@ class TorqueEstimatorNode(ExoNode):
             missing = sorted(set(r.missing) | set(est.degraded))
             if missing:
                 self.missing_groups = set(missing)
-            pubs = (self.pub_tau, self.pub_js, self.pub_w, self.pub_eff)
-            # the three outputs besides the torques are built only while someone listens (another
-            # process, or a node of this one: the bus counts both): ~0.8 ms a frame of the suit
-            # chain's thread in the one-process deployment when nobody does (py-spy, 2026-12-17)
-            wanted = (True,) + tuple(p.get_subscription_count() > 0 for p in pubs[1:])
-            for k, (pub, msg) in enumerate(zip(pubs, self.core.outputs(est, r.state, wanted))):
-                if msg is None:
-                    continue
+            for k, (pub, msg) in enumerate(zip((self.pub_tau, self.pub_js, self.pub_w, self.pub_eff),
+                                               self.core.outputs(est, r.state))):
                 pub.publish(msg)
                 if k == 0:  # the torques: handed to DDS (and, in one process, to the local subscribers)
                     self.latency.add(self.get_clock().now().nanoseconds * 1e-9 - r.t)
