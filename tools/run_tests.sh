@@ -25,7 +25,19 @@ python -m pytest -q -p no:randomly \
   exo_ws/src/exo_description/test exo_ws/src/exo_estimation/test exo_ws/src/exo_control/test \
   exo_ws/src/exo_sim_bridge/test/test_sim_session.py tests/test_self_contained.py \
   || { echo "run_tests: FAILED: the core tests need data outside the clone" >&2; exit 1; }
-exo demo --duration 5 --out "$empty/demo" > "$empty/demo.log" 2>&1 \
-  || { tail -30 "$empty/demo.log" >&2; echo "run_tests: FAILED: exo demo without the optional data" >&2; exit 1; }
+if ! exo demo --duration 5 --out "$empty/demo" > "$empty/demo.log" 2>&1; then
+  tail -30 "$empty/demo.log" >&2
+  # the nodes' own output (their tracebacks, stack dumps) is in each session's launch.log: show
+  # its end and keep the whole folder, so that a failure seen once can be diagnosed
+  kept="$(mktemp -d "${TMPDIR:-/tmp}/exo-selfcheck-failed.XXXXXX")"
+  cp -r "$empty/." "$kept/"
+  for launch_log in "$kept"/demo/*/launch.log; do
+    [ -f "$launch_log" ] || continue
+    echo "run_tests: --- the last 40 lines of $launch_log" >&2
+    tail -40 "$launch_log" >&2
+  done
+  echo "run_tests: FAILED: exo demo without the optional data (its folder is kept in $kept)" >&2
+  exit 1
+fi
 tail -3 "$empty/demo.log"
 echo "run_tests: self-containment check passed"
