@@ -121,3 +121,92 @@ def test_arrival_clock_follows_a_drifting_sender_clock(ppm):
     c = ArrivalClock()
     stamps = np.array([c.stamp(float(a), float(b)) for a, b in zip(t, recv)])
     assert np.max(np.abs(stamps - send)[100:]) < 1.5e-3
+
+
+def _datagram(g, seq, t, order=None):
+    rs = ss.readings_of_foot_wrenches(g, seq, t, ss.standing_wrenches(t))
+    if order is not None:
+        rs = [rs[k] for k in order]
+    return "".join(ss.format_line(r) for r in rs).encode("ascii")
+
+
+def _mutations(g, rng, seq, t):
+    """One sample's datagram as the sender writes it, and ways of getting it wrong or unusual."""
+    good = _datagram(g, seq, t)
+    lines = good.decode().splitlines(keepends=True)
+    yield good
+    yield _datagram(g, seq, t, order=[1, 0, 2, 3])                       # valid, other order
+    yield ("\n" + good.decode() + "\n\n").encode()                        # blank lines
+    yield good.replace(b"\n", b"\r\n")                                    # CRLF
+    yield "".join(lines[:3]).encode()                                     # 3 readings
+    yield "".join(lines[:2]).replace("\n", " ", 1).encode() + "".join(lines[2:]).encode()  # two on one line
+    yield good.replace(b" 0 ", b" nan ", 1)                               # not finite
+    yield good.replace(b"LeftFoot", b"LeftFut", 1)
+    yield good.replace(b"FTS", b"FTX", 1)
+    yield lines[0].encode() + "".join(lines[1:]).replace(f"FTS {seq} ", f"FTS {seq + 1} ", 1).encode()  # mixed seqs
+    yield good.replace(b"front", "fr\u00f6nt".encode(), 1)               # not ASCII
+    yield good[:-7]                                                       # cut short
+    yield good.replace(f"FTS {seq} ".encode(), f"FTS {seq:03d} ".encode(), 1)  # same number, other text
+    yield bytes(rng.integers(32, 127, 60, dtype=np.uint8))
+
+
+def test_the_short_path_of_a_whole_sample_gives_what_the_readings_give():
+    """`parse_sample_datagram` + `push_sample` against `parse_datagram` + `push` on a stream with
+    mutated datagrams, late, repeated and skipped seqs and a restart: the same samples (bit for bit)
+    and the same counts; and the short path is taken for the sender's own datagrams."""
+    g = ShoeGeometry()
+    rng = np.random.default_rng(3)
+    # a wrap, a repeat, a gap, a late one, a jump ahead and back (a restart), another restart
+    seqs = [2**32 - 3, 2**32 - 2, 2**32 - 2, 1, 0, 2, 3, 40, 4, 5, 6, *range(7, 30), 0, 1, 3]
+    datagrams = []
+    for k, seq in enumerate(seqs):
+        muts = list(_mutations(g, rng, seq, 0.001 * k))
+        picked = [muts[j] for j in rng.choice(len(muts), 3)]
+        datagrams += picked + [muts[0]] if k % 4 else [muts[4]] + picked  # one in 4: no good datagram
+    general, short = ss.ShoeSampleAssembler(g), ss.ShoeSampleAssembler(g)
+    a, b, taken = [], [], 0
+    for d in datagrams:
+        readings, errors = ss.parse_datagram(d)
+        for r in readings:
+            a += general.push(r)
+        sample = ss.parse_sample_datagram(d)
+        if sample is None:
+            for r in ss.parse_datagram(d)[0]:
+                b += short.push(r)
+        else:
+            taken += 1
+            assert len(readings) == 4 and not errors
+            b += short.push_sample(*sample)
+    assert taken >= 0.75 * len(seqs)
+    assert general.stats == short.stats
+    st = general.stats
+    assert st.samples > 20 and st.out_of_order > 0 and st.incomplete > 0 and st.gaps > 0 and st.restarts == 2
+    assert len(a) == len(b)
+    for x, y in zip(a, b):
+        assert (x.seq, x.t, list(x.raw)) == (y.seq, y.t, list(y.raw))
+        for key in x.raw:
+            assert np.array_equal(x.raw[key], y.raw[key])
+        for foot in x.feet:
+            assert x.feet[foot].tobytes() == y.feet[foot].tobytes()
+
+
+def test_a_restarted_sender_is_followed_and_a_late_sample_is_dropped():
+    """The sender's seq back to 0 after 100 samples (a restart): its samples are kept, counted once
+    in `restarts`; a sample a few seqs behind is late (out of order), not a restart."""
+    g = ShoeGeometry()
+    asm = ss.ShoeSampleAssembler(g)
+    out = []
+    for seq in list(range(100)) + [97] + list(range(50)):
+        out += asm.push_sample(*ss.parse_sample_datagram(_datagram(g, seq, 0.001 * seq)))
+    assert [s.seq for s in out] == list(range(100)) + list(range(50))
+    assert asm.stats.restarts == 1 and asm.stats.last_restart == "seq 99 -> 0"
+    assert asm.stats.out_of_order == 4 and asm.stats.gaps == 0
+    # by readings, a restart in the middle of a pending sample drops that sample (incomplete)
+    asm2 = ss.ShoeSampleAssembler(g)
+    for seq in range(30):
+        for r in ss.readings_of_foot_wrenches(g, seq, 0.0, ss.standing_wrenches(0)):
+            asm2.push(r)
+    for r in ss.readings_of_foot_wrenches(g, 30, 0.0, ss.standing_wrenches(0))[:2]:
+        asm2.push(r)
+    restarted = sum((asm2.push(r) for r in ss.readings_of_foot_wrenches(g, 0, 0.0, ss.standing_wrenches(0))), [])
+    assert [s.seq for s in restarted] == [0] and asm2.stats.restarts == 1 and asm2.stats.incomplete == 1

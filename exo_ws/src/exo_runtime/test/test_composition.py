@@ -84,3 +84,27 @@ def test_mismatched_types_on_one_topic_are_refused(ros):
         node.destroy_node()
     finally:
         bus.deactivate()
+
+
+def test_now_s_is_the_ros_clock_with_and_without_simulated_time():
+    """`ExoNode.now_s` reads the system clock directly unless ROS time is overridden (use_sim_time):
+    then it is the override, as `get_clock().now()`."""
+    import rclpy
+    from rclpy.time import Time
+
+    from exo_runtime.composition import ExoNode
+
+    rclpy.init()
+    try:
+        node = ExoNode("now_s_probe")
+        a = node.get_clock().now().nanoseconds * 1e-9
+        t = node.now_s()
+        b = node.get_clock().now().nanoseconds * 1e-9
+        assert a <= t <= b + 1e-6
+        clock = node.get_clock()
+        clock._set_ros_time_is_active(True)
+        clock.set_ros_time_override(Time(seconds=12, nanoseconds=500_000_000, clock_type=clock.clock_type))
+        assert node.now_s() == 12.5
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()

@@ -14,7 +14,18 @@ one or more lines, the fake sends the 4 readings of one sample in one datagram):
 
 A line that does not follow this raises `ParseError` naming the field; the node counts and
 drops it. `ShoeSampleAssembler` groups the 4 readings of a `seq` (and drops an incomplete
-sample when a newer seq arrives, counted; skipped seqs counted as gaps, not interpolated).
+sample when a newer seq arrives, counted; skipped seqs counted as gaps, not interpolated). A seq
+at most `REORDER_WINDOW` (16) samples behind the last sample is late (`out_of_order`, dropped);
+one further behind means the sender restarted (its counter back to 0): a new stream begins there,
+counted in `restarts` (before 2026-12-17 every later sample of a restarted sender was dropped as
+out of order, the defect MVN's `ContinuityRule` mended for the suit).
+
+A datagram that is exactly one sample (the 4 readings of one seq and t, in `READINGS` order, as the
+fake and `FakeShoeSender` send them) takes a shorter path, `parse_sample_datagram` and
+`ShoeSampleAssembler.push_sample`, with the same result as its 4 readings one by one (tested on
+mutated datagrams); anything else takes the general one. Measured 2026-12-17 in the node at
+1 kHz (thread CPU time per datagram, live): parsing 40 us and assembling 32 us by the general
+path, insole_ingest's receive thread 15-20 % of a core in all.
 """
 from __future__ import annotations
 
@@ -28,8 +39,9 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from exo_estimation.errors import ParseError
-from exo_estimation.ingest.mvn_assembler import counter_delta
-from exo_estimation.ingest.shoes import FEET, SENSORS, ShoeGeometry, combine_feet, split_foot_wrench
+from exo_estimation.ingest.mvn_assembler import REORDER_WINDOW, counter_delta
+from exo_estimation.ingest.shoes import (FEET, READINGS, SENSORS, ShoeGeometry, combine_feet, feet_of_readings,
+                                         split_foot_wrench)
 
 CSV_HEADER = ("seq", "t", "foot", "sensor", "fx", "fy", "fz", "tx", "ty", "tz")
 
@@ -113,6 +125,35 @@ def parse_datagram(data: bytes) -> tuple[list[ShoeReading], list[str]]:
     return readings, errors
 
 
+def parse_sample_datagram(data: bytes) -> tuple[int, float, np.ndarray] | None:
+    """(seq, t, (4, 6) wrenches in `READINGS` order) of a datagram that is exactly one valid
+    sample in canonical order (module docstring); None for anything else (then `parse_datagram`
+    gives the readings and the errors). The same checks and conversions as `parse_line`: a
+    datagram this accepts gives what `parse_datagram` gives."""
+    if not data.isascii():
+        return None
+    lines = [line for line in data.decode("ascii").splitlines() if line.strip()]
+    if len(lines) != len(READINGS):
+        return None
+    rows = [line.split() for line in lines]
+    first = rows[0]
+    if len(first) != 11:
+        return None
+    seq, t = first[1], first[2]
+    for parts, (foot, sensor) in zip(rows, READINGS):
+        if (len(parts) != 11 or parts[0] != "FTS" or parts[1] != seq or parts[2] != t
+                or parts[3] != foot or parts[4] != sensor):
+            return None
+    try:
+        n, tt = int(seq), float(t)
+        w = np.array([[float(v) for v in parts[5:]] for parts in rows])
+    except ValueError:
+        return None
+    if not (0 <= n < 1 << 32 and math.isfinite(tt) and np.isfinite(w).all()):
+        return None
+    return n, tt, w
+
+
 def format_line(r: ShoeReading) -> str:
     w = r.wrench
     return (f"FTS {r.seq & 0xFFFFFFFF} {r.t:.6f} {r.foot} {r.sensor} "
@@ -151,37 +192,75 @@ class ShoeStats:
     gaps: int = 0
     gap_samples: int = 0
     out_of_order: int = 0
+    restarts: int = 0
     last_error: str = ""
+    last_restart: str = ""
 
 
 class ShoeSampleAssembler:
     """Readings -> complete `ShoeSample`s (all 4 sensors of one seq), combined per foot."""
 
-    def __init__(self, geometry: ShoeGeometry | None = None):
+    def __init__(self, geometry: ShoeGeometry | None = None, window: int = REORDER_WINDOW):
         self.geometry = geometry or ShoeGeometry()
+        self.window = int(window)
         self.stats = ShoeStats()
         self._seq: int | None = None
-        self._t = 0.0
         self._raw: dict = {}
         self._last: int | None = None
 
     def push(self, r: ShoeReading) -> list[ShoeSample]:
-        st = self.stats
-        st.readings += 1
-        if self._last is not None and counter_delta(r.seq, self._last) <= 0:
-            st.out_of_order += 1
+        self.stats.readings += 1
+        if not self._admit(r.seq):
+            self.stats.out_of_order += 1
             return []
-        if self._seq is not None and r.seq != self._seq:
-            if counter_delta(r.seq, self._seq) < 0:
-                st.out_of_order += 1
-                return []
-            st.incomplete += 1
-            self._raw = {}
-        self._seq, self._t = r.seq, r.t
+        self._seq = r.seq
         self._raw[(r.foot, r.sensor)] = r.wrench
-        if len(self._raw) < len(FEET) * len(SENSORS):
+        if len(self._raw) < len(READINGS):
             return []
-        raw, seq = self._raw, self._seq
+        raw = self._raw
+        return self._complete(r.t, raw, combine_feet(self.geometry, raw))
+
+    def push_sample(self, seq: int, t: float, wrenches: np.ndarray) -> list[ShoeSample]:
+        """The 4 readings of one sample at once ((4, 6) in `READINGS` order, checked by
+        `parse_sample_datagram`): what pushing them one by one gives, with one check instead of four.
+        Behind a pending partial sample of the same seq, the readings go one by one (the sample is
+        then completed by the first missing one, and the rest are late)."""
+        if self._raw and self._seq == seq:
+            return sum((self.push(ShoeReading(seq, t, f, s, w)) for (f, s), w in zip(READINGS, wrenches)), [])
+        self.stats.readings += len(READINGS)
+        if not self._admit(seq):
+            self.stats.out_of_order += len(READINGS)
+            return []
+        self._seq = seq
+        return self._complete(t, dict(zip(READINGS, wrenches)), feet_of_readings(self.geometry, wrenches.reshape(-1)))
+
+    def _admit(self, seq: int) -> bool:
+        """Whether a reading of `seq` joins the stream: False when it is late (at most `window`
+        behind the last sample, or behind the pending one); a seq further behind starts a new stream
+        (the sender restarted). A pending sample that a newer seq leaves incomplete is dropped, counted."""
+        for ref in (self._last, self._seq):
+            if ref is not None and counter_delta(seq, ref) < -self.window:
+                self._restart(seq)
+                break
+        if self._last is not None and counter_delta(seq, self._last) <= 0:
+            return False
+        if self._seq is not None and seq != self._seq:
+            if counter_delta(seq, self._seq) < 0:
+                return False
+            self.stats.incomplete += 1
+            self._raw = {}
+        return True
+
+    def _restart(self, seq: int) -> None:
+        st = self.stats
+        if self._raw:
+            st.incomplete += 1
+        st.restarts += 1
+        st.last_restart = f"seq {self._last if self._last is not None else self._seq} -> {seq}"
+        self._seq, self._raw, self._last = None, {}, None
+
+    def _complete(self, t: float, raw: dict, feet: dict) -> list[ShoeSample]:
+        st, seq = self.stats, self._seq
         self._raw, self._seq = {}, None
         if self._last is not None:
             d = counter_delta(seq, self._last)
@@ -190,7 +269,7 @@ class ShoeSampleAssembler:
                 st.gap_samples += d - 1
         self._last = seq
         st.samples += 1
-        return [ShoeSample(seq, r.t, raw, combine_feet(self.geometry, raw))]
+        return [ShoeSample(seq, t, raw, feet)]
 
 
 def readings_of_foot_wrenches(geometry: ShoeGeometry, seq: int, t: float, feet: dict,

@@ -31,6 +31,8 @@ from exo_estimation.errors import MeasurementError
 
 FEET = ("LeftFoot", "RightFoot")
 SENSORS = ("front", "rear")
+#: the four readings of a sample in their canonical order (the sender's, and `feet_matrix`'s)
+READINGS = tuple((f, s) for f in FEET for s in SENSORS)
 DEFAULT_XYZ = {"front": (0.11, 0.0, -0.09), "rear": (-0.02, 0.0, -0.09)}
 
 
@@ -140,8 +142,13 @@ def combine_feet(geometry: ShoeGeometry, raw: dict) -> dict:
     (`shoe_stream.ShoeSampleAssembler`, whose parser has checked them): `combine_foot_wrench` for
     both feet as one (12, 24) product (`ShoeGeometry.feet_matrix`; 1 kHz in insole_ingest: one
     product and no checks of its own, against two products with their checks)."""
-    w = np.concatenate([raw[(f, s)] for f in FEET for s in SENSORS])
-    y = geometry.feet_matrix() @ w
+    return feet_of_readings(geometry, np.concatenate([raw[key] for key in READINGS]))
+
+
+def feet_of_readings(geometry: ShoeGeometry, readings: np.ndarray) -> dict:
+    """{foot: (6,) foot wrench} of the (24,) readings in `READINGS` order (`combine_feet` of a
+    whole parsed sample, `shoe_stream.parse_sample_datagram`)."""
+    y = geometry.feet_matrix() @ readings
     return {f: y[6 * k:6 * k + 6] for k, f in enumerate(FEET)}
 
 

@@ -14,7 +14,7 @@ in `decimation`):
 - `shoes/raw` (exo_msgs/LinkWrenches, source "shoe_sensors": 4 entries, link_name = foot,
   frame = "<foot>_<front|rear>_ft" (the sensor frame, about its origin), application_point =
   the sensor origin in the foot frame; unfiltered);
-- `/diagnostics` (readings, samples, bad lines, incomplete, gaps, out of order).
+- `/diagnostics` (readings, samples, bad lines, incomplete, gaps, out of order, sender restarts).
 Sensor poses: parameters `<LeftFoot|RightFoot>_<front|rear>_xyz` (m) and `_rpy` (rad); their
 defaults are the `<foot>_<sensor>_ft` frames of the `urdf_path` model when it is set and has them
 (the project's subjects do; `models_dir` for third-party names), else the table of ingest/shoes.py. queue_depth (1000): reliable QoS history of the publishers. Stamps: the sender's `t` plus the smallest arrival offset seen (ROS time - t): ingest/arrival_clock.py.
@@ -128,11 +128,16 @@ class InsoleIngest(ExoNode):
                 continue
             except OSError:
                 break
-            readings, errors = ss.parse_datagram(data)
-            if errors:
-                self.assembler.stats.bad_lines += len(errors)
-                self.assembler.stats.last_error = errors[-1]
             try:
+                sample = ss.parse_sample_datagram(data)  # one whole sample: the short path
+                if sample is not None:
+                    for s in self.assembler.push_sample(*sample):
+                        self._publish(s)
+                    continue
+                readings, errors = ss.parse_datagram(data)
+                if errors:
+                    self.assembler.stats.bad_lines += len(errors)
+                    self.assembler.stats.last_error = errors[-1]
                 for r in readings:
                     self._push(r)
             except Exception:
@@ -175,7 +180,7 @@ class InsoleIngest(ExoNode):
     # ------------------------------------------------------------------ publishing
     def _stamp(self, t: float) -> float:
         """ROS time of the sender's time `t` (ingest.arrival_clock: minimum-delay offset)."""
-        return self.clock.stamp(t, self.get_clock().now().nanoseconds * 1e-9)
+        return self.clock.stamp(t, self.now_s())
 
     def _push(self, reading) -> None:
         try:
@@ -218,7 +223,8 @@ class InsoleIngest(ExoNode):
             "receiving" if self.published else "waiting for shoe data",
             [("readings", s.readings), ("samples", s.samples), ("published", self.published),
              ("bad_lines", s.bad_lines), ("incomplete", s.incomplete), ("gaps", s.gaps),
-             ("gap_samples", s.gap_samples), ("out_of_order", s.out_of_order), ("last_error", s.last_error)]))
+             ("gap_samples", s.gap_samples), ("out_of_order", s.out_of_order), ("restarts", s.restarts),
+             ("last_restart", s.last_restart), ("last_error", s.last_error)]))
 
     def close(self) -> None:
         self._stop.set()
@@ -231,7 +237,7 @@ def _close(node: InsoleIngest) -> None:
     node.close()
     s = node.assembler.stats
     print(f"insole_ingest: {s.samples} samples, {node.published} published, {s.bad_lines} bad lines, "
-          f"{s.gaps} gaps, {s.incomplete} incomplete", flush=True)
+          f"{s.gaps} gaps, {s.incomplete} incomplete, {s.restarts} restarts", flush=True)
 
 
 def main(args=None) -> int:
