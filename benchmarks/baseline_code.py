@@ -34,23 +34,10 @@ def pythonpath_env(env: dict, src: Path, packages) -> dict:
 
 
 #: the kernel modules' warm-ups, as tools/setup.sh runs them (a commit without one of them skips it)
-WARM_UPS = ("exo_estimation.estimation.task2_kernels", "exo_estimation.estimation.task2_frames",
-            "exo_estimation.kinematics.ik_kernels", "exo_estimation.kinematics.normal_kernels",
-            "exo_estimation.estimation.kinematics_kernels")
-
-
 def warm_kernels(env: dict) -> list[str]:
-    """Run every kernel module's `warm_up()` with `env` (the before tree first on PYTHONPATH); the
-    modules warmed. Each in its own interpreter, as Numba's cache does not follow calls across
-    modules (tools/setup.sh)."""
-    done = []
-    for mod in WARM_UPS:
-        code = (f"import importlib.util, sys\nif importlib.util.find_spec({mod!r}) is None: sys.exit(3)\n"
-                f"import {mod} as m\nm.warm_up()")
-        r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
-        if r.returncode == 3:
-            continue
-        if r.returncode != 0:
-            raise RuntimeError(f"warming {mod} of the before code failed: {r.stderr.strip()[-400:]}")
-        done.append(mod)
-    return done
+    """Fill the before tree's Numba cache (`env`: that tree first on PYTHONPATH), each kernel
+    module of this tree's `exo_estimation.kernel_warmup.KERNEL_MODULES` in its own interpreter, as
+    tools/setup.sh does; the modules warmed (those the before tree does not have are skipped)."""
+    from exo_estimation.kernel_warmup import compile_all
+
+    return compile_all(env, skip_missing=True)

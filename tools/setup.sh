@@ -74,7 +74,8 @@ if [ "$(cat "$WS/install/.exo-src" 2>/dev/null)" != "$src_hash" ]; then
   echo "$src_hash" > "$WS/install/.exo-src"
 fi
 
-# 5. compile the estimator's and the IK's Numba kernels into their on-disk cache (so no node compiles at start-up)
+# 5. compile the estimator's and the IK's Numba kernels into their on-disk cache (so no node compiles at start-up);
+#    the files hashed here are those of exo_estimation.kernel_warmup.KERNEL_MODULES (tests/test_kernel_list.py)
 kdir="$WS/src/exo_estimation/exo_estimation/estimation"
 ikern="$WS/src/exo_estimation/exo_estimation/kinematics/ik_kernels.py"
 nkern="$WS/src/exo_estimation/exo_estimation/kinematics/normal_kernels.py"
@@ -88,10 +89,7 @@ if [ "$(cat "$WS/install/.exo-kernels" 2>/dev/null)" != "$kern_hash" ]; then
   (
     # shellcheck disable=SC1091
     set +u; . "$top/tools/env.sh"
-    python -c 'from exo_estimation.estimation import task2_frames, task2_kernels; task2_kernels.warm_up(); task2_frames.warm_up()'
-    python -c 'from exo_estimation.kinematics.ik_kernels import warm_up; warm_up()'
-    python -c 'from exo_estimation.kinematics.normal_kernels import warm_up; warm_up()'
-    python -c 'from exo_estimation.estimation.kinematics_kernels import warm_up; warm_up()'
+    python -m exo_estimation.kernel_warmup  # the modules of its KERNEL_MODULES, each in its own interpreter
   ) || fail "kernels: numba compilation"
   echo "$kern_hash" > "$WS/install/.exo-kernels"
 fi

@@ -20,13 +20,8 @@ import exo_bag.state_stage  # noqa: E402,F401
 import exo_estimation.estimation.estimator_core  # noqa: E402,F401
 import exo_estimation.kinematics.state_assembler  # noqa: E402,F401
 from exo_bag.typestore import bag_kit, exo_typestore  # noqa: E402
-from exo_estimation.estimation import kinematics_kernels, task2_frames, task2_kernels  # noqa: E402
-from exo_estimation.kinematics import normal_kernels  # noqa: E402
+from exo_estimation.kernel_warmup import warm_up_all  # noqa: E402
 
 exo_typestore()
 bag_kit()
-task2_kernels.warm_up()
-task2_frames.warm_up()
-normal_kernels.warm_up()
-kinematics_kernels.warm_up()
-
+warm_up_all()
