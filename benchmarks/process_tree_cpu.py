@@ -16,8 +16,9 @@ import psutil
 
 class TreeCpu:
     """``with TreeCpu() as tc: ...`` then `tc.report()`: {"self": s, "processes": [(label, s)],
-    "total": s}; label: "forkserver", "resource_tracker", "forked" (a forkserver's child),
-    "subprocess" (another child) — most CPU first."""
+    "total": s}; label: a named worker's name without its "exo-" ("human-state", "estimator"),
+    "forkserver", "resource_tracker", "forked" (another forkserver's child), "subprocess" (another
+    child) — most CPU first."""
 
     def __init__(self, period: float = 0.1):
         self.period = period
@@ -37,6 +38,12 @@ class TreeCpu:
             ppid = p.ppid()
         except psutil.Error:
             return "gone"
+        try:
+            name = p.name()  # the re-estimation's workers name themselves (exo_runtime.process_name)
+        except psutil.Error:
+            name = ""
+        if name.startswith("exo-"):
+            return name[len("exo-"):]
         if "resource_tracker" in cmd:
             return "resource_tracker"
         if ppid in forkservers:

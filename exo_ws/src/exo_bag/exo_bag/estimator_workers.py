@@ -75,13 +75,20 @@ _WORKER: EstimatorWorker | None = None
 _WORKER_ERROR = ""
 
 
+#: a worker's name in ps, top and psutil (exo_runtime.process_name)
+PROCESS_NAME = "exo-estimator"
+
+
 def _worker_init(spec: Mapping) -> None:
     """Worker initializer: one Estimator per worker, built once; Ctrl-C is the parent's to handle.
     A failure is kept and raised by the first task (an initializer that raises would make the
     pool restart workers forever)."""
     import signal
+
+    from exo_runtime.process_name import set_process_name
     global _WORKER, _WORKER_ERROR
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    set_process_name(PROCESS_NAME)
     try:
         _WORKER = EstimatorWorker.build(spec)
     except Exception as exc:  # noqa: BLE001 - reported to the parent by _worker_run

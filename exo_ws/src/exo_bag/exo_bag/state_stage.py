@@ -15,11 +15,17 @@ from collections import deque
 
 from .estimation_pipeline import HumanStatePipeline, ReestimateError
 
+#: the process's name in ps, top and psutil (exo_runtime.process_name)
+PROCESS_NAME = "exo-human-state"
+
 
 def _stage_main(params, inq, outq) -> None:  # pragma: no cover - runs in the child process
     """The child: one HumanStatePipeline; batches in, their states out, then the counters."""
     import signal
+
+    from exo_runtime.process_name import set_process_name
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    set_process_name(PROCESS_NAME)
     try:
         pipe = HumanStatePipeline(params)
     except Exception as exc:  # noqa: BLE001 - reported to the parent
