@@ -169,18 +169,25 @@ def test_insole_ingest_combines_the_udp_shoe_stream(graph):  # noqa: F811
             sender.send(k, k / 1000.0, standing_wrenches(k / 1000.0))
             time.sleep(0.001)
         sender.close()
+        # the sender restarts: its seq and its clock from 0 again; the node follows it
+        sender = FakeShoeSender(port=port)
+        for k in range(100):
+            sender.send(k, k / 1000.0, standing_wrenches(k / 1000.0))
+            time.sleep(0.001)
+        sender.close()
         deadline = time.monotonic() + 10
-        while len(got) < 200 and time.monotonic() < deadline:
+        while len(got) < 300 and time.monotonic() < deadline:
             rclpy.spin_once(node, timeout_sec=0.1)
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-    assert len(got) == 200 and got[0].header.frame_id == "LeftFoot"
+    assert len(got) == 300 and got[0].header.frame_id == "LeftFoot"
     for k, m in enumerate(got):
         w = np.array([m.wrench.force.x, m.wrench.force.y, m.wrench.force.z,
                       m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z])
-        assert np.allclose(w, standing_wrenches(k / 1000.0)["LeftFoot"], atol=1e-5)
+        assert np.allclose(w, standing_wrenches((k if k < 200 else k - 200) / 1000.0)["LeftFoot"], atol=1e-5)
     assert p.stop() == 0
+    assert "300 published" in p.output and "1 restarts" in p.output, p.tail()
 
 
 @pytest.mark.parametrize("decimation", [1, 3])
