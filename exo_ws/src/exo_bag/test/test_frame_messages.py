@@ -82,3 +82,23 @@ def test_fixed_layout_refuses_fields_that_move_bytes():
     lay = FixedLayout(m, ["header.stamp.sec", "position"])
     with pytest.raises(LayoutError, match="3 values"):
         lay.encode([1, np.zeros(3)])
+
+
+def test_estimate_outputs_not_wanted_are_not_built(hm):
+    """The torque_estimator node builds the three outputs besides the torques only while someone
+    listens (`convert.iter_estimate_msgs(..., wanted)`): an unwanted one is None and the others are
+    the same bytes as when all are built."""
+    from types import SimpleNamespace
+    rng = np.random.default_rng(4)
+    est, st = _estimate(rng, hm), _state(rng, hm.n_joints)
+    state = SimpleNamespace(header=SimpleNamespace(stamp=SimpleNamespace(sec=12, nanosec=345)),
+                            joint_names=hm.joint_names, position=st.position, velocity=st.velocity)
+    kit = bag_kit()
+    everything = [serialize(m) for m in convert.iter_estimate_msgs(hm, est, state, kit)]
+    for wanted in [(True, False, False, False), (True, False, True, False), (False, True, False, True)]:
+        got = list(convert.iter_estimate_msgs(hm, est, state, kit, wanted=wanted))
+        assert len(got) == 4
+        for k, (w, m) in enumerate(zip(wanted, got)):
+            assert (m is None) == (not w), (wanted, k)
+            if w:
+                assert serialize(m) == everything[k]

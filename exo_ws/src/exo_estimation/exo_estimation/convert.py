@@ -425,9 +425,10 @@ def estimate_to_msgs(model, est, state, kit: MessageKit = RCLPY) -> tuple:
     return tuple(iter_estimate_msgs(model, est, state, kit))
 
 
-def iter_estimate_msgs(model, est, state, kit: MessageKit = RCLPY):
+def iter_estimate_msgs(model, est, state, kit: MessageKit = RCLPY, wanted=(True, True, True, True)):
     """`estimate_to_msgs` one message at a time, the torques first: the node publishes each as it
-    is built, so /joint_torques does not wait for the three others (~0.3 ms)."""
+    is built, so /joint_torques does not wait for the three others (~0.3 ms). `wanted[k]` False:
+    the k-th message is not built (None is yielded in its place)."""
     t = stamp_from_msg(state.header.stamp)
     stamp = state.header.stamp  # exactly the state's (no float round trip)
     T = kit.T("builtin_interfaces/msg/Time")
@@ -435,15 +436,19 @@ def iter_estimate_msgs(model, est, state, kit: MessageKit = RCLPY):
     def stamped(m):
         m.header.stamp = T(sec=int(stamp.sec), nanosec=int(stamp.nanosec))
         return m
-    yield stamped(joint_torques_to_msg(est, t, kit))
-    names = tuple(state.joint_names)
-    n = model.n_joints
-    idx = model.joint_indices(names) if names else np.arange(n)
-    pos, vel = np.zeros(n), np.zeros(n)
-    pos[idx], vel[idx] = arr(state.position), arr(state.velocity)
-    yield stamped(joint_state_to_msg(est.joint_names, pos, vel, t, effort=est.tau, kit=kit))
-    yield stamped(link_wrenches_to_msg((est.ext_wrench_links, est.ext_wrenches), "estimate", t, kit=kit))
-    yield stamped(effort_to_msg(est, t, kit))
+    yield stamped(joint_torques_to_msg(est, t, kit)) if wanted[0] else None
+    if wanted[1]:
+        names = tuple(state.joint_names)
+        n = model.n_joints
+        idx = model.joint_indices(names) if names else np.arange(n)
+        pos, vel = np.zeros(n), np.zeros(n)
+        pos[idx], vel[idx] = arr(state.position), arr(state.velocity)
+        yield stamped(joint_state_to_msg(est.joint_names, pos, vel, t, effort=est.tau, kit=kit))
+    else:
+        yield None
+    yield stamped(link_wrenches_to_msg((est.ext_wrench_links, est.ext_wrenches), "estimate", t, kit=kit)) \
+        if wanted[2] else None
+    yield stamped(effort_to_msg(est, t, kit)) if wanted[3] else None
 
 
 # ------------------------------------------------------------------ estimator cases

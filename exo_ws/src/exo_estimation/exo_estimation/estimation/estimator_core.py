@@ -208,10 +208,11 @@ class TorqueEstimatorCore:
                 self.missing_counts[g] = self.missing_counts.get(g, 0) + 1
         return flags
 
-    def outputs(self, est: TorqueEstimate, state):
+    def outputs(self, est: TorqueEstimate, state, wanted=(True, True, True, True)):
         """(JointTorques, JointState, LinkWrenches, EffortSummary) of an estimate (rclpy messages),
-        built one at a time as they are taken (`convert.iter_estimate_msgs`: torques first)."""
-        return convert.iter_estimate_msgs(self.model, est, state)
+        built one at a time as they are taken (`convert.iter_estimate_msgs`: torques first); None
+        for those not `wanted`."""
+        return convert.iter_estimate_msgs(self.model, est, state, wanted=wanted)
 
     def timing_ms(self) -> tuple[float, float]:
         st = self.solve_times.view()

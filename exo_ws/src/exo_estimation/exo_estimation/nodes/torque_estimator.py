@@ -104,8 +104,15 @@ class TorqueEstimatorNode(ExoNode):
             missing = sorted(set(r.missing) | set(est.degraded))
             if missing:
                 self.missing_groups = set(missing)
-            for k, (pub, msg) in enumerate(zip((self.pub_tau, self.pub_js, self.pub_w, self.pub_eff),
-                                               self.core.outputs(est, r.state))):
+            pubs = (self.pub_tau, self.pub_js, self.pub_w, self.pub_eff)
+            # the three outputs besides the torques are built only while someone listens (another
+            # process, or a node of this one: the bus counts both). A/B 2026-12-18 (bench_latency
+            # --deployments separate --rates 60 --repeats 3, the recorder not listening): this
+            # process 19.7, 23.2, 19.7 % of a core before, 17.5, 20.8, 16.4 % after (~0.4 ms a frame)
+            wanted = (True,) + tuple(p.get_subscription_count() > 0 for p in pubs[1:])
+            for k, (pub, msg) in enumerate(zip(pubs, self.core.outputs(est, r.state, wanted))):
+                if msg is None:
+                    continue
                 pub.publish(msg)
                 if k == 0:  # the torques: handed to DDS (and, in one process, to the local subscribers)
                     self.latency.add(self.get_clock().now().nanoseconds * 1e-9 - r.t)
