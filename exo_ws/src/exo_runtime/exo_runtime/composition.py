@@ -56,6 +56,7 @@ class LocalBus:
     types: dict = field(default_factory=dict)        # topic -> message type
     finalized: bool = False
     delivered: int = 0
+    subscriber_nodes: dict = field(default_factory=dict)  # topic -> {node name} (its subscriptions)
 
     def activate(self) -> "LocalBus":
         global _BUS
@@ -95,6 +96,18 @@ class LocalBus:
             with lock:
                 return fn(*args, **kw)
         return run
+
+
+def subscriber_nodes(node: Node, topic: str) -> set[str]:
+    """The names of the nodes subscribed to `topic`: those DDS knows of (other processes, and this
+    one's DDS subscriptions) and, in a composed process, those of the process's bus (which DDS
+    does not see)."""
+    name = node.resolve_topic_name(topic)
+    names = {info.node_name for info in node.get_subscriptions_info_by_topic(name)}
+    bus = current_bus()
+    if bus is not None:
+        names |= bus.subscriber_nodes.get(name, set())
+    return names
 
 
 class BusPublisher:
@@ -140,6 +153,7 @@ class ExoNode(Node):
             raise ValueError(f"{self.get_name()}: raw subscription on {topic} cannot join the local bus")
         name = self.resolve_topic_name(topic)
         bus._check_type(name, msg_type)
+        bus.subscriber_nodes.setdefault(name, set()).add(self.get_name())
         p = _Pending(self, msg_type, name, callback, qos_profile, kwargs)
         if bus.finalized:  # a late subscription: decide now
             bus.pending.append(p)

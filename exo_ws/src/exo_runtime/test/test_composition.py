@@ -108,3 +108,26 @@ def test_now_s_is_the_ros_clock_with_and_without_simulated_time():
         node.destroy_node()
     finally:
         rclpy.try_shutdown()
+
+
+def test_subscriber_nodes_names_the_bus_subscribers_that_dds_does_not_see(ros):
+    """Composed, a subscription served by the bus has no DDS endpoint: `subscriber_nodes` still names
+    its node (what sim_human's `wait_for_nodes` waits for); a DDS subscription of another node is
+    named through the graph."""
+    from exo_runtime.composition import subscriber_nodes
+
+    bus = LocalBus().activate()
+    try:
+        talker, listener = Talker(), Listener()
+        bus.finalize()
+        assert subscriber_nodes(talker, "chat") == {"listener"}
+        plain = rclpy.create_node("plain_listener")
+        plain.create_subscription(String, "chat", lambda m: None, 10)
+        deadline = time.monotonic() + 10
+        while "plain_listener" not in subscriber_nodes(talker, "chat") and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert subscriber_nodes(talker, "chat") == {"listener", "plain_listener"}
+        for n in (talker, listener, plain):
+            n.destroy_node()
+    finally:
+        bus.deactivate()

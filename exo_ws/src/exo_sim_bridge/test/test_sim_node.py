@@ -183,3 +183,45 @@ def test_sim_human_clock_start_delay_and_catch_up(monkeypatch):
         node.destroy_node()
     finally:
         rclpy.try_shutdown()
+
+
+def test_sim_human_waits_for_its_consumers_then_for_at_most_the_timeout(monkeypatch):
+    """`wait_for_nodes`: silent until each named node subscribes to one of its topics (here a node
+    of this process, seen through DDS's graph), then streaming; a node that never comes is waited
+    for `wait_for_nodes_timeout_s` at most, then named (`started_without`)."""
+    import rclpy
+    from rclpy.qos import QoSProfile
+
+    from exo_msgs.msg import ImuFrame
+    from exo_sim_bridge.nodes import sim_human as sh
+
+    clock = {"t": 100.0}
+    monkeypatch.setattr(sh.time, "monotonic", lambda: clock["t"])
+    rclpy.init(args=["--ros-args", "-p", "noise:=false", "-p", "wait_for_nodes:=late_consumer, never_there",
+                     "-p", "wait_for_nodes_timeout_s:=5.0"])
+    consumer = None
+    try:
+        node = sh.SimHuman()
+        sent = []
+        monkeypatch.setattr(node, "_publish_direct", lambda sample, stamp: sent.append(sample.index))
+        monkeypatch.setattr(node, "_publish_truth", lambda sample, stamp: None)
+        assert node.wait_for == ("late_consumer", "never_there")
+        node.tick()
+        assert sent == []
+        consumer = rclpy.create_node("late_consumer")
+        consumer.create_subscription(ImuFrame, "xsens/imu_frame", lambda m: None, QoSProfile(depth=10))
+        deadline = time.time() + 10
+        while "late_consumer" not in sh.subscriber_nodes(node, "xsens/imu_frame") and time.time() < deadline:
+            time.sleep(0.05)
+        assert "late_consumer" in sh.subscriber_nodes(node, "xsens/imu_frame")
+        clock["t"] += 4.9
+        node.tick()
+        assert sent == [] and node.started_without == ()   # never_there still awaited
+        clock["t"] += 0.2
+        node.tick()
+        assert sent == [0] and node.started_without == ("never_there",)
+        node.destroy_node()
+    finally:
+        if consumer is not None:
+            consumer.destroy_node()
+        rclpy.try_shutdown()

@@ -11,6 +11,7 @@ sim_human:
     n_trials: 120                # built-in sequence (no game in the demo)
     duration: 0.0                # s, 0 = until stopped (exo demo sets it)
     start_delay_s: 3.0           # s of silence first: every node's endpoints matched before the data flows
+    wait_for_nodes: human_state,torque_estimator,bag_recorder  # then silent until each subscribes (at most 30 s)
     tool_mass: 0.66
     tool_length: 0.158            # m, grip (exoSubject01 hand CoM, 0.0918 m from the wrist) to tip: tip 0.25 m from the wrist
     noise: true

@@ -26,6 +26,13 @@ wall clock, the late samples are counted in the diagnostics.
 the graph's endpoints pair by pair, which takes 1-3 s between some nodes, and a stream started
 before paexo_injection's ``paexo/forces`` reached torque_estimator gives WE frames estimated
 without the exoskeleton (flagged degraded); the overhead profiles use 3 s.
+``wait_for_nodes`` (comma-separated node names, default none) then keeps it silent until each of
+them subscribes to one of its topics (`exo_runtime.composition.subscriber_nodes`: DDS's graph and,
+composed, the process's bus), at most ``wait_for_nodes_timeout_s`` (30 s; then it starts anyway,
+with a warning naming the absent nodes). A fixed delay alone was not enough on a loaded machine
+(2026-12-18: human_state took 5 s to start beside six other nodes; the first 13 samples were lost
+and the estimates started 0.4 s behind). The overhead profiles wait for human_state,
+torque_estimator and bag_recorder.
 Parameters are validated at start-up: a bad one stops the node with a message naming it.
 """
 from __future__ import annotations
@@ -40,7 +47,7 @@ import rclpy.exceptions
 from diagnostic_msgs.msg import DiagnosticArray
 from exo_runtime.diagnostics import OK, WARN, diagnostic_array
 from exo_msgs.msg import GameStatus, GameTarget, ImuFrame, JointTorques, LinkWrenches, SegmentKinematics
-from exo_runtime.composition import ExoNode
+from exo_runtime.composition import ExoNode, subscriber_nodes
 from exo_runtime.node_runner import run_node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
@@ -69,6 +76,8 @@ class SimHuman(ExoNode):
         d("n_trials", 120)  # one session of seed 003 §III (5 x 24, without the breaks); then holds
         d("duration", 0.0)  # s, 0 = run until stopped
         d("start_delay_s", 0.0)  # s of silence before the first sample (the graph's DDS discovery)
+        d("wait_for_nodes", "")  # comma-separated: silent until each subscribes to one of its topics
+        d("wait_for_nodes_timeout_s", 30.0)
         d("tool_mass", 0.66)
         d("tool_length", 0.20)
         d("left_hand_force", [0.0, 0.0, 15.0])
@@ -98,6 +107,11 @@ class SimHuman(ExoNode):
         self.start_delay = float(p("start_delay_s"))
         if not np.isfinite(self.start_delay) or self.start_delay < 0:
             raise SimParameterError("start_delay_s", f"must be >= 0 s, got {self.start_delay}")
+        self.wait_for = tuple(n.strip() for n in str(p("wait_for_nodes")).split(",") if n.strip())
+        self.wait_timeout = float(p("wait_for_nodes_timeout_s"))
+        if not np.isfinite(self.wait_timeout) or self.wait_timeout < 0:
+            raise SimParameterError("wait_for_nodes_timeout_s", f"must be >= 0 s, got {self.wait_timeout}")
+        self.started_without: tuple[str, ...] = ()  # the awaited nodes absent when the timeout started it
         self.t_created = time.monotonic()
         from exo_estimation.errors import ModelError
         from exo_estimation.model.resolve import resolve_urdf
@@ -180,10 +194,13 @@ class SimHuman(ExoNode):
         periods of a late timer) up to ``MAX_CATCH_UP``, so the stream keeps the wall-clock rate on
         average. A sample emitted more than `LATE_PERIODS` periods after its due time (one late
         timer call is caught up within that) is counted late, once."""
-        if self.sent == 0 and time.monotonic() - self.t_created < self.start_delay:
+        if self.sent == 0 and (time.monotonic() - self.t_created < self.start_delay or not self._consumers_ready()):
             return
         if self.sent == 0:  # the clock starts with the first sample (not at construction)
             self.t0_wall = time.monotonic()
+            if self.wait_for:
+                self.get_logger().info(f"sim_human: streaming {self.t0_wall - self.t_created:.1f} s after start-up"
+                                       + (f" ({', '.join(self.wait_for)} subscribed)" if not self.started_without else ""))
             self.t0_ros = self.get_clock().now().nanoseconds * 1e-9
         elapsed = (time.monotonic() - self.t0_wall) * self.rate  # periods since sample 0 was due
         due = int(elapsed) + 1
@@ -193,6 +210,25 @@ class SimHuman(ExoNode):
             if elapsed - self.sent > LATE_PERIODS:
                 self.late += 1
             self._emit_sample()
+
+    def _consumers_ready(self) -> bool:
+        """Whether every node of `wait_for_nodes` subscribes to one of this node's topics (or the
+        wait has lasted `wait_for_nodes_timeout_s`: then True, with a warning)."""
+        if not self.wait_for:
+            return True
+        topics = [pub.topic_name for pub in (getattr(self, "pub_imu", None), getattr(self, "pub_seg", None),
+                                             getattr(self, "pub_shoes", None), self.pub_tau, self.pub_wr) if pub]
+        present = set().union(*(subscriber_nodes(self, t) for t in topics))
+        missing = tuple(n for n in self.wait_for if n not in present)
+        if not missing:
+            return True
+        waited = time.monotonic() - self.t_created - self.start_delay
+        if waited < self.wait_timeout:
+            return False
+        self.started_without = missing
+        self.get_logger().warning(f"sim_human: starting after {waited:.1f} s without {', '.join(missing)} "
+                                  f"(not subscribed to any of {', '.join(topics)})")
+        return True
 
     def _emit_sample(self) -> None:
         k = self.sent
