@@ -42,7 +42,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
+import threading
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -294,23 +296,27 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     from exo_estimation.errors import ExoEstimationError
 
-    from .interrupts import interrupts_between_writes
+    def _term(signum, frame):
+        raise KeyboardInterrupt
 
-    with interrupts_between_writes():  # Ctrl-C / SIGTERM: KeyboardInterrupt, never inside a bag write
-        try:
-            if args.model is None:
-                print(f"exo import-mvnx: subject model from the recording's segment points, "
-                      f"{args.mass if args.mass is not None else 72.7:g} kg"
-                      f"{'' if args.mass is not None else ' (the default: give --mass KG)'}", flush=True)
-            s = import_mvnx(args.recording, args.out, model=args.model, mass=args.mass, calibration=args.calibration,
-                            params_file=args.params, progress=None if args.quiet else sys.stderr,
-                            models_dir=args.models_dir)
-        except (BagError, ExoEstimationError, OSError) as exc:
-            print(f"exo import-mvnx: error: {exc}", file=sys.stderr)
-            return 2
-        except KeyboardInterrupt:
-            print(f"exo import-mvnx: interrupted, the bag so far is {args.out}.partial", file=sys.stderr)
-            return 130
+    prev = signal.signal(signal.SIGTERM, _term) if threading.current_thread() is threading.main_thread() else None
+    try:
+        if args.model is None:
+            print(f"exo import-mvnx: subject model from the recording's segment points, "
+                  f"{args.mass if args.mass is not None else 72.7:g} kg"
+                  f"{'' if args.mass is not None else ' (the default: give --mass KG)'}", flush=True)
+        s = import_mvnx(args.recording, args.out, model=args.model, mass=args.mass, calibration=args.calibration,
+                        params_file=args.params, progress=None if args.quiet else sys.stderr,
+                        models_dir=args.models_dir)
+    except (BagError, ExoEstimationError, OSError) as exc:
+        print(f"exo import-mvnx: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"exo import-mvnx: interrupted, the bag so far is {args.out}.partial", file=sys.stderr)
+        return 130
+    finally:
+        if prev is not None:
+            signal.signal(signal.SIGTERM, prev)
     print(format_summary(s))
     return 0
 

@@ -57,6 +57,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -432,19 +433,24 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--jobs must be >= 1")
     from exo_estimation.errors import ExoEstimationError
 
-    from .interrupts import interrupts_between_writes
+    def _term(signum, frame):
+        raise KeyboardInterrupt  # SIGTERM as Ctrl-C: workers stopped, partial bag closed and named
 
-    with interrupts_between_writes():  # Ctrl-C / SIGTERM: KeyboardInterrupt, never inside a bag write
-        try:
-            s = reestimate(args.bag, args.out, params_file=args.params, mode=args.mode, session=args.session,
-                           urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync, copy_inputs=args.copy_inputs,
-                           progress_stream=None if args.quiet else sys.stderr, jobs=args.jobs)
-        except (BagError, ExoEstimationError) as exc:
-            print(f"exo reestimate: error: {exc}", file=sys.stderr)
-            return 2
-        except KeyboardInterrupt:
-            print("exo reestimate: interrupted", file=sys.stderr)
-            return 130
+    import threading
+    prev = signal.signal(signal.SIGTERM, _term) if threading.current_thread() is threading.main_thread() else None
+    try:
+        s = reestimate(args.bag, args.out, params_file=args.params, mode=args.mode, session=args.session,
+                       urdf=args.urdf, state_from_bag=args.state_from_bag, complete=not args.greedy_sync, copy_inputs=args.copy_inputs,
+                       progress_stream=None if args.quiet else sys.stderr, jobs=args.jobs)
+    except (BagError, ExoEstimationError) as exc:
+        print(f"exo reestimate: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("exo reestimate: interrupted", file=sys.stderr)
+        return 130
+    finally:
+        if prev is not None:
+            signal.signal(signal.SIGTERM, prev)
     dur = s["wall_s"]
     print(f"exo reestimate: {s['states']} states, {s['estimates']} estimates ({s['dropped']} dropped, "
           f"{s['degraded']} degraded{_missing_text(s['missing'])}), session {s['session']}, mode {s['mode']}, "

@@ -32,8 +32,6 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from mcap.writer import CompressionType, Writer as McapWriter
-
-from .interrupts import CLOSING, CRITICAL
 from ruamel.yaml import YAML
 
 from .errors import BagExistsError, BagWriteError
@@ -210,12 +208,7 @@ class BagWriter:
         return info
 
     def write(self, topic: str, timestamp: int, data: bytes | memoryview) -> None:
-        """Store one raw CDR message of ``topic`` received at ``timestamp`` (ns). A Ctrl-C / SIGTERM
-        of a command that writes from its main thread waits for its end (exo_bag.interrupts)."""
-        with CRITICAL:
-            self._write(topic, timestamp, data)
-
-    def _write(self, topic: str, timestamp: int, data: bytes | memoryview) -> None:
+        """Store one raw CDR message of ``topic`` received at ``timestamp`` (ns)."""
         self._check_open()
         topic = topic if topic in self._channel_ids else normalize_topic(topic)
         if topic not in self._channel_ids:
@@ -251,8 +244,7 @@ class BagWriter:
     def flush(self) -> None:
         """Write the open chunk to the file now (what a SIGKILL after this would keep)."""
         self._check_open()
-        with CRITICAL:
-            self._mcap.flush()
+        self._mcap.flush()
         self._last_flush = time.monotonic()
 
     def flush_if_due(self) -> bool:
@@ -266,8 +258,7 @@ class BagWriter:
         """Finish the storage file (summary, footer) and write ``metadata.yaml``. Idempotent."""
         if self._closed:
             return
-        with CLOSING:
-            self._finish_file()
+        self._finish_file()
         self._closed = True
         tmp = self.path / "metadata.yaml.tmp"
         tmp.write_text(dump_yaml(self._metadata()), "utf8")
